@@ -18,6 +18,8 @@ find_package(tinyxml2 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
+# The Code-BT linter parses Python with CPython's own parser (embedded, isolated).
+find_package(Python3 3.11 REQUIRED COMPONENTS Development.Embed)
 
 # Warnings are errors on project code only (not on third-party headers).
 set(BTCHECK_WARNINGS -Wall -Wextra -Werror)
@@ -48,10 +50,13 @@ target_include_directories(btcheck_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/includ
                                        PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_options(btcheck_lib PRIVATE ${BTCHECK_WARNINGS})
 target_link_libraries(btcheck_lib PUBLIC nlohmann_json::nlohmann_json tinyxml2::tinyxml2 fmt::fmt
-                                         Threads::Threads)
+                                         Threads::Threads PRIVATE Python3::Python)
 
-add_executable(btcheck tools/btcheck_main.cpp)
+file(GLOB BTCHECK_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/tools/cli/*.cpp)
+add_executable(btcheck ${BTCHECK_CLI_SOURCES})
 target_compile_options(btcheck PRIVATE ${BTCHECK_WARNINGS})
+target_include_directories(btcheck PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tools)
 target_link_libraries(btcheck PRIVATE btcheck_lib CLI11::CLI11)
 
 if(BTCHECK_BUILD_TESTS)
@@ -64,7 +69,8 @@ if(BTCHECK_BUILD_TESTS)
   target_compile_definitions(btcheck_tests PRIVATE
     BTCHECK_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
     BTCHECK_BINARY="$<TARGET_FILE:btcheck>")
-  target_link_libraries(btcheck_tests PRIVATE btcheck_lib GTest::gtest GTest::gtest_main rapidcheck)
+  target_link_libraries(btcheck_tests PRIVATE btcheck_lib GTest::gtest GTest::gtest_main rapidcheck
+                                        Python3::Python)
   add_dependencies(btcheck_tests btcheck)
   include(GoogleTest)
   gtest_discover_tests(btcheck_tests WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}

@@ -1,118 +1,19 @@
 // btcheck: command-line interface over the btcheck library.
-// Exit codes: 0 the tree is good, 1 it is not (or findings), 2 the input is unusable.
-#include <cstdio>
+// Exit codes: 0 good / clean, 1 not good / findings, 2 the input is unusable.
 #include <iostream>
-#include <thread>
-
-#include <fmt/format.h>
-#include <CLI/CLI.hpp>
+#include <vector>
 
 #include "btcheck/diagnostics/diagnostics.hpp"
-#include "btcheck/domain/domain.hpp"
-#include "btcheck/report/simulation_report.hpp"
-#include "btcheck/sim/compiled_tree.hpp"
-#include "btcheck/sim/problem.hpp"
-#include "btcheck/sim/simulate.hpp"
-#include "btcheck/tree/tree.hpp"
-
-namespace {
-
-constexpr int kExitGood = 0;
-constexpr int kExitNotGood = 1;
-constexpr int kExitUnusable = 2;
-
-struct SimulateArgs {
-  std::string tree;
-  std::string domain;
-  std::string task;
-  std::vector<std::string> vary;
-  std::vector<std::string> oneof;
-  int max_ticks = 10000;
-  uint64_t max_states = uint64_t{1} << 32;
-  int tick_ms = 100;
-  int threads = 0;
-  std::size_t memo_mb = 1024;
-  std::string format = "text";
-  bool trace = false;
-  bool no_memo = false;
-  bool stats = false;
-  bool no_coverage = false;
-};
-
-int run_simulate(const SimulateArgs& args) {
-  using namespace btcheck;
-  domain::Domain domain = domain::load_domain(args.domain);
-  domain::Task task = domain::load_task(args.task, domain);
-  sim::GroundProblem problem(domain, task);
-  for (const auto& atom : args.vary)
-    problem.add_unknown(domain::parse_ground_atom(atom, {"--vary", 0, 0}));
-  for (const auto& group : args.oneof)
-    problem.add_one_of(domain::parse_ground_atom_list(group, {"--oneof", 0, 0}));
-  tree::TreeDocument document = tree::load_tree_file(args.tree);
-  sim::CompileOptions compile_options;
-  compile_options.tick_period_ms = args.tick_ms;
-  const sim::NodeKindRegistry registry = sim::NodeKindRegistry::builtin();
-  sim::CompiledTree compiled = sim::compile_tree(document, problem, registry, compile_options);
-
-  sim::SimulationOptions options;
-  options.max_ticks = args.max_ticks;
-  options.max_states = args.max_states;
-  options.threads = args.threads;
-  options.memo_bytes = args.memo_mb << 20;
-  options.memoize = !args.no_memo;
-  const sim::SimulationResult result = sim::simulate(compiled, options);
-
-  report::SimulationReportOptions report_options;
-  report_options.trace = args.trace;
-  report_options.stats = args.stats;
-  report_options.coverage = !args.no_coverage;
-  report_options.tree_file = args.tree;
-  if (args.format == "json")
-    std::cout << report::simulation_json(compiled, result, report_options).dump(2) << "\n";
-  else
-    std::cout << report::render_simulation_text(compiled, result, report_options);
-  return result.verdict == sim::Verdict::good ? kExitGood : kExitNotGood;
-}
-
-}  // namespace
+#include "cli/cli.hpp"
 
 int main(int argc, char** argv) {
+  using namespace btcheck::cli;
   CLI::App app{"btcheck: a behaviour-tree simulator and verifier"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "btcheck 0.1.0");
 
-  SimulateArgs sim_args;
-  CLI::App* simulate = app.add_subcommand(
-      "simulate", "tick a tree over every initial state of a task and classify it");
-  simulate->add_option("tree", sim_args.tree, "behaviour tree XML")->required();
-  simulate->add_option("--domain,-d", sim_args.domain, "domain: .json or .pddl")->required();
-  simulate->add_option("--task,-t", sim_args.task, "task: .json or .pddl")->required();
-  simulate->add_option("--vary", sim_args.vary,
-                       "an atom whose initial value is unknown, e.g. \"(door-open)\"");
-  simulate->add_option(
-      "--oneof", sim_args.oneof,
-      "a group of atoms exactly one of which is true, e.g. \"(at cup a) (at cup b)\"");
-  simulate
-      ->add_option("--max-ticks", sim_args.max_ticks,
-                   "tickOnce calls per run before it counts as stuck")
-      ->check(CLI::Range(1, 100000000));
-  simulate->add_option("--max-states", sim_args.max_states, "refuse tasks with more initial states")
-      ->check(CLI::Range(uint64_t{1}, uint64_t{1} << 62));
-  simulate->add_option("--tick-ms", sim_args.tick_ms, "simulated milliseconds per tick")
-      ->check(CLI::Range(1, 3600000));
-  simulate->add_option("--threads,-j", sim_args.threads, "worker threads (0: all cores)")
-      ->check(CLI::Range(0, 1024));
-  simulate
-      ->add_option("--memo-mb", sim_args.memo_mb,
-                   "memo table budget in MiB (past it nothing more is memoised)")
-      ->check(CLI::Range(std::size_t{0}, std::size_t{1} << 20));
-  simulate->add_option("--format,-f", sim_args.format, "output format")
-      ->check(CLI::IsMember({"text", "json"}));
-  simulate->add_flag("--trace", sim_args.trace, "print every tick of each counterexample");
-  simulate->add_flag("--no-memo", sim_args.no_memo,
-                     "do not memoise configurations (for benchmarks)");
-  simulate->add_flag("--stats", sim_args.stats, "exploration statistics");
-  simulate->add_flag("--no-coverage", sim_args.no_coverage, "leave node coverage out");
+  std::vector<Command> commands;
+  commands.push_back(add_simulate_command(app));
 
   try {
     app.parse(argc, argv);
@@ -128,7 +29,8 @@ int main(int argc, char** argv) {
     return kExitUnusable;
   }
   try {
-    if (*simulate) return run_simulate(sim_args);
+    for (const Command& command : commands)
+      if (*command.app) return command.run();
   } catch (const btcheck::InputError& e) {
     std::cerr << btcheck::to_string(e.where()) << ": error: " << e.message() << "\n";
     if (!e.help().empty()) std::cerr << "  help: " << e.help() << "\n";

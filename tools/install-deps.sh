@@ -2,7 +2,8 @@
 # Installs btcheck's build and test dependencies from Debian's packages (Debian 12).
 set -euo pipefail
 packages=(build-essential cmake clang-format git nlohmann-json3-dev libtinyxml2-dev libcli11-dev libfmt-dev
-          libboost-graph-dev googletest libgtest-dev libbenchmark-dev librapidcheck-dev)
+          libboost-graph-dev googletest libgtest-dev libbenchmark-dev librapidcheck-dev
+          libpython3.11-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

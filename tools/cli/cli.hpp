@@ -1,0 +1,25 @@
+// The btcheck command line: each subcommand lives in its own file and registers itself with
+// the CLI11 app; main() parses, runs the chosen command and maps errors to exit codes.
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+namespace btcheck::cli {
+
+constexpr int kExitGood = 0;      // the tree is good / no findings at or above --fail-on
+constexpr int kExitNotGood = 1;   // a verdict other than good / findings
+constexpr int kExitUnusable = 2;  // missing file, unreadable domain, bad options
+
+// A registered subcommand: the CLI11 subcommand and what runs when it was chosen. `run` may
+// throw InputError (exit 2 with file:line:col) or any std::exception.
+struct Command {
+  CLI::App* app = nullptr;
+  std::function<int()> run;
+};
+
+Command add_simulate_command(CLI::App& app);
+
+}  // namespace btcheck::cli
