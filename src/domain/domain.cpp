@@ -37,6 +37,13 @@ const Action* Domain::find_action(const std::string& name) const {
   return nullptr;
 }
 
+const Query* Domain::find_query(const std::string& name) const {
+  for (const auto& q : queries) {
+    if (q.name == name) return &q;
+  }
+  return nullptr;
+}
+
 const TypeDecl* Domain::find_type(const std::string& name) const {
   for (const auto& t : types) {
     if (t.name == name) return &t;

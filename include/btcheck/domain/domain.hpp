@@ -146,6 +146,20 @@ struct ExogenousEvent {
   SourceLocation where;
 };
 
+// A query API (Code-BT): a function whose call names an object, used only as an argument of a
+// condition or action call, e.g. `go_to(locate("table"))`. It does not act on the world: the
+// converter replaces the call by the object it names. Its parameters are strings (what the
+// LLM writes); `answers` maps the first argument to the object it names, and an argument not
+// listed there names the object of that name. The object must have type `returns`.
+struct Query {
+  std::string name;
+  std::string description;
+  std::vector<Parameter> params;
+  std::string returns = "object";
+  std::map<std::string, std::string> answers;
+  SourceLocation where;
+};
+
 struct Domain {
   std::string name;
   std::string description;
@@ -155,6 +169,7 @@ struct Domain {
   std::vector<Condition> conditions;
   std::vector<Action> actions;
   std::vector<ExogenousEvent> events;
+  std::vector<Query> queries;
   std::string source_file;
   // PDDL: every predicate is also usable as a condition testing that atom (the binding rule).
   bool predicates_are_conditions = false;
@@ -162,6 +177,7 @@ struct Domain {
   const Predicate* find_predicate(const std::string& name) const;
   const Condition* find_condition(const std::string& name) const;
   const Action* find_action(const std::string& name) const;
+  const Query* find_query(const std::string& name) const;
   const TypeDecl* find_type(const std::string& name) const;
   // True when `type` is `ancestor` or derives from it ("object" is everyone's ancestor).
   bool is_subtype(const std::string& type, const std::string& ancestor) const;
