@@ -9,10 +9,13 @@
 
 #include <fmt/format.h>
 
+#include "report/source_lines.hpp"
+
 namespace btcheck::report {
 
 namespace {
 
+using detail::line_of;
 using Json = nlohmann::ordered_json;
 
 constexpr const char* kSarifSchema = "https://json.schemastore.org/sarif-2.1.0.json";
@@ -24,22 +27,6 @@ std::string dumped(const Json& j) {
 
 bool is_continuation(char c) {
   return (static_cast<unsigned char>(c) & 0xC0) == 0x80;
-}
-
-// Line `line` (1-based) of `text` without its line break, or nullopt when there is none.
-std::optional<std::string_view> line_of(std::string_view text, int line) {
-  std::size_t start = 0;
-  for (int i = 1; i < line; ++i) {
-    const std::size_t nl = text.find('\n', start);
-    if (nl == std::string_view::npos) return std::nullopt;
-    start = nl + 1;
-  }
-  if (start >= text.size() && line > 1) return std::nullopt;  // past a final newline
-  std::size_t stop = text.find('\n', start);
-  if (stop == std::string_view::npos) stop = text.size();
-  std::string_view out = text.substr(start, stop - start);
-  if (!out.empty() && out.back() == '\r') out.remove_suffix(1);
-  return out;
 }
 
 int characters_in(std::string_view s) {

@@ -59,6 +59,39 @@ std::string render_github(const std::vector<Diagnostic>& findings);
 std::string github_escape_data(std::string_view text);
 std::string github_escape_property(std::string_view text);
 
+// Feedback for an LLM's next attempt (shared by the tree verifier and the Code-BT linter).
+struct FeedbackOptions {
+  std::string subject;        // what was checked, e.g. "Your behaviour tree" or "Your code"
+  std::string answer_format;  // restated at the end: what the next answer must look like
+};
+// A compact numbered block written for an LLM, ready to paste into the next prompt: each
+// problem with its line, what is wrong and how to fix it (help, and fix text when known),
+// then the answer format. Empty findings: a one-line "no problems found".
+//   Your behaviour tree has 2 problems (1 error, 1 warning):
+//   1. line 12, error BT010: unknown node type `SequenceStar`
+//      at: <SequenceStar name="x">
+//      how to fix: ...
+//      fix: replace it with `SequenceWithMemory`
+//   ...
+//   Answer format: ...
+// File names are shown only when the findings span several files. Deterministic, no carets;
+// quoted source lines are trimmed and cut at 120 characters.
+std::string render_feedback(const std::vector<Diagnostic>& findings, const SourceMap& sources,
+                            const FeedbackOptions& options);
+
+// JUnit XML (the schema Jenkins, GitLab and GitHub test reporters read): one <testsuite> per
+// file in `files` (and per other file a finding names), one <testcase> per rule of `rules`
+// (and per other rule id a finding uses), named "ID: short description". A testcase fails
+// (<failure>, one per finding, "line:col: message") when its rule has a finding at or above
+// `fail_on` in that file; findings below it go to the testcase's <system-out>.
+struct JunitOptions {
+  std::string suites_name = "btcheck lint";
+  Severity fail_on = Severity::error;
+};
+std::string render_junit(const std::vector<Diagnostic>& findings,
+                         const std::vector<std::string>& files, const std::vector<RuleInfo>& rules,
+                         const JunitOptions& options);
+
 // 0 when no finding has a severity at or above `fail_on`, else 1.
 int exit_code_for(const std::vector<Diagnostic>& findings, Severity fail_on);
 
