@@ -240,8 +240,15 @@ class Checker {
 
   void number_types();
   void types();
+  void parameter_names(const std::vector<Parameter>& params, const std::string& owner,
+                       const SourceLocation& owner_where) const;
   void parameters(const std::vector<Parameter>& params, const std::string& owner,
                   const SourceLocation& owner_where);
+  void queries(const std::unordered_map<std::string, SourceLocation>& conditions,
+               const std::unordered_map<std::string, SourceLocation>& actions,
+               const std::unordered_map<std::string, SourceLocation>& predicates) const;
+  void answer_type(const Query& q, const std::string& argument, const std::string& type) const;
+  void query_answers_exist(const Task& t) const;
   void bind(Scope& scope, const std::vector<Parameter>& vars, const SourceLocation& fallback) const;
   std::string term(const Term& t, const Scope& scope, const SourceLocation& fallback) const;
   void atom(const std::string& predicate, const std::vector<Term>& args,
@@ -337,8 +344,8 @@ void Checker::types() {
   }
 }
 
-void Checker::parameters(const std::vector<Parameter>& params, const std::string& owner,
-                         const SourceLocation& owner_where) {
+void Checker::parameter_names(const std::vector<Parameter>& params, const std::string& owner,
+                              const SourceLocation& owner_where) const {
   std::unordered_map<std::string, SourceLocation> seen;
   for (const auto& p : params) {
     const SourceLocation& where = at(p.where, owner_where);
@@ -350,7 +357,64 @@ void Checker::parameters(const std::vector<Parameter>& params, const std::string
     if (!seen.emplace(p.name, where).second) {
       fail(where, "duplicate parameter " + quoted_var(p.name) + " of " + quoted(owner));
     }
-    known_type(p.type, where);
+  }
+}
+
+void Checker::parameters(const std::vector<Parameter>& params, const std::string& owner,
+                         const SourceLocation& owner_where) {
+  parameter_names(params, owner, owner_where);
+  for (const auto& p : params)
+    known_type(p.type, at(p.where, owner_where));
+}
+
+// A query's call stands where an object is expected (`go_to(locate("table"))`), so its name
+// must differ from every other name a call can mean, and what it names must be an object of
+// the type it returns. Its parameters are the strings the code writes, not objects.
+void Checker::queries(const std::unordered_map<std::string, SourceLocation>& conditions,
+                      const std::unordered_map<std::string, SourceLocation>& actions,
+                      const std::unordered_map<std::string, SourceLocation>& predicates) const {
+  std::unordered_map<std::string, SourceLocation> seen;
+  for (const auto& q : d_.queries) {
+    name(q.name, "query", q.where);
+    unique(seen, q.name, "query", q.where);
+    const char* other = conditions.count(q.name) != 0   ? "condition"
+                        : actions.count(q.name) != 0    ? "action"
+                        : predicates.count(q.name) != 0 ? "predicate"
+                                                        : nullptr;
+    if (other != nullptr) {
+      fail(q.where, quoted(q.name) + " is both a query and " + (other[0] == 'a' ? "an " : "a ") +
+                        other + "; API names must be unique");
+    }
+    if (q.params.empty()) {
+      fail(q.where, "query " + quoted(q.name) +
+                        " has no parameter: its first argument selects the object it names");
+    }
+    parameter_names(q.params, q.name, q.where);
+    for (const auto& p : q.params) {
+      if (p.type != "string") {
+        fail(at(p.where, q.where), "parameter " + quoted(p.name) + " of query " + quoted(q.name) +
+                                       " has type " + quoted(p.type) +
+                                       ": a query's parameters are strings (leave the type out "
+                                       "or write \"string\")");
+      }
+    }
+    known_type(q.returns, q.where);
+    for (const auto& [argument, object] : q.answers) {
+      name(object, "object", q.where);
+      // Answers may name task objects, which only validate(task, domain) knows.
+      if (auto it = objects_.find(object); it != objects_.end())
+        answer_type(q, argument, it->second);
+    }
+  }
+}
+
+void Checker::answer_type(const Query& q, const std::string& argument,
+                          const std::string& type) const {
+  const std::string& object = q.answers.at(argument);
+  if (!is_sub(type, q.returns)) {
+    fail(q.where, "query " + quoted(q.name) + " answers " + quoted(argument) + " with " +
+                      quoted(object) + " of type " + quoted(type) + ", but it returns " +
+                      quoted(q.returns));
   }
 }
 
@@ -585,6 +649,26 @@ void Checker::domain() {
     formula(e.guard, scope, e.where);
     effects(e.effects, scope, e.where);
   }
+
+  queries(conditions, actions, predicates);
+}
+
+void Checker::query_answers_exist(const Task& t) const {
+  for (const auto& q : d_.queries) {
+    for (const auto& [argument, object] : q.answers) {
+      auto it = objects_.find(object);
+      if (it == objects_.end()) {
+        std::vector<std::string> names;
+        for (const auto& [n, type] : objects_)
+          names.push_back(n);
+        std::sort(names.begin(), names.end());
+        fail(q.where, "query " + quoted(q.name) + " answers " + quoted(argument) + " with " +
+                          quoted(object) + ", which is neither an object of task " +
+                          quoted(t.name) + " nor a constant" + did_you_mean(object, names));
+      }
+      answer_type(q, argument, it->second);
+    }
+  }
 }
 
 void Checker::ground(const GroundAtom& a, const SourceLocation& fallback) const {
@@ -679,6 +763,7 @@ void Checker::task(const Task& t) {
 
   Scope scope;
   formula(t.goal, scope, t.where);
+  query_answers_exist(t);
 }
 
 enum class Format { json, pddl };

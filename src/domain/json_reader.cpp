@@ -738,9 +738,10 @@ class DomainReader {
   explicit DomainReader(const Walker& w) : w_(w) {}
 
   Domain read() const {
-    const auto root = w_.object(w_.root(), "a domain file",
-                                {"domain", "description", "types", "constants", "predicates",
-                                 "conditions", "actions", "events", "predicates_are_conditions"});
+    const auto root =
+        w_.object(w_.root(), "a domain file",
+                  {"domain", "description", "types", "constants", "predicates", "conditions",
+                   "actions", "events", "queries", "predicates_are_conditions"});
     Domain d;
     d.name = w_.string(w_.require(root, "domain", "a domain file"));
     if (d.name.empty()) w_.fail(*root.get("domain"), "`domain` must not be empty");
@@ -760,6 +761,8 @@ class DomainReader {
       d.actions.push_back(action(n));
     for (const auto& n : w_.optional_array(root, "events"))
       d.events.push_back(event(n));
+    for (const auto& n : w_.optional_array(root, "queries"))
+      d.queries.push_back(query(n));
     d.predicates_are_conditions = w_.optional_bool(root, "predicates_are_conditions", false);
     d.source_file = w_.file();
     return d;
@@ -784,14 +787,16 @@ class DomainReader {
     return o;
   }
 
-  std::vector<Parameter> params(const Walker::Object& owner) const {
+  // `untyped` is what a parameter without "type" accepts: objects, or strings for a query.
+  std::vector<Parameter> params(const Walker::Object& owner,
+                                std::string_view untyped = "object") const {
     std::vector<Parameter> out;
     for (const auto& node : w_.optional_array(owner, "params")) {
       const auto obj = w_.object(node, "a parameter", {"name", "type"});
       Parameter p;
       p.name = w_.name(obj, "a parameter");
       p.where = w_.at(*obj.get("name"));
-      p.type = w_.optional_string(obj, "type", "object");
+      p.type = w_.optional_string(obj, "type", std::string(untyped));
       out.push_back(std::move(p));
     }
     return out;
@@ -876,6 +881,33 @@ class DomainReader {
     e.effects = effects(obj);
     e.max_occurrences = w_.optional_count(obj, "max_occurrences", 1);
     return e;
+  }
+
+  // Answers are written as an object from argument to object name; their order and locations
+  // are not kept (the model is a map), so validate() reports a bad answer at the query's name.
+  Query query(const Node& node) const {
+    const auto obj =
+        w_.object(node, "a query", {"name", "description", "params", "returns", "answers"});
+    Query q;
+    q.name = w_.name(obj, "a query");
+    q.where = w_.at(*obj.get("name"));
+    q.description = w_.optional_string(obj, "description");
+    q.params = params(obj, "string");
+    q.returns = w_.optional_string(obj, "returns", "object");
+    if (const auto answers = obj.get("answers")) {
+      if (!answers->value->is_object()) {
+        w_.fail(*answers,
+                "`answers` must be an object, got " + std::string(type_name(*answers->value)));
+      }
+      w_.for_each_child(*answers, [&](const Node& answer) {
+        if (!answer.value->is_string()) {
+          w_.fail(answer, "answer `" + answer.label + "` must be an object name (a string), got " +
+                              std::string(type_name(*answer.value)));
+        }
+        q.answers.emplace(answer.label, answer.value->get<std::string>());
+      });
+    }
+    return q;
   }
 
   const Walker& w_;
