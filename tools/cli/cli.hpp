@@ -21,5 +21,6 @@ struct Command {
 };
 
 Command add_simulate_command(CLI::App& app);
+Command add_api_command(CLI::App& app);
 
 }  // namespace btcheck::cli

@@ -1,0 +1,85 @@
+// `btcheck api`: output on stdout matching the library renderers, exit codes and the exact
+// messages of its error paths.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "btcheck/codebt/api_library.hpp"
+#include "btcheck/domain/domain.hpp"
+#include "cli_run.hpp"
+
+namespace btcheck::codebt {
+namespace {
+
+using testing::run_btcheck;
+
+const std::string kHouse = "fixtures/codebt/api/house.domain.json";
+const std::string kHouseTask = "fixtures/codebt/api/house.task.json";
+
+domain::Domain house() {
+  return domain::load_domain(std::string(BTCHECK_SOURCE_DIR) + "/" + kHouse);
+}
+
+TEST(CliApi, PrintsPythonStubsByDefault) {
+  const auto run = run_btcheck({"api", kHouse});
+  EXPECT_EQ(run.exit_code, 0);
+  EXPECT_EQ(run.err, "");
+  EXPECT_EQ(run.out, render_api_python(house(), {}));
+  EXPECT_EQ(run.out.substr(0, 33), "# API library of domain `house`.\n");
+}
+
+TEST(CliApi, MarkdownWithTaskAndOnly) {
+  const auto run = run_btcheck(
+      {"api", kHouse, "--format", "markdown", "--task", kHouseTask, "--only", "grasp,is_holding"});
+  EXPECT_EQ(run.exit_code, 0);
+  const domain::Domain d = house();
+  const domain::Task t = domain::load_task(std::string(BTCHECK_SOURCE_DIR) + "/" + kHouseTask, d);
+  ApiRenderOptions options;
+  options.task = &t;
+  options.only = {"is_holding", "grasp"};
+  EXPECT_EQ(run.out, render_api_markdown(d, options));
+  EXPECT_NE(run.out.find("| `grasp(obj, from_)` |"), std::string::npos);
+  EXPECT_EQ(run.out.find("go_to"), std::string::npos);
+}
+
+TEST(CliApi, RepeatedOnlyOptionsAddUp) {
+  const auto run = run_btcheck({"api", kHouse, "--only", "go_to", "--only", "locate"});
+  EXPECT_EQ(run.exit_code, 0);
+  EXPECT_NE(run.out.find("def go_to(place: str) -> bool:"), std::string::npos);
+  EXPECT_NE(run.out.find("def locate(what: str) -> str:"), std::string::npos);
+  EXPECT_EQ(run.out.find("def grasp"), std::string::npos);
+}
+
+TEST(CliApi, PddlDomain) {
+  const auto run = run_btcheck({"api", "fixtures/sim/lamp/domain.pddl", "--only", "plug-in"});
+  EXPECT_EQ(run.exit_code, 0);
+  EXPECT_NE(run.out.find("def plug_in() -> bool:\n    \"\"\"Action execution.\n"),
+            std::string::npos);
+}
+
+TEST(CliApi, UnknownOnlyNameIsUnusableInputWithASuggestion) {
+  const auto run = run_btcheck({"api", kHouse, "--only", "go_to,is_holdin"});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_EQ(run.out, "");
+  EXPECT_EQ(run.err,
+            "--only: error: `is_holdin` is not an API of domain `house`; did you mean "
+            "`is_holding`?\n");
+}
+
+TEST(CliApi, BadInputsExitTwo) {
+  auto run = run_btcheck({"api", "fixtures/codebt/api/missing.json"});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("fixtures/codebt/api/missing.json: error: cannot open"), std::string::npos)
+      << run.err;
+  run = run_btcheck({"api", kHouse, "--format", "yaml"});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("--format"), std::string::npos) << run.err;
+  run = run_btcheck({"api"});
+  EXPECT_EQ(run.exit_code, 2);
+  run = run_btcheck({"api", kHouse, "--task", "fixtures/json/fetch_cup.task.json"});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_EQ(run.err.substr(0, 39), "fixtures/json/fetch_cup.task.json:3:13:") << run.err;
+}
+
+}  // namespace
+}  // namespace btcheck::codebt
