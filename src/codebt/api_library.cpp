@@ -92,8 +92,10 @@ std::vector<std::string> objects_of(const domain::Domain& domain, const domain::
 
 std::string joined(const std::vector<std::string>& items, std::string_view separator) {
   std::string out;
-  for (const auto& item : items)
-    out += (out.empty() ? "" : std::string(separator)) + item;
+  for (const auto& item : items) {
+    if (!out.empty()) out += separator;
+    out += item;
+  }
   return out;
 }
 
@@ -154,8 +156,10 @@ void python_stub(std::string& out, const domain::Domain& domain, const domain::T
                  const ApiFunction& f) {
   const std::string kIndent = "    ";
   out += "def " + python_identifier(f.name) + "(";
-  for (std::size_t i = 0; i < f.params.size(); ++i)
-    out += (i == 0 ? "" : ", ") + python_identifier(f.params[i].name) + ": str";
+  for (std::size_t i = 0; i < f.params.size(); ++i) {
+    if (i > 0) out += ", ";
+    out += python_identifier(f.params[i].name) + ": str";
+  }
   out += f.kind == ApiKind::query ? ") -> str:\n" : ") -> bool:\n";
   out += kIndent + "\"\"\"" + sentence(to_string(f.kind)) + ".";
   if (!f.description.empty()) out += " " + docstring_text(f.description, kIndent);
@@ -200,8 +204,10 @@ std::string cell(std::string_view text) {
 
 std::string signature(const ApiFunction& f) {
   std::string out = python_identifier(f.name) + "(";
-  for (std::size_t i = 0; i < f.params.size(); ++i)
-    out += (i == 0 ? "" : ", ") + python_identifier(f.params[i].name);
+  for (std::size_t i = 0; i < f.params.size(); ++i) {
+    if (i > 0) out += ", ";
+    out += python_identifier(f.params[i].name);
+  }
   return out + ")";
 }
 
