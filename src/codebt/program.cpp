@@ -91,8 +91,8 @@ const char* const kRulesUri = "docs/rules.md";
 
 std::vector<RuleInfo> make_rules() {
   auto rule = [](std::string id, std::string brief, std::string full, Severity severity) {
-    return RuleInfo{std::move(id), std::move(brief), std::move(full),
-                    std::string(kRulesUri) + "#" + id, severity};
+    std::string help = fmt::format("{} See {}, rule {}.", full, kRulesUri, id);
+    return RuleInfo{std::move(id), std::move(brief), std::move(full), std::move(help), severity};
   };
   const Severity e = Severity::error;
   return {

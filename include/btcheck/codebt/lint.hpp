@@ -1,0 +1,54 @@
+// Linting Code-BT input end to end: a raw .py file or an LLM response (JSON holding the code,
+// see response.hpp) is read, parsed by Python's parser, checked with the earlier rounds as
+// context, and converted to a tree. Findings point into the files as the user has them (a
+// position in code inside a JSON string maps to the JSON file's line and column).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "btcheck/codebt/program.hpp"
+#include "btcheck/codebt/python.hpp"
+#include "btcheck/diagnostics/diagnostics.hpp"
+#include "btcheck/domain/domain.hpp"
+#include "btcheck/tree/tree.hpp"
+
+namespace btcheck::codebt {
+
+struct CodeFile {
+  std::string path;  // as given; used in findings
+  std::string text;
+};
+
+// Reads a file as bytes; a missing or unreadable file is an InputError (exit 2).
+CodeFile read_code_file(const std::string& path, std::size_t max_bytes = 16u << 20);
+
+struct CodeLintOptions {
+  ProgramOptions program;
+  ParseLimits limits;
+};
+
+struct CodeLintResult {
+  std::vector<Diagnostic> findings;  // format, syntax and rule findings of every round
+  std::vector<std::pair<std::string, std::string>> sources;  // file -> text, for reports
+  std::optional<tree::TreeDocument> tree;  // when the assembled program has no error
+  std::vector<std::string> function_names;
+};
+
+// `rounds`: the earlier rounds (context) first, the code under check last. A context round
+// that cannot be read as code (format or syntax error) is an InputError: it was accepted
+// before, so it is unusable input rather than a finding of this round.
+CodeLintResult lint_code(const std::vector<CodeFile>& rounds, const domain::Domain& domain,
+                         const CodeLintOptions& options = {});
+
+// A session file lists earlier rounds: {"rounds": ["round1.py", "round2.json"]} (paths
+// relative to the session file), optionally {"domain": "domain.json"}. Throws InputError.
+struct Session {
+  std::vector<std::string> rounds;
+  std::string domain;  // "" when not given
+};
+Session load_session(const std::string& path);
+
+}  // namespace btcheck::codebt
