@@ -83,3 +83,55 @@ TEST(CliApi, BadInputsExitTwo) {
 
 }  // namespace
 }  // namespace btcheck::codebt
+
+namespace btcheck::codebt {
+namespace {
+
+TEST(CliApiSelection, PrintsTheSelectedApisAndTheQueries) {
+  const auto run =
+      run_btcheck({"api", kHouse, "--selection", "fixtures/codebt/responses/selection.json"});
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  ApiRenderOptions options;
+  options.only = {"is_holding", "hand_empty", "go_to", "grasp", "locate"};
+  EXPECT_EQ(run.out, render_api_python(house(), options));
+}
+
+TEST(CliApiSelection, WithOnlyBothApply) {
+  auto run = run_btcheck({"api", kHouse, "--selection", "fixtures/codebt/responses/selection.json",
+                          "--only", "grasp,locate"});
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  ApiRenderOptions options;
+  options.only = {"grasp", "locate"};
+  EXPECT_EQ(run.out, render_api_python(house(), options));
+  // hand_empty is selected, is_holding too, but neither is in --only: nothing in both.
+  run = run_btcheck(
+      {"api", kHouse, "--selection", "fixtures/codebt/api/only_go_to.json", "--only", "grasp"});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_EQ(run.err,
+            "--only: error: none of the --only names is among the APIs of "
+            "fixtures/codebt/api/only_go_to.json\n");
+}
+
+TEST(CliApiSelection, AResponseWithErrorsOrNoSelectionIsUnusable) {
+  auto run = run_btcheck(
+      {"api", kHouse, "--selection", "fixtures/codebt/responses/selection_errors.json"});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_EQ(run.out, "");
+  EXPECT_EQ(run.err,
+            "fixtures/codebt/responses/selection_errors.json:2:18: error: `is_holdin` is not an "
+            "API of domain `house`; did you mean `is_holding`? [CB105]\n"
+            "  help: choose conditions from the API library, named exactly as it lists them\n");
+  run = run_btcheck({"api", kHouse, "--selection", "fixtures/codebt/responses/good.json"});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_EQ(run.err,
+            "fixtures/codebt/responses/good.json: error: the response holds no API selection "
+            "(`conditions` and `actions`)\n");
+  run = run_btcheck({"api", kHouse, "--selection", "fixtures/codebt/responses/nothing.json"});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_EQ(run.err,
+            "fixtures/codebt/responses/nothing.json: error: cannot open "
+            "`fixtures/codebt/responses/nothing.json`\n");
+}
+
+}  // namespace
+}  // namespace btcheck::codebt

@@ -1,11 +1,15 @@
 // `btcheck api`: print a domain's API library as Code-BT's phase 1 shows it to the LLM.
+#include <algorithm>
+#include <fstream>
 #include <iostream>
+#include <iterator>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "btcheck/codebt/api_library.hpp"
+#include "btcheck/codebt/response.hpp"
 #include "btcheck/domain/domain.hpp"
 #include "cli/cli.hpp"
 
@@ -17,7 +21,30 @@ struct ApiArgs {
   std::string task;
   std::string format = "python";
   std::vector<std::string> only;
+  std::string selection;
 };
+
+// The APIs a phase-1 answer selected, plus every query (the answer does not choose queries).
+// A response with errors, or without a selection, cannot say what to print: InputError.
+std::vector<std::string> selected_names(const std::string& path, const domain::Domain& domain) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(SourceLocation{path, 0, 0}, "cannot open `" + path + "`");
+  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  const codebt::ExtractedCode response = codebt::extract_code(text, path, &domain);
+  for (const Diagnostic& finding : response.findings) {
+    if (finding.severity == Severity::error) {
+      throw InputError(finding.begin, finding.message + " [" + finding.rule_id + "]", finding.help);
+    }
+  }
+  if (!response.selection) {
+    throw InputError(SourceLocation{path, 0, 0},
+                     "the response holds no API selection (`conditions` and `actions`)");
+  }
+  std::vector<std::string> names = response.selection->names();
+  for (const auto& query : domain.queries)
+    names.push_back(query.name);
+  return names;
+}
 
 int run_api(const ApiArgs& args) {
   const domain::Domain domain = domain::load_domain(args.domain);
@@ -25,6 +52,22 @@ int run_api(const ApiArgs& args) {
   if (!args.task.empty()) task = domain::load_task(args.task, domain);
   codebt::ApiRenderOptions options;
   options.only = args.only;
+  if (!args.selection.empty()) {
+    const std::vector<std::string> selected = selected_names(args.selection, domain);
+    if (options.only.empty()) {
+      options.only = selected;
+    } else {  // both apply: keep the --only names that the answer selected
+      const std::vector<std::string> only = options.only;
+      std::erase_if(options.only, [&](const std::string& name) {
+        return std::find(selected.begin(), selected.end(), name) == selected.end();
+      });
+      if (options.only.empty()) {
+        codebt::render_api_python(domain, {only, options.only_where, nullptr});  // unknown names
+        throw InputError(SourceLocation{"--only", 0, 0},
+                         "none of the --only names is among the APIs of " + args.selection);
+      }
+    }
+  }
   options.only_where = SourceLocation{"--only", 0, 0};
   options.task = task ? &*task : nullptr;
   std::cout << (args.format == "markdown" ? codebt::render_api_markdown(domain, options)
@@ -44,6 +87,9 @@ Command add_api_command(CLI::App& app) {
   api->add_option("--task,-t", args->task,
                   "task: .json or .pddl; each parameter then lists the objects of its type");
   api->add_option("--only", args->only, "only these APIs (comma-separated names)")->delimiter(',');
+  api->add_option("--selection", args->selection,
+                  "a phase-1 answer ({\"conditions\": [...], \"actions\": [...]}): only its "
+                  "APIs, and the queries");
   return {api, [args] { return run_api(*args); }};
 }
 
