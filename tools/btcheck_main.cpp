@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   std::vector<Command> commands;
   commands.push_back(add_simulate_command(app));
   commands.push_back(add_api_command(app));
+  commands.push_back(add_lint_command(app));
 
   try {
     app.parse(argc, argv);

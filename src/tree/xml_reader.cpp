@@ -603,8 +603,9 @@ class Loader {
     } else if (top) {
       read_besimulator(file, root);
     } else {
-      fail(file.where(root), "an included file must have a <root> element, not " +
-                                 ticked("<" + std::string(root->Name()) + ">"));
+      problem(ReadProblem::Kind::malformed_include, file.where(root),
+              "an included file must have a <root> element, not " +
+                  ticked("<" + std::string(root->Name()) + ">"));
     }
     open_keys_.pop_back();
     open_files_.pop_back();
@@ -618,13 +619,18 @@ class Loader {
       if (f == "4") {
         v3 = false;
       } else if (f != "3") {
-        fail(file.where(root, attribute_index(root, "BTCPP_format")),
-             "unsupported BTCPP_format " + ticked(f) + "; expected 3 or 4");
+        problem(ReadProblem::Kind::structure,
+                file.where(root, attribute_index(root, "BTCPP_format")),
+                "unsupported BTCPP_format " + ticked(f) + "; expected 3 or 4");
+        v3 = false;  // lenient: read as the current format
       }
     }
     if (top) {
       doc_.dialect = v3 ? Dialect::btcpp_v3 : Dialect::btcpp_v4;
       doc_.where = file.where(root);
+      if (const char* format = root->Attribute("BTCPP_format")) doc_.format_attribute = format;
+      if (root->Attribute("main_tree_to_execute") != nullptr)
+        doc_.main_tree_attribute = file.where(root, attribute_index(root, "main_tree_to_execute"));
     }
     int local_trees = 0;
     for (const XMLElement* e = root->FirstChildElement("BehaviorTree"); e != nullptr;
@@ -635,17 +641,16 @@ class Loader {
          e = e->NextSiblingElement()) {
       const std::string_view name = e->Name();
       if (name == "BehaviorTree") {
-        read_tree(file, e, v3, local_trees);
-        last_local_id = doc_.trees.back().id;
+        if (read_tree(file, e, v3, local_trees)) last_local_id = doc_.trees.back().id;
       } else if (name == "TreeNodesModel") {
         read_models(file, e, v3);
       } else if (name == "include") {
         read_include(file, e);
       } else {
-        fail(file.where(e),
-             "unknown element " + ticked("<" + std::string(name) + ">") + " in <root>" +
-                 did_you_mean(name, root_children()),
-             "<root> holds <BehaviorTree>, <TreeNodesModel> and <include> elements");
+        problem(ReadProblem::Kind::structure, file.where(e),
+                "unknown element " + ticked("<" + std::string(name) + ">") + " in <root>" +
+                    did_you_mean(name, root_children()),
+                "<root> holds <BehaviorTree>, <TreeNodesModel> and <include> elements");
       }
     }
     if (!top) return;
@@ -665,29 +670,39 @@ class Loader {
     return i;
   }
 
-  // The one element child of `parent` that is a tree's root node.
-  static const XMLElement* only_child(const ParsedFile& file, const XMLElement* parent,
-                                      const std::string& what) {
+  // The one element child of `parent` that is a tree's root node (lenient: the first, or
+  // nullptr when there is none).
+  const XMLElement* only_child(const ParsedFile& file, const XMLElement* parent,
+                               const std::string& what) {
     const XMLElement* child = parent->FirstChildElement();
-    if (child == nullptr) fail(file.where(parent), what + " has no root node");
+    if (child == nullptr) {
+      problem(ReadProblem::Kind::structure, file.where(parent), what + " has no root node",
+              "a tree holds exactly one node, usually a <Sequence> or <Fallback>");
+      return nullptr;
+    }
     if (const XMLElement* second = child->NextSiblingElement())
-      fail(file.where(second), what + " must have exactly one root node; this is a second one",
-           "wrap the nodes in a <Sequence> (or another control node)");
+      problem(ReadProblem::Kind::structure, file.where(second),
+              what + " must have exactly one root node; this is a second one",
+              "wrap the nodes in a <Sequence> (or another control node)");
     return child;
   }
 
-  void read_tree(const ParsedFile& file, const XMLElement* e, bool v3, int local_trees) {
+  // False when a lenient reading left the tree out (it has no root node).
+  bool read_tree(const ParsedFile& file, const XMLElement* e, bool v3, int local_trees) {
     BehaviorTree tree;
     tree.where = file.where(e);
     tree.id = attribute_or_empty(e, "ID");
     if (tree.id.empty()) {
       if (local_trees > 1)
-        fail(tree.where, "<BehaviorTree> needs an `ID` attribute when the file has several trees");
+        problem(ReadProblem::Kind::structure, tree.where,
+                "<BehaviorTree> needs an `ID` attribute when the file has several trees");
       tree.id = "BehaviorTree_" + std::to_string(unnamed_trees_++);
     }
     const XMLElement* child = only_child(file, e, "<BehaviorTree ID=\"" + tree.id + "\">");
+    if (child == nullptr) return false;  // lenient: recorded; a tree without a node is left out
     tree.root = read_btcpp_node(file, child, v3);
     doc_.trees.push_back(std::move(tree));
+    return true;
   }
 
   // Recursion depth is bounded by the pre-scan's max_depth (and tinyxml2's own 100).
@@ -704,7 +719,9 @@ class Loader {
     const bool has_id = explicit_cat != CategoryTag::none || subtree;
     if (has_id) {
       const std::string id = attribute_or_empty(e, "ID");
-      if (id.empty()) fail(node.where, ticked("<" + node.tag + ">") + " needs an `ID` attribute");
+      if (id.empty())
+        problem(ReadProblem::Kind::structure, node.where,
+                ticked("<" + node.tag + ">") + " needs an `ID` attribute");
       if (subtree) {
         node.type = "SubTree";
         node.category = CategoryTag::subtree;
@@ -763,15 +780,19 @@ class Loader {
       if (std::find(categories.begin(), categories.end(), tag) == categories.end()) {
         const std::string hint = did_you_mean(tag, categories);
         if (hint.empty()) continue;
-        fail(file.where(m),
-             "unknown element " + ticked("<" + tag + ">") + " in <TreeNodesModel>" + hint,
-             "a node model is <Action>, <Condition>, <Control>, <Decorator> or <SubTree>");
+        problem(ReadProblem::Kind::structure, file.where(m),
+                "unknown element " + ticked("<" + tag + ">") + " in <TreeNodesModel>" + hint,
+                "a node model is <Action>, <Condition>, <Control>, <Decorator> or <SubTree>");
+        continue;
       }
       NodeModel model;
       model.category = tag;
       model.where = file.where(m);
-      if (m->Attribute("ID") == nullptr)
-        fail(model.where, ticked("<" + tag + ">") + " in <TreeNodesModel> needs an `ID` attribute");
+      if (m->Attribute("ID") == nullptr) {
+        problem(ReadProblem::Kind::structure, model.where,
+                ticked("<" + tag + ">") + " in <TreeNodesModel> needs an `ID` attribute");
+        continue;
+      }
       model.id = m->Attribute("ID");
       if (model.id.empty()) continue;  // Groot's placeholder for a node not yet named
       for (const XMLElement* p = m->FirstChildElement(); p != nullptr;
@@ -788,13 +809,17 @@ class Loader {
           // Groot keeps metadata here; only a misspelt port element is worth stopping for.
           const std::string hint = did_you_mean(ptag, port_tags);
           if (!hint.empty())
-            fail(file.where(p), "unknown element " + ticked("<" + std::string(ptag) + ">") +
-                                    " in node model " + ticked(model.id) + hint);
+            problem(ReadProblem::Kind::structure, file.where(p),
+                    "unknown element " + ticked("<" + std::string(ptag) + ">") + " in node model " +
+                        ticked(model.id) + hint);
           continue;
         }
         port.name = attribute_or_empty(p, "name");
-        if (port.name.empty())
-          fail(file.where(p), ticked("<" + std::string(ptag) + ">") + " needs a `name` attribute");
+        if (port.name.empty()) {
+          problem(ReadProblem::Kind::structure, file.where(p),
+                  ticked("<" + std::string(ptag) + ">") + " needs a `name` attribute");
+          continue;
+        }
         port.type = attribute_or_empty(p, "type");
         if (const char* def = p->Attribute("default")) {
           port.default_value = def;
@@ -810,28 +835,63 @@ class Loader {
 
   void read_include(const ParsedFile& file, const XMLElement* e) {
     const SourceLocation site = file.where(e);
-    if (e->Attribute("ros_pkg") != nullptr)
-      fail(file.where(e, attribute_index(e, "ros_pkg")), "ros_pkg includes are not supported",
-           "give the path relative to this file instead");
+    if (e->Attribute("ros_pkg") != nullptr) {
+      problem(ReadProblem::Kind::missing_include, file.where(e, attribute_index(e, "ros_pkg")),
+              "ros_pkg includes are not supported", "give the path relative to this file instead");
+      return;
+    }
     const std::string path = attribute_or_empty(e, "path");
-    if (path.empty()) fail(site, "<include> needs a `path` attribute");
+    if (path.empty()) {
+      problem(ReadProblem::Kind::structure, site, "<include> needs a `path` attribute");
+      return;
+    }
     fs::path resolved(path);
     if (resolved.is_relative()) resolved = fs::path(file.display).parent_path() / resolved;
     resolved = resolved.lexically_normal();
     const std::string display = resolved.string();
     const std::string key = canonical_key(resolved);
+    doc_.includes.push_back(IncludeEdge{file.display, display, site, false});
+    const std::size_t edge = doc_.includes.size() - 1;
     if (const auto it = std::find(open_keys_.begin(), open_keys_.end(), key);
         it != open_keys_.end()) {
+      if (options_.lenient) return;  // the verifier finds the cycle in doc_.includes
       std::string chain;
       for (auto f = open_files_.begin() + (it - open_keys_.begin()); f != open_files_.end(); ++f)
         chain += *f + " -> ";
       fail(site, "include cycle: " + chain + display);
     }
-    if (open_keys_.size() >= static_cast<std::size_t>(std::max(options_.max_include_depth, 1)))
-      fail(site,
-           "includes nested deeper than " + std::to_string(options_.max_include_depth) + " files");
+    if (open_keys_.size() >= static_cast<std::size_t>(std::max(options_.max_include_depth, 1))) {
+      problem(
+          ReadProblem::Kind::structure, site,
+          "includes nested deeper than " + std::to_string(options_.max_include_depth) + " files");
+      return;
+    }
     if (done_keys_.count(key) != 0) return;  // read already, through another include
-    read_file(read_text(resolved, display, site, options_), display, key, false);
+    if (!options_.lenient) {
+      read_file(read_text(resolved, display, site, options_), display, key, false);
+      return;
+    }
+    std::string text;
+    try {
+      text = read_text(resolved, display, site, options_);
+    } catch (const InputError& error) {
+      problem(ReadProblem::Kind::missing_include, error.where(), error.message(), error.help());
+      return;
+    }
+    doc_.includes[edge].followed = true;
+    const std::size_t trees_before = doc_.trees.size(), models_before = doc_.models.size();
+    const auto open_depth = open_keys_.size();
+    try {
+      read_file(std::move(text), display, key, false);
+    } catch (const InputError& error) {
+      // A malformed included file: what it held so far is dropped, the reading goes on.
+      doc_.trees.resize(trees_before);
+      doc_.models.resize(models_before);
+      open_keys_.resize(open_depth);
+      open_files_.resize(open_depth);
+      done_keys_.insert(key);
+      problem(ReadProblem::Kind::malformed_include, error.where(), error.message(), error.help());
+    }
   }
 
   void read_besimulator(const ParsedFile& file, const XMLElement* top) {
@@ -843,6 +903,7 @@ class Loader {
     if (std::string_view(top->Name()) == "BehaviorTree") {
       tree.id = attribute_or_empty(top, "ID");
       root = only_child(file, top, "<BehaviorTree>");
+      if (root == nullptr) return;  // lenient: recorded
     }
     if (tree.id.empty()) tree.id = "BehaviorTree";
     tree.root = read_besimulator_node(file, root);
@@ -889,6 +950,14 @@ class Loader {
     for (const XMLElement* c = e->FirstChildElement(); c != nullptr; c = c->NextSiblingElement())
       node.children.push_back(read_besimulator_node(file, c));
     return node;
+  }
+
+  // A recoverable problem: thrown, or recorded when the reading is lenient.
+  void problem(ReadProblem::Kind kind, SourceLocation where, std::string message,
+               std::string help = {}) {
+    if (!options_.lenient) fail(std::move(where), message, std::move(help));
+    doc_.problems.push_back(
+        ReadProblem{kind, std::move(where), std::move(message), std::move(help)});
   }
 
   const ReadOptions& options_;

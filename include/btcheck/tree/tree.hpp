@@ -67,6 +67,27 @@ struct NodeModel {
   SourceLocation where;
 };
 
+// What a lenient reading (ReadOptions::lenient) recorded instead of throwing.
+struct ReadProblem {
+  enum class Kind {
+    malformed_include,  // an included file is not well-formed XML (or not a tree file)
+    missing_include,    // an included file cannot be read
+    structure,          // an element or attribute BT.CPP refuses; the reader skipped or guessed
+  };
+  Kind kind = Kind::structure;
+  SourceLocation where;
+  std::string message;
+  std::string help;
+};
+
+// An <include> as read: which file included which (by displayed path), and where.
+struct IncludeEdge {
+  std::string from;
+  std::string to;
+  SourceLocation where;
+  bool followed = false;  // false: not read (on the current include chain, or unreadable)
+};
+
 struct TreeDocument {
   Dialect dialect = Dialect::btcpp_v4;
   std::string main_tree;  // main_tree_to_execute, or the only tree
@@ -74,6 +95,12 @@ struct TreeDocument {
   std::vector<NodeModel> models;
   std::vector<std::string> files;  // the file and everything it includes, in reading order
   SourceLocation where;            // the <root> element
+  // What the first file's <root> said (for the verifier): BTCPP_format as written (empty when
+  // absent) and main_tree_to_execute's attribute position (unknown when absent).
+  std::string format_attribute;
+  SourceLocation main_tree_attribute;
+  std::vector<IncludeEdge> includes;  // every <include>, in reading order
+  std::vector<ReadProblem> problems;  // lenient reading only
 
   const BehaviorTree* find_tree(const std::string& id) const;
 };
@@ -83,6 +110,11 @@ struct ReadOptions {
   std::size_t max_bytes = 64u << 20;
   std::size_t max_attributes_per_element = 256;
   int max_include_depth = 32;
+  // Record recoverable problems in TreeDocument::problems and keep reading (for the verifier):
+  // malformed or missing includes, include cycles (not followed; see TreeDocument::includes),
+  // unknown elements, missing IDs, a <BehaviorTree> without exactly one root node (the first is
+  // kept). A malformed first file still throws.
+  bool lenient = false;
 };
 
 // Reads a tree file and its <include>s (paths relative to the including file). The dialect is

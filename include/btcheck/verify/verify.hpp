@@ -1,0 +1,48 @@
+// The static verifier for behaviour-tree XML (`btcheck lint tree.xml`): reads a file leniently
+// (a problem is a finding, not the end of the reading) and checks it against the BT.CPP
+// dialect rules, the node models (<TreeNodesModel> in the file or given separately), a domain's
+// API library and, with a task, what the simulator observes. Every finding has a rule id of the
+// `BT` catalogue (tree_rules(), documented in docs/rules.md).
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "btcheck/diagnostics/diagnostics.hpp"
+#include "btcheck/domain/domain.hpp"
+#include "btcheck/sim/simulate.hpp"
+#include "btcheck/tree/tree.hpp"
+
+namespace btcheck::verify {
+
+// File name (as in SourceLocation::file) -> the file's text (the report module's SourceMap).
+using SourceTexts = std::map<std::string, std::string, std::less<>>;
+
+struct VerifyOptions {
+  const domain::Domain* domain = nullptr;  // --domain: leaves must be its APIs
+  const domain::Task* task = nullptr;      // --task (needs domain): objects, simulation checks
+  std::vector<tree::NodeModel> models;     // --model: node types besides the file's own models
+  int max_depth = 32;                      // BT022: deeper nesting (within one tree) is reported
+  sim::SimulationOptions simulation;       // for the --task checks
+};
+
+struct TreeLint {
+  std::vector<Diagnostic> findings;  // in the order found; renderers sort them
+  SourceTexts sources;               // the file and every file it includes that could be read
+};
+
+// Lints one tree file and its includes. Malformed XML is a finding (BT001); only an input that
+// cannot be read at all (missing file, a directory) throws InputError.
+TreeLint lint_tree_file(const std::string& path, const VerifyOptions& options = {});
+TreeLint lint_tree_text(const std::string& text, const std::string& file_name,
+                        const VerifyOptions& options = {});
+
+// The rules of the `BT` catalogue, sorted by id.
+const std::vector<RuleInfo>& tree_rules();
+
+// Reads the <TreeNodesModel> of a file (e.g. Nav2's nav2_tree_nodes.xml) for `--model`.
+// Throws InputError when the file is unusable or holds no node model.
+std::vector<tree::NodeModel> load_node_models(const std::string& path);
+
+}  // namespace btcheck::verify

@@ -1,0 +1,64 @@
+// What every check of the verifier sees: the document, the options, the node models by ID and
+// the findings list. Private to src/verify.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "btcheck/verify/verify.hpp"
+#include "verify/builtin_nodes.hpp"
+
+namespace btcheck::verify::detail {
+
+// What a node's type resolves to, most specific first: built-in, node model, domain API.
+struct ResolvedNode {
+  const BuiltinNode* builtin = nullptr;
+  const tree::NodeModel* model = nullptr;
+  const domain::Action* action = nullptr;
+  const domain::Condition* condition = nullptr;
+  const domain::Predicate* predicate = nullptr;  // a PDDL predicate used as a condition
+  bool known() const { return builtin || model || action || condition || predicate; }
+};
+
+class Checker {
+ public:
+  Checker(const tree::TreeDocument& document, const VerifyOptions& options,
+          std::vector<Diagnostic>& findings);
+
+  const tree::TreeDocument& document() const { return document_; }
+  const VerifyOptions& options() const { return options_; }
+  bool v3() const { return document_.dialect != tree::Dialect::btcpp_v4; }
+  bool has_models() const { return !models_.empty(); }
+  const tree::NodeModel* find_model(const std::string& id) const;
+  ResolvedNode resolve(const tree::Node& node) const;
+  // Names for did-you-mean: built-ins of the file's format, models, domain APIs.
+  const std::vector<std::string>& known_types() const { return known_types_; }
+
+  Diagnostic& add(std::string_view rule, Severity severity, SourceLocation where,
+                  std::string message, std::string help = {});
+  std::size_t error_count() const;
+
+ private:
+  const tree::TreeDocument& document_;
+  const VerifyOptions& options_;
+  std::vector<Diagnostic>& findings_;
+  std::map<std::string, const tree::NodeModel*, std::less<>> models_;
+  std::vector<std::string> known_types_;
+};
+
+// The checks, one family per file.
+void check_nodes(Checker& checker);            // node_checks.cpp: BT002-008, 017, 019-026
+void check_tree_graph(Checker& checker);       // tree_graph.cpp: BT009-016
+void check_blackboard_flow(Checker& checker);  // dataflow.cpp: BT018
+void check_with_task(Checker& checker);        // task_checks.cpp: BT027-031
+
+// "`text`"
+inline std::string ticked(std::string_view text) {
+  return '`' + std::string(text) + '`';
+}
+
+// "{key}" -> "key" (also "{=}" -> "="); "" when `value` is not a blackboard reference.
+std::string blackboard_key_of(std::string_view value);
+
+}  // namespace btcheck::verify::detail

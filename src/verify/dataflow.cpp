@@ -1,0 +1,163 @@
+// BT018: a blackboard entry read before anything writes it, over the main tree's tick order.
+//
+// The first tick visits nodes in pre-order (children left to right, a decorator before its
+// child), and so does every later pass up to a RUNNING node; so a read whose key is written only
+// by nodes after it in pre-order finds no value the first time it runs, on every path. A key no
+// node writes at all is taken to come from the application (Nav2's {goal}) and not reported;
+// nor is a key the task's blackboard sets. Nodes whose port directions are unknown (custom
+// nodes without a model, SubTrees) are counted as writing every {key} they name, never as
+// reading: the check reports only what it knows. A SubTree with _autoremap may write anything,
+// so nothing after it is reported.
+#include <algorithm>
+#include <map>
+#include <set>
+
+#include <fmt/format.h>
+
+#include "verify/checker.hpp"
+
+namespace btcheck::verify::detail {
+namespace {
+
+struct Access {
+  std::string key;
+  bool write = false;
+  const tree::Node* node = nullptr;
+  const tree::Port* port = nullptr;
+};
+
+std::string trimmed(std::string_view s) {
+  const auto b = s.find_first_not_of(" \t\r\n");
+  if (b == std::string_view::npos) return {};
+  const auto e = s.find_last_not_of(" \t\r\n");
+  return std::string(s.substr(b, e - b + 1));
+}
+
+// The entries a BT.CPP script assigns: "key := value" and "key = value" statements.
+std::vector<std::string> script_assignments(std::string_view code) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (start <= code.size()) {
+    std::size_t end = code.find(';', start);
+    if (end == std::string_view::npos) end = code.size();
+    const std::string_view statement = code.substr(start, end - start);
+    const std::size_t eq = statement.find('=');
+    if (eq != std::string_view::npos && eq + 1 < statement.size() && statement[eq + 1] != '=' &&
+        (eq == 0 || (statement[eq - 1] != '!' && statement[eq - 1] != '<' &&
+                     statement[eq - 1] != '>' && statement[eq - 1] != '='))) {
+      std::string name = trimmed(statement.substr(0, eq));
+      if (!name.empty() && name.back() == ':') name = trimmed(name.substr(0, name.size() - 1));
+      if (!name.empty()) out.push_back(name);
+    }
+    start = end + 1;
+  }
+  return out;
+}
+
+class Flow {
+ public:
+  explicit Flow(const Checker& c) : c_(c) {}
+
+  // Appends the node's accesses in tick order; false once anything may have been written.
+  bool collect(const tree::Node& node) {
+    if (!node_accesses(node)) return false;
+    for (const tree::Node& child : node.children)
+      if (!collect(child)) return false;
+    return true;
+  }
+
+  std::vector<Access> accesses;
+
+ private:
+  void add(const tree::Node& node, const tree::Port& port, std::string key, bool write) {
+    accesses.push_back({std::move(key), write, &node, &port});
+  }
+
+  bool node_accesses(const tree::Node& node) {
+    if (node.category == tree::CategoryTag::subtree) {
+      for (const tree::Port& port : node.ports) {
+        if (port.name == "_autoremap" && (port.value == "true" || port.value == "1")) return false;
+        std::string key = blackboard_key_of(port.value);
+        if (key == "=") key = port.name;
+        if (!key.empty()) add(node, port, key, true);
+      }
+      return true;
+    }
+    const ResolvedNode r = c_.resolve(node);
+    for (const tree::Port& port : node.ports) {
+      const std::string key = blackboard_key_of(port.value);
+      if (r.builtin) {
+        const BuiltinPort* spec = nullptr;
+        for (const BuiltinPort& p : r.builtin->ports)
+          if (p.name == port.name) spec = &p;
+        if (!spec) continue;
+        if (node.type == "SetBlackboard" && port.name == "output_key") {
+          if (key.empty()) add(node, port, port.value, true);  // the literal is the key's name
+          continue;
+        }
+        if (node.type == "Script" && port.name == "code") {
+          for (std::string& assigned : script_assignments(port.value))
+            add(node, port, std::move(assigned), true);
+          continue;
+        }
+        if (!key.empty() && spec->type != ValueType::key) add(node, port, key, spec->output);
+      } else if (r.model) {
+        const tree::PortModel* spec = nullptr;
+        for (const tree::PortModel& p : r.model->ports)
+          if (p.name == port.name) spec = &p;
+        if (!key.empty() && spec) add(node, port, key, spec->direction != "input");
+      } else if (!key.empty()) {
+        add(node, port, key, true);  // direction unknown (domain APIs read their arguments,
+                                     // but the simulator checks those)
+      }
+    }
+    return true;
+  }
+
+  const Checker& c_;
+};
+
+}  // namespace
+
+void check_blackboard_flow(Checker& checker) {
+  const tree::TreeDocument& doc = checker.document();
+  const tree::BehaviorTree* main = doc.main_tree.empty() ? nullptr : doc.find_tree(doc.main_tree);
+  if (!main) return;
+  Flow flow(checker);
+  flow.collect(main->root);
+  std::set<std::string> written_anywhere;
+  for (const Access& a : flow.accesses)
+    if (a.write) written_anywhere.insert(a.key);
+  std::set<std::string> written, reported;
+  if (const domain::Task* task = checker.options().task)
+    for (const auto& [key, value] : task->blackboard)
+      written.insert(key);
+  for (const Access& a : flow.accesses) {
+    if (a.write) {
+      written.insert(a.key);
+      continue;
+    }
+    if (written.count(a.key) != 0 || written_anywhere.count(a.key) == 0) continue;
+    // A node that reads and writes the same entry updates it in place (Nav2's RemovePassedGoals
+    // on {goals}): the entry comes from outside the tree.
+    const bool updates_in_place =
+        std::any_of(flow.accesses.begin(), flow.accesses.end(),
+                    [&](const Access& w) { return w.write && w.node == a.node && w.key == a.key; });
+    if (updates_in_place) continue;
+    if (!reported.insert(a.key).second) continue;
+    const tree::Node* writer = nullptr;
+    for (const Access& w : flow.accesses)
+      if (w.write && w.key == a.key) {
+        writer = w.node;
+        break;
+      }
+    checker.add("BT018", Severity::warning, a.port->where.known() ? a.port->where : a.node->where,
+                fmt::format("{} reads the blackboard entry {} before anything writes it (the "
+                            "first writer, {}, runs later, at line {})",
+                            ticked(a.node->type), ticked("{" + a.key + "}"), ticked(writer->type),
+                            writer->where.line),
+                "write the entry first, or move the reader after the writer");
+  }
+}
+
+}  // namespace btcheck::verify::detail

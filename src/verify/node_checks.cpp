@@ -1,0 +1,548 @@
+// Checks of each node against what its type is: BT002 (unknown type), BT003 (children), BT004-
+// BT006 and BT017 (ports), BT007 (Parallel thresholds), BT008 (category tag), BT019 (Reactive
+// controls), BT020 (dead children), BT022 (depth), BT024-BT026 (domain APIs and objects).
+#include <algorithm>
+#include <optional>
+#include <set>
+
+#include <fmt/format.h>
+
+#include "verify/checker.hpp"
+
+namespace btcheck::verify::detail {
+namespace {
+
+using tree::CategoryTag;
+using tree::Node;
+
+constexpr int kMaxSubtreeFollow = 64;  // how deep outcome analyses follow SubTree nodes
+
+std::string_view class_name(NodeClass c) {
+  switch (c) {
+    case NodeClass::control:
+      return "control";
+    case NodeClass::decorator:
+      return "decorator";
+    case NodeClass::action:
+      return "action";
+    case NodeClass::condition:
+      return "condition";
+    case NodeClass::subtree:
+      return "subtree";
+  }
+  return "node";
+}
+
+std::optional<NodeClass> class_of_tag(CategoryTag tag) {
+  switch (tag) {
+    case CategoryTag::action:
+      return NodeClass::action;
+    case CategoryTag::condition:
+      return NodeClass::condition;
+    case CategoryTag::control:
+      return NodeClass::control;
+    case CategoryTag::decorator:
+      return NodeClass::decorator;
+    case CategoryTag::subtree:
+      return NodeClass::subtree;
+    case CategoryTag::none:
+      return std::nullopt;
+  }
+  return std::nullopt;
+}
+
+std::optional<NodeClass> class_of_model(const tree::NodeModel& model) {
+  if (model.category == "Action") return NodeClass::action;
+  if (model.category == "Condition") return NodeClass::condition;
+  if (model.category == "Control") return NodeClass::control;
+  if (model.category == "Decorator") return NodeClass::decorator;
+  if (model.category == "SubTree") return NodeClass::subtree;
+  return std::nullopt;
+}
+
+std::optional<NodeClass> class_of(const ResolvedNode& r) {
+  if (r.builtin) return r.builtin->node_class;
+  if (r.action) return NodeClass::action;
+  if (r.condition || r.predicate) return NodeClass::condition;
+  if (r.model) return class_of_model(*r.model);
+  return std::nullopt;
+}
+
+// The value type of a <TreeNodesModel> port type name, for conversion checks.
+ValueType value_type_of_model(std::string_view type) {
+  for (std::string_view prefix : {"std::", "chrono::"})
+    if (type.starts_with(prefix)) type.remove_prefix(prefix.size());
+  if (type.starts_with("chrono::")) type.remove_prefix(8);
+  static const std::set<std::string_view> integers{"int",     "long",    "short",   "int8_t",
+                                                   "int16_t", "int32_t", "int64_t", "int8",
+                                                   "int16",   "int32",   "int64",   "milliseconds"};
+  static const std::set<std::string_view> naturals{
+      "unsigned", "unsigned int", "unsigned long", "size_t", "uint8_t", "uint16_t",      "uint32_t",
+      "uint64_t", "uint8",        "uint16",        "uint32", "uint64",  "unsigned short"};
+  if (integers.count(type) != 0) return ValueType::integer;
+  if (naturals.count(type) != 0) return ValueType::unsigned_integer;
+  if (type == "double" || type == "float") return ValueType::number;
+  if (type == "bool") return ValueType::boolean;
+  if (type == "NodeStatus" || type == "BT::NodeStatus") return ValueType::status;
+  return ValueType::text;
+}
+
+bool is_literal(const tree::Port& port) {
+  return blackboard_key_of(port.value).empty();
+}
+
+// A value BT.CPP evaluates as a script or a blackboard pointer, not converted literally.
+bool is_indirect(std::string_view value) {
+  return value.find('{') != std::string_view::npos || value.find("${") != std::string_view::npos;
+}
+
+SourceLocation port_location(const Node& node, const tree::Port& port) {
+  return port.where.known() ? port.where : node.where;
+}
+
+enum class Outcome { varies, always_success, always_failure };
+
+bool has_script_conditions(const Node& node) {
+  for (const auto& port : node.ports)
+    if (port.name == "_skipIf" || port.name == "_successIf" || port.name == "_failureIf" ||
+        port.name == "_while")
+      return true;
+  return false;
+}
+
+bool is_sequence_like(std::string_view type) {
+  return type == "Sequence" || type == "SequenceWithMemory" || type == "ReactiveSequence" ||
+         type == "AsyncSequence";
+}
+bool is_fallback_like(std::string_view type) {
+  return type == "Fallback" || type == "ReactiveFallback" || type == "AsyncFallback";
+}
+
+class NodeChecks {
+ public:
+  explicit NodeChecks(Checker& checker) : c_(checker) {}
+
+  void run() {
+    for (const tree::BehaviorTree& tree : c_.document().trees) {
+      depth_reported_ = false;
+      visit(tree.root, 1, tree);
+    }
+  }
+
+ private:
+  void visit(const Node& node, int depth, const tree::BehaviorTree& tree) {
+    if (depth > c_.options().max_depth && !depth_reported_) {
+      depth_reported_ = true;
+      c_.add("BT022", Severity::warning, node.where,
+             fmt::format("tree {} is nested deeper than {} levels here", ticked(tree.id),
+                         c_.options().max_depth),
+             "move a part of it into its own <BehaviorTree> and use <SubTree ID=\"...\"/>");
+    }
+    if (!node.type.empty()) check(node);
+    for (const Node& child : node.children)
+      visit(child, depth + 1, tree);
+  }
+
+  void check(const Node& node) {
+    if (const OtherFormatName* other = other_format_name(node.type, c_.v3())) {
+      c_.add(
+          "BT002", Severity::error, node.where,
+          fmt::format("{} is not a node type of BehaviorTree.CPP {}: {}", ticked(node.type),
+                      c_.v3() ? "format 3" : "format 4", other->why),
+          fmt::format("write {} instead (in the start and the end tag)", ticked(other->instead)));
+      return;
+    }
+    const ResolvedNode r = c_.resolve(node);
+    const bool is_leaf_api = r.action || r.condition || r.predicate;
+    if (!r.builtin && !is_leaf_api && !r.model) {
+      check_unknown(node);
+      return;
+    }
+    if (c_.options().domain && !r.builtin && !is_leaf_api && r.model) {
+      const auto cls = class_of_model(*r.model);
+      if (cls == NodeClass::action || cls == NodeClass::condition) {
+        c_.add("BT024", Severity::error, node.where,
+               fmt::format("{} is declared in the node model but is not an API of the domain{}",
+                           ticked(node.type), did_you_mean(node.type, api_names())),
+               "a leaf must be a condition or action of the domain (--domain)");
+        return;
+      }
+    }
+    check_category(node, r);
+    check_children(node, r);
+    if (r.builtin)
+      check_builtin_ports(node, *r.builtin);
+    else if (is_leaf_api)
+      check_api_ports(node, r);
+    else if (r.model)
+      check_model_ports(node, *r.model);
+    if (r.builtin) {
+      if (node.type == "Parallel") check_parallel(node);
+      if (node.type == "ReactiveSequence" || node.type == "ReactiveFallback") check_reactive(node);
+      check_dead_children(node);
+    }
+  }
+
+  std::vector<std::string> api_names() const {
+    return c_.options().domain ? c_.options().domain->api_names() : std::vector<std::string>{};
+  }
+
+  // A type nothing declares. Without a model or domain a custom node is normal; only names
+  // that are close to a built-in (a control or decorator, which has children) are reported.
+  void check_unknown(const Node& node) {
+    const bool leaf = node.children.empty();
+    const auto tagged = class_of_tag(node.category);
+    const bool leaf_tag = tagged == NodeClass::action || tagged == NodeClass::condition;
+    if (c_.options().domain && (leaf_tag || (leaf && !tagged))) {
+      c_.add("BT024", Severity::error, node.where,
+             fmt::format("unknown API {}: neither a built-in node nor a condition or action of "
+                         "the domain{}",
+                         ticked(node.type), did_you_mean(node.type, api_names())),
+             "a leaf must be a condition or action of the domain (--domain)");
+      return;
+    }
+    const std::string hint = did_you_mean(node.type, c_.known_types());
+    bool report = c_.has_models() || c_.options().domain != nullptr;
+    if (!report) {
+      std::vector<std::string> builtins;
+      for (const BuiltinNode& b : builtin_nodes())
+        if (c_.v3() ? b.in_v3 : b.in_v4) builtins.emplace_back(b.name);
+      const auto close = closest_names(node.type, builtins, 1);
+      report = !close.empty() && (!leaf || lowered_equal(close.front(), node.type));
+    }
+    if (report) {
+      c_.add("BT002", Severity::error, node.where,
+             fmt::format("unknown node type {}{}", ticked(node.type), hint),
+             c_.has_models() ? "declare it in <TreeNodesModel> or use a built-in node"
+                             : "BehaviorTree.CPP node names are case-sensitive");
+      return;
+    }
+    // An unchecked custom node: its explicit category still fixes its child count.
+    if (tagged) check_child_count(node, *tagged, nullptr);
+  }
+
+  static bool lowered_equal(std::string_view a, std::string_view b) {
+    return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
+             return std::tolower(static_cast<unsigned char>(x)) ==
+                    std::tolower(static_cast<unsigned char>(y));
+           });
+  }
+
+  void check_category(const Node& node, const ResolvedNode& r) {
+    const auto tagged = class_of_tag(node.category);
+    const auto real = class_of(r);
+    if (!tagged || !real || *tagged == NodeClass::subtree || *tagged == *real) return;
+    c_.add("BT008", Severity::warning, node.where,
+           fmt::format("<{} ID=\"{}\"> names a{} {}, not a{} {}", node.tag, node.type,
+                       *real == NodeClass::action ? "n" : "", class_name(*real),
+                       *tagged == NodeClass::action ? "n" : "", class_name(*tagged)),
+           fmt::format("write <{}/> (the compact form) or the tag of its category", node.type));
+  }
+
+  void check_children(const Node& node, const ResolvedNode& r) {
+    if (r.builtin) {
+      check_child_count(node, r.builtin->node_class, r.builtin);
+    } else if (const auto cls = class_of(r)) {
+      check_child_count(node, *cls, nullptr);
+    }
+  }
+
+  void check_child_count(const Node& node, NodeClass cls, const BuiltinNode* builtin) {
+    int low = 0, high = 0;
+    if (builtin) {
+      low = builtin->min_children;
+      high = builtin->max_children;
+    } else if (cls == NodeClass::control) {
+      low = 1;
+      high = -1;
+    } else if (cls == NodeClass::decorator) {
+      low = high = 1;
+    }
+    const int n = static_cast<int>(node.children.size());
+    if (n >= low && (high < 0 || n <= high)) return;
+    std::string wants;
+    if (low == high)
+      wants = fmt::format("exactly {} {}", low, low == 1 ? "child" : "children");
+    else if (high < 0)
+      wants = fmt::format("at least {} {}", low, low == 1 ? "child" : "children");
+    else
+      wants = fmt::format("{} to {} children", low, high);
+    std::string help = "add or remove children";
+    if (cls == NodeClass::decorator && n > 1)
+      help = "wrap the children in a <Sequence> (or another control node)";
+    else if (cls == NodeClass::action || cls == NodeClass::condition)
+      help = "a leaf has no children; move them under a control node";
+    else if (cls == NodeClass::subtree)
+      help = "<SubTree> takes no children: the tree it names is its content";
+    c_.add("BT003", Severity::error, node.where,
+           fmt::format("{} is a{} {} and takes {}, has {}", ticked(node.type),
+                       cls == NodeClass::action ? "n" : "", class_name(cls), wants, n),
+           help);
+  }
+
+  void check_unknown_port(const Node& node, const tree::Port& port,
+                          const std::vector<std::string>& names, std::string_view rule) {
+    c_.add(rule, Severity::error, port_location(node, port),
+           fmt::format(
+               "{} has no port {}{}", ticked(node.type), ticked(port.name),
+               names.empty() ? std::string(" (it has no ports)") : did_you_mean(port.name, names)),
+           names.empty() ? "remove the attribute"
+                         : fmt::format("its ports: {}", fmt::join(names, ", ")));
+  }
+
+  void check_value(const Node& node, const tree::Port& port, ValueType type, bool output,
+                   bool key_port) {
+    if (!is_literal(port)) return;
+    if (output && !key_port) {
+      c_.add("BT017", Severity::error, port_location(node, port),
+             fmt::format("output port {} of {} is given the literal {}; an output must name a "
+                         "blackboard entry",
+                         ticked(port.name), ticked(node.type), ticked(port.value)),
+             fmt::format("write {}=\"{{{}}}\" to store the output in the entry {}", port.name,
+                         port.value.empty() ? port.name : port.value,
+                         ticked(port.value.empty() ? port.name : port.value)));
+      return;
+    }
+    if (is_indirect(port.value) || converts_to(port.value, type)) return;
+    c_.add("BT006", Severity::error, port_location(node, port),
+           fmt::format("port {} of {} takes a {}; {} does not convert", ticked(port.name),
+                       ticked(node.type), to_string(type), ticked(port.value)),
+           "write a value of that type, or a blackboard entry {key}");
+  }
+
+  void check_builtin_ports(const Node& node, const BuiltinNode& builtin) {
+    if (builtin.node_class == NodeClass::subtree) {
+      if (const tree::Port* remap = node.find_port("_autoremap"))
+        check_value(node, *remap, ValueType::boolean, false, false);
+      return;
+    }
+    std::vector<std::string> names;
+    for (const auto& p : builtin.ports)
+      names.emplace_back(p.name);
+    for (const tree::Port& port : node.ports) {
+      if (is_reserved_attribute(port.name)) continue;
+      const auto spec = std::find_if(builtin.ports.begin(), builtin.ports.end(),
+                                     [&](const BuiltinPort& p) { return p.name == port.name; });
+      if (spec == builtin.ports.end()) {
+        check_unknown_port(node, port, names, "BT005");
+        continue;
+      }
+      check_value(node, port, spec->type, spec->output, spec->type == ValueType::key);
+    }
+    for (const BuiltinPort& spec : builtin.ports)
+      if (spec.required && !node.find_port(std::string(spec.name)))
+        c_.add("BT004", Severity::error, node.where,
+               fmt::format("{} needs the port {} ({})", ticked(node.type), ticked(spec.name),
+                           to_string(spec.type)),
+               fmt::format("add {}=\"...\"", spec.name));
+  }
+
+  void check_model_ports(const Node& node, const tree::NodeModel& model) {
+    std::vector<std::string> names;
+    for (const auto& p : model.ports)
+      names.push_back(p.name);
+    for (const tree::Port& port : node.ports) {
+      if (is_reserved_attribute(port.name)) continue;
+      const auto spec = std::find_if(model.ports.begin(), model.ports.end(),
+                                     [&](const tree::PortModel& p) { return p.name == port.name; });
+      if (spec == model.ports.end()) {
+        check_unknown_port(node, port, names, "BT005");
+        continue;
+      }
+      check_value(node, port, value_type_of_model(spec->type), spec->direction == "output", false);
+    }
+    // BT004 is not checked for modelled nodes: the model format cannot say "required", and an
+    // input port without a default is often optional (Nav2's server_name); see docs/rules.md.
+  }
+
+  void check_api_ports(const Node& node, const ResolvedNode& r) {
+    const std::vector<domain::Parameter>& params = r.action      ? r.action->params
+                                                   : r.condition ? r.condition->params
+                                                                 : r.predicate->params;
+    std::vector<std::string> names;
+    for (const auto& p : params)
+      names.push_back(p.name);
+    for (const tree::Port& port : node.ports) {
+      if (is_reserved_attribute(port.name)) continue;
+      if (std::find(names.begin(), names.end(), port.name) == names.end())
+        check_unknown_port(node, port, names, "BT025");
+    }
+    for (const domain::Parameter& param : params) {
+      const tree::Port* port = node.find_port(param.name);
+      if (!port) {
+        c_.add("BT025", Severity::error, node.where,
+               fmt::format("{} needs the parameter {} (a {})", ticked(node.type),
+                           ticked(param.name), param.type),
+               fmt::format("add {}=\"...\" naming an object, or a blackboard entry {{key}}",
+                           param.name));
+        continue;
+      }
+      if (c_.options().task && is_literal(*port)) check_object(node, *port, param);
+    }
+  }
+
+  void check_object(const Node& node, const tree::Port& port, const domain::Parameter& param) {
+    const domain::Domain& domain = *c_.options().domain;
+    const domain::Task& task = *c_.options().task;
+    std::vector<std::string> names;
+    const domain::ObjectDecl* object = nullptr;
+    for (const auto* list : {&task.objects, &domain.constants})
+      for (const domain::ObjectDecl& o : *list) {
+        names.push_back(o.name);
+        if (o.name == port.value) object = &o;
+      }
+    if (!object) {
+      c_.add("BT026", Severity::error, port_location(node, port),
+             fmt::format("{}: {} is not an object of the task{}", ticked(node.type),
+                         ticked(port.value), did_you_mean(port.value, names)),
+             fmt::format("parameter {} takes a {}", ticked(param.name), param.type));
+      return;
+    }
+    if (!domain.is_subtype(object->type, param.type))
+      c_.add("BT026", Severity::error, port_location(node, port),
+             fmt::format("{}: parameter {} takes a {}, but {} is a {}", ticked(node.type),
+                         ticked(param.name), param.type, ticked(port.value), object->type),
+             "pass an object of the parameter's type");
+  }
+
+  void check_parallel(const Node& node) {
+    const int n = static_cast<int>(node.children.size());
+    for (const char* name : {"success_count", "failure_count"}) {
+      const tree::Port* port = node.find_port(name);
+      if (!port || !converts_to(port->value, ValueType::integer)) continue;
+      const long long t = std::stoll(port->value);
+      const long long needed = t < 0 ? n + 1 + t : t;
+      if (needed <= n && needed >= 0) continue;
+      c_.add("BT007", Severity::error, port_location(node, *port),
+             fmt::format("Parallel {} is {}, but it has {} {}: it can never {}", name, port->value,
+                         n, n == 1 ? "child" : "children",
+                         std::string_view(name) == "success_count" ? "succeed" : "fail"),
+             fmt::format("use a value from 1 to {}, or -1 for all children", n));
+    }
+  }
+
+  // May the node return RUNNING? Known actions (and Sleep, Delay ...) may; conditions and
+  // nodes of unknown category are assumed not to.
+  bool may_run(const Node& node, int follow) const {
+    if (follow > kMaxSubtreeFollow) return false;
+    if (node.category == CategoryTag::subtree) {
+      const tree::BehaviorTree* target = c_.document().find_tree(node.subtree_id);
+      return target && may_run(target->root, follow + 1);
+    }
+    const ResolvedNode r = c_.resolve(node);
+    if (r.builtin) {
+      const std::string_view t = r.builtin->name;
+      if (t == "Sleep" || t == "Delay" || t == "KeepRunningUntilFailure" ||
+          t == "WaitValueUpdate" || t == "AsyncSequence" || t == "AsyncFallback")
+        return true;
+    } else if (r.action) {
+      return r.action->duration_ticks > 0;
+    } else if (r.condition || r.predicate) {
+      return false;
+    } else if (r.model || node.category == CategoryTag::action ||
+               node.category == CategoryTag::condition) {
+      // A node model does not say whether an action is asynchronous (Nav2's TruncatePathLocal
+      // is synchronous, its ComputePathToPose is not): assume it is not, to report only what
+      // is known.
+      return false;
+    }
+    return std::any_of(node.children.begin(), node.children.end(),
+                       [&](const Node& child) { return may_run(child, follow); });
+  }
+
+  void check_reactive(const Node& node) {
+    std::vector<const Node*> running;
+    for (const Node& child : node.children)
+      if (may_run(child, 0)) running.push_back(&child);
+    if (running.size() < 2) return;
+    std::vector<std::string> lines;
+    for (const Node* child : running)
+      lines.push_back(fmt::format("{} (line {})", ticked(child->type), child->where.line));
+    c_.add("BT019", Severity::warning, node.where,
+           fmt::format("{} has {} children that can return RUNNING: {}; each tick halts the "
+                       "others",
+                       ticked(node.type), running.size(), fmt::join(lines, ", ")),
+           "keep one asynchronous child (the last) and move the others into a <Sequence>");
+  }
+
+  Outcome outcome(const Node& node, int follow) const {
+    if (follow > kMaxSubtreeFollow || has_script_conditions(node)) return Outcome::varies;
+    if (node.category == CategoryTag::subtree) {
+      const tree::BehaviorTree* target = c_.document().find_tree(node.subtree_id);
+      return target ? outcome(target->root, follow + 1) : Outcome::varies;
+    }
+    const ResolvedNode r = c_.resolve(node);
+    if (!r.builtin) return Outcome::varies;
+    const std::string_view t = r.builtin->name;
+    if (t == "AlwaysSuccess" || t == "SetBlackboard" || t == "UnsetBlackboard" || t == "Sleep")
+      return Outcome::always_success;
+    if (t == "AlwaysFailure") return Outcome::always_failure;
+    if (node.children.empty()) return Outcome::varies;
+    if (t == "ForceSuccess") return Outcome::always_success;
+    if (t == "ForceFailure") return Outcome::always_failure;
+    if (t == "Inverter") {
+      const Outcome o = outcome(node.children.front(), follow);
+      return o == Outcome::always_success   ? Outcome::always_failure
+             : o == Outcome::always_failure ? Outcome::always_success
+                                            : Outcome::varies;
+    }
+    const bool sequence = is_sequence_like(t), fallback = is_fallback_like(t);
+    if (!sequence && !fallback) return Outcome::varies;
+    // A sequence fails if any child always fails and succeeds if all always succeed; a fallback
+    // the other way round.
+    const Outcome decisive = sequence ? Outcome::always_failure : Outcome::always_success;
+    bool all_other = true;
+    for (const Node& child : node.children) {
+      const Outcome o = outcome(child, follow);
+      if (o == decisive) return decisive;
+      if (o == Outcome::varies) all_other = false;
+    }
+    return all_other ? (sequence ? Outcome::always_success : Outcome::always_failure)
+                     : Outcome::varies;
+  }
+
+  void check_dead_children(const Node& node) {
+    const std::string_view t = node.type;
+    if (t == "IfThenElse" && node.children.size() >= 2) {
+      const Outcome o = outcome(node.children[0], 0);
+      const std::size_t dead = o == Outcome::always_success   ? 2
+                               : o == Outcome::always_failure ? 1
+                                                              : 0;
+      if (dead > 0 && dead < node.children.size())
+        c_.add("BT020", Severity::warning, node.children[dead].where,
+               fmt::format("this {} branch of IfThenElse is never ticked: the condition {} "
+                           "always {}",
+                           dead == 1 ? "then" : "else", ticked(node.children[0].type),
+                           o == Outcome::always_success ? "succeeds" : "fails"),
+               "remove the dead branch, or use a real condition");
+      return;
+    }
+    const bool sequence = is_sequence_like(t), fallback = is_fallback_like(t);
+    if (!sequence && !fallback) return;
+    const Outcome ends = sequence ? Outcome::always_failure : Outcome::always_success;
+    for (std::size_t i = 0; i + 1 < node.children.size(); ++i) {
+      if (outcome(node.children[i], 0) != ends) continue;
+      const std::size_t dead = node.children.size() - i - 1;
+      c_.add("BT020", Severity::warning, node.children[i + 1].where,
+             fmt::format("{} {} of {} after {} (line {}) {} never ticked: {} always {}", dead,
+                         dead == 1 ? "child" : "children", ticked(node.type),
+                         ticked(node.children[i].type), node.children[i].where.line,
+                         dead == 1 ? "is" : "are", ticked(node.children[i].type),
+                         ends == Outcome::always_success ? "succeeds" : "fails"),
+             "remove the dead children, or the node that ends the " +
+                 std::string(sequence ? "sequence" : "fallback"));
+      return;
+    }
+  }
+
+  Checker& c_;
+  bool depth_reported_ = false;
+};
+
+}  // namespace
+
+void check_nodes(Checker& checker) {
+  NodeChecks(checker).run();
+}
+
+}  // namespace btcheck::verify::detail

@@ -1,0 +1,193 @@
+// lint_tree_file / lint_tree_text: the lenient reading, its problems as findings, then the
+// check families (see checker.hpp).
+#include "btcheck/verify/verify.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+
+#include "verify/checker.hpp"
+
+namespace btcheck::verify {
+namespace detail {
+
+Checker::Checker(const tree::TreeDocument& document, const VerifyOptions& options,
+                 std::vector<Diagnostic>& findings)
+    : document_(document), options_(options), findings_(findings) {
+  // The file's own models win over --model ones of the same ID.
+  for (const tree::NodeModel& model : options.models)
+    models_[model.id] = &model;
+  for (const tree::NodeModel& model : document.models)
+    models_[model.id] = &model;
+  for (const BuiltinNode& node : builtin_nodes())
+    if (v3() ? node.in_v3 : node.in_v4) known_types_.emplace_back(node.name);
+  for (const auto& [id, model] : models_)
+    known_types_.push_back(id);
+  if (options.domain)
+    for (std::string& name : options.domain->api_names())
+      known_types_.push_back(std::move(name));
+}
+
+const tree::NodeModel* Checker::find_model(const std::string& id) const {
+  const auto it = models_.find(id);
+  return it == models_.end() ? nullptr : it->second;
+}
+
+ResolvedNode Checker::resolve(const tree::Node& node) const {
+  ResolvedNode out;
+  if (node.category == tree::CategoryTag::subtree) {
+    out.builtin = find_builtin("SubTree", v3());
+    return out;
+  }
+  if ((out.builtin = find_builtin(node.type, v3()))) return out;
+  out.model = find_model(node.type);
+  if (const domain::Domain* d = options_.domain) {
+    out.action = d->find_action(node.type);
+    if (!out.action) out.condition = d->find_condition(node.type);
+    if (!out.action && !out.condition && d->predicates_are_conditions)
+      out.predicate = d->find_predicate(node.type);
+  }
+  return out;
+}
+
+Diagnostic& Checker::add(std::string_view rule, Severity severity, SourceLocation where,
+                         std::string message, std::string help) {
+  Diagnostic d;
+  d.rule_id = std::string(rule);
+  d.severity = severity;
+  d.begin = std::move(where);
+  d.message = std::move(message);
+  d.help = std::move(help);
+  findings_.push_back(std::move(d));
+  return findings_.back();
+}
+
+std::size_t Checker::error_count() const {
+  return static_cast<std::size_t>(
+      std::count_if(findings_.begin(), findings_.end(),
+                    [](const auto& d) { return d.severity == Severity::error; }));
+}
+
+std::string blackboard_key_of(std::string_view value) {
+  if (value.size() < 3 || value.front() != '{' || value.back() != '}') return {};
+  return std::string(value.substr(1, value.size() - 2));
+}
+
+}  // namespace detail
+
+namespace {
+
+std::string rule_of(tree::ReadProblem::Kind kind) {
+  switch (kind) {
+    case tree::ReadProblem::Kind::malformed_include:
+      return "BT001";
+    case tree::ReadProblem::Kind::missing_include:
+      return "BT015";
+    case tree::ReadProblem::Kind::structure:
+      return "BT023";
+  }
+  return "BT023";
+}
+
+// The text of `path` for quoting source lines, at most the reader's size limit of it (the file
+// may be a device that never ends); nullopt when it cannot be read.
+std::optional<std::string> text_for_quotes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::nullopt;
+  std::string text(tree::ReadOptions{}.max_bytes, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(std::max<std::streamsize>(in.gcount(), 0)));
+  return text;
+}
+
+// Reads what it can of every file the document names, for source lines in reports.
+void collect_sources(const tree::TreeDocument& document, SourceTexts& sources) {
+  for (const std::string& file : document.files)
+    if (sources.count(file) == 0)
+      if (auto text = text_for_quotes(file)) sources.emplace(file, std::move(*text));
+}
+
+TreeLint lint_document(const tree::TreeDocument& document, const VerifyOptions& options,
+                       SourceTexts sources) {
+  TreeLint out;
+  out.sources = std::move(sources);
+  collect_sources(document, out.sources);
+  for (const tree::ReadProblem& problem : document.problems) {
+    Diagnostic d;
+    d.rule_id = rule_of(problem.kind);
+    d.severity = Severity::error;
+    d.begin = problem.where;
+    d.message = problem.message;
+    d.help = problem.help;
+    out.findings.push_back(std::move(d));
+  }
+  detail::Checker checker(document, options, out.findings);
+  detail::check_tree_graph(checker);
+  detail::check_nodes(checker);
+  detail::check_blackboard_flow(checker);
+  detail::check_with_task(checker);
+  return out;
+}
+
+tree::ReadOptions lenient_reading() {
+  tree::ReadOptions read;
+  read.lenient = true;
+  return read;
+}
+
+TreeLint unreadable(const InputError& error, const std::string& file_name, SourceTexts sources) {
+  TreeLint out;
+  out.sources = std::move(sources);
+  Diagnostic d;
+  d.rule_id = "BT001";
+  d.severity = Severity::error;
+  d.begin = error.where();
+  if (d.begin.file.empty()) d.begin.file = file_name;
+  d.message = error.message();
+  d.help = error.help();
+  out.findings.push_back(std::move(d));
+  return out;
+}
+
+}  // namespace
+
+TreeLint lint_tree_text(const std::string& text, const std::string& file_name,
+                        const VerifyOptions& options) {
+  SourceTexts sources{{file_name, text}};
+  tree::TreeDocument document;
+  try {
+    document = tree::parse_tree_string(text, file_name, lenient_reading());
+  } catch (const InputError& error) {
+    return unreadable(error, file_name, std::move(sources));
+  }
+  return lint_document(document, options, std::move(sources));
+}
+
+TreeLint lint_tree_file(const std::string& path, const VerifyOptions& options) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::exists(path, ec))
+    throw InputError({path, 0, 0}, "cannot open `" + path + "`: no such file");
+  if (fs::is_directory(path, ec))
+    throw InputError({path, 0, 0}, "`" + path + "` is a directory, not a tree file");
+  tree::TreeDocument document;
+  try {
+    document = tree::load_tree_file(path, lenient_reading());
+  } catch (const InputError& error) {
+    SourceTexts sources;
+    if (auto text = text_for_quotes(path)) sources.emplace(path, std::move(*text));
+    return unreadable(error, path, std::move(sources));
+  }
+  return lint_document(document, options, {});
+}
+
+std::vector<tree::NodeModel> load_node_models(const std::string& path) {
+  tree::TreeDocument document = tree::load_tree_file(path);
+  if (document.models.empty())
+    throw InputError({path, 0, 0}, "`" + path + "` holds no <TreeNodesModel> entries",
+                     "--model takes a file with <root><TreeNodesModel>...</TreeNodesModel></root>");
+  return std::move(document.models);
+}
+
+}  // namespace btcheck::verify

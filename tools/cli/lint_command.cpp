@@ -1,0 +1,279 @@
+// `btcheck lint FILES...`: static checks of behaviour trees, with one report for all files.
+//
+// The shape of a run: expand the arguments (globs too: CI shells may pass them quoted), load
+// what every file is checked against (--domain, --model, --task; unusable -> exit 2), lint each
+// file by its kind (the seam: lint_one_file dispatches on the extension), then render every
+// finding in one format and pick the exit code from --fail-on.
+#include <fnmatch.h>
+#include <glob.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <set>
+
+#include "btcheck/codebt/program.hpp"
+#include "btcheck/codebt/response.hpp"
+#include "btcheck/diagnostics/diagnostics.hpp"
+#include "btcheck/domain/domain.hpp"
+#include "btcheck/report/diagnostics_report.hpp"
+#include "btcheck/verify/verify.hpp"
+#include "cli/cli.hpp"
+#include "cli/code_input.hpp"
+
+namespace btcheck::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr const char* kToolVersion = "0.1.0";
+
+struct LintArgs {
+  std::vector<std::string> files;
+  std::string domain;
+  std::string model;
+  std::string task;
+  std::string format = "text";
+  std::string fail_on = "error";
+  std::string output;
+  int max_depth = 32;
+  CodeInputArgs code;  // Code-BT inputs: earlier rounds, --allow-and-or, --main
+};
+
+// What every file of the run is checked against, loaded once.
+struct LintContext {
+  std::optional<domain::Domain> domain;
+  std::optional<domain::Task> task;
+  verify::VerifyOptions tree_options;
+  const LintArgs* args = nullptr;
+};
+
+// The findings of one file and the texts they point into.
+struct LintedFile {
+  std::vector<Diagnostic> findings;
+  report::SourceMap sources;
+};
+
+bool has_glob_characters(std::string_view s) {
+  return s.find_first_of("*?[") != std::string_view::npos;
+}
+
+// `**` matches any number of directories (as in GitHub Actions' path filters); POSIX glob(3)
+// does not know it, so such patterns walk the tree below their fixed prefix with fnmatch(3).
+std::vector<std::string> expand_recursive(const std::string& pattern) {
+  const std::size_t star = pattern.find("**");
+  const std::size_t slash = pattern.rfind('/', star);
+  const std::string base = slash == std::string::npos ? "." : pattern.substr(0, slash);
+  std::string flat = pattern;  // "a/**/b" also matches "a/b"
+  for (std::size_t p; (p = flat.find("**/")) != std::string::npos;)
+    flat.erase(p, 3);
+  std::vector<std::string> out;
+  std::error_code ec;
+  if (!fs::is_directory(base, ec)) return out;
+  for (auto it = fs::recursive_directory_iterator(
+           base, fs::directory_options::skip_permission_denied, ec);
+       !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
+    if (!it->is_regular_file(ec)) continue;
+    std::string path = it->path().generic_string();
+    if (slash == std::string::npos && path.starts_with("./")) path.erase(0, 2);
+    if (fnmatch(pattern.c_str(), path.c_str(), 0) == 0 ||
+        fnmatch(flat.c_str(), path.c_str(), FNM_PATHNAME) == 0)
+      out.push_back(path);
+  }
+  return out;
+}
+
+std::vector<std::string> expand_glob(const std::string& pattern) {
+  if (pattern.find("**") != std::string::npos) return expand_recursive(pattern);
+  std::vector<std::string> out;
+  glob_t matches{};
+  if (glob(pattern.c_str(), GLOB_NOSORT, nullptr, &matches) == 0)
+    for (std::size_t i = 0; i < matches.gl_pathc; ++i)
+      out.emplace_back(matches.gl_pathv[i]);
+  globfree(&matches);
+  return out;
+}
+
+// The files named on the command line, globs expanded, each once, in argument order (a glob's
+// matches sorted). A name that matches nothing is an InputError.
+std::vector<std::string> expand_arguments(const std::vector<std::string>& arguments) {
+  std::vector<std::string> out;
+  std::set<std::string> seen;
+  for (const std::string& argument : arguments) {
+    std::vector<std::string> names{argument};
+    std::error_code ec;
+    if (has_glob_characters(argument) && !fs::exists(argument, ec)) {
+      names = expand_glob(argument);
+      std::sort(names.begin(), names.end());
+      if (names.empty())
+        throw InputError({argument, 0, 0}, "no file matches `" + argument + "`",
+                         "quote-free globs are expanded by the shell; check the pattern");
+    }
+    for (std::string& name : names)
+      if (seen.insert(name).second) out.push_back(std::move(name));
+  }
+  return out;
+}
+
+std::string extension_of(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
+// Code-BT code (.py) or an LLM response holding it (.json, .md, ...), with the earlier rounds.
+LintedFile lint_code(const std::string& path, const LintContext& context) {
+  if (!context.domain)
+    throw InputError({path, 0, 0}, "Code-BT code is checked against an API library: give --domain",
+                     "e.g. --domain domain.json (a PDDL domain works too)");
+  codebt::CodeLintResult lint = lint_code_input(path, *context.domain, context.args->code,
+                                                context.task ? &*context.task : nullptr);
+  LintedFile out;
+  out.findings = std::move(lint.findings);
+  for (auto& [file, text] : lint.sources)
+    out.sources.emplace(file, std::move(text));
+  return out;
+}
+
+LintedFile lint_tree(const std::string& path, const LintContext& context) {
+  verify::TreeLint lint = verify::lint_tree_file(path, context.tree_options);
+  return {std::move(lint.findings), std::move(lint.sources)};
+}
+
+// The seam between input kinds: one file in, its findings and texts out.
+LintedFile lint_one_file(const std::string& path, const LintContext& context) {
+  const std::string ext = extension_of(path);
+  if (ext == ".xml") return lint_tree(path, context);
+  return lint_code(path, context);
+}
+
+// Everything the files are checked against; throws InputError (exit 2) when unusable.
+LintContext load_context(const LintArgs& args) {
+  LintContext context;
+  context.args = &args;
+  // A Code-BT session file may name the domain instead of --domain.
+  const std::string domain_path = !args.domain.empty() || args.code.session.empty()
+                                      ? args.domain
+                                      : codebt::load_session(args.code.session).domain;
+  if (!args.task.empty() && domain_path.empty())
+    throw InputError({args.task, 0, 0}, "--task needs --domain",
+                     "the task's objects and goal are read in terms of a domain");
+  if (!domain_path.empty()) {
+    context.domain = domain::load_domain(domain_path);
+    context.tree_options.domain = &*context.domain;
+  }
+  if (!args.task.empty()) {
+    context.task = domain::load_task(args.task, *context.domain);
+    context.tree_options.task = &*context.task;
+  }
+  if (!args.model.empty()) context.tree_options.models = verify::load_node_models(args.model);
+  context.tree_options.max_depth = args.max_depth;
+  return context;
+}
+
+Severity severity_named(const std::string& name) {
+  if (name == "note") return Severity::note;
+  if (name == "warning") return Severity::warning;
+  return Severity::error;
+}
+
+std::vector<RuleInfo> rules_of_run() {
+  std::vector<RuleInfo> rules = verify::tree_rules();
+  for (const auto* code_rules : {&codebt::program_rules(), &codebt::response_rules()})
+    rules.insert(rules.end(), code_rules->begin(), code_rules->end());
+  return rules;
+}
+
+report::FeedbackOptions feedback_options(const std::vector<std::string>& files) {
+  if (!files.empty() && std::all_of(files.begin(), files.end(), is_code_input))
+    return {"Your code",
+            "reply with the corrected code only: Python functions written with nested if / "
+            "if not ... else, calling only the given APIs and functions defined before, each "
+            "path ending in return True or return False"};
+  return {"Your behaviour tree",
+          "reply with the whole corrected tree as one BehaviorTree.CPP XML document "
+          "(<root BTCPP_format=\"4\"> ... </root>), and nothing else"};
+}
+
+std::string rendered(const LintArgs& args, const std::vector<std::string>& files,
+                     const std::vector<Diagnostic>& findings, const report::SourceMap& sources) {
+  const Severity fail_on = severity_named(args.fail_on);
+  if (args.format == "json") return report::render_json(findings);
+  if (args.format == "sarif")
+    return report::render_sarif(findings, rules_of_run(), kToolVersion,
+                                fs::current_path().generic_string());
+  if (args.format == "github") return report::render_github(findings);
+  if (args.format == "feedback")
+    return report::render_feedback(findings, sources, feedback_options(files));
+  if (args.format == "junit") {
+    report::JunitOptions options;
+    options.fail_on = fail_on;
+    return report::render_junit(findings, files, rules_of_run(), options);
+  }
+  return report::render_text(findings, sources);
+}
+
+int run_lint(const LintArgs& args) {
+  const std::vector<std::string> files = expand_arguments(args.files);
+  // Every file must exist before any is linted: a typo in a CI job is exit 2, not a report.
+  for (const std::string& file : files) {
+    std::error_code ec;
+    if (!fs::exists(file, ec))
+      throw InputError({file, 0, 0}, "cannot open `" + file + "`: no such file");
+    if (fs::is_directory(file, ec))
+      throw InputError({file, 0, 0}, "`" + file +
+                                         "` is a directory; give files or a glob such "
+                                         "as `" +
+                                         file + "/**/*.xml`");
+  }
+  const LintContext context = load_context(args);
+  std::vector<Diagnostic> findings;
+  report::SourceMap sources;
+  for (const std::string& file : files) {
+    LintedFile linted = lint_one_file(file, context);
+    findings.insert(findings.end(), std::make_move_iterator(linted.findings.begin()),
+                    std::make_move_iterator(linted.findings.end()));
+    sources.merge(linted.sources);
+  }
+  const std::string out = rendered(args, files, findings, sources);
+  if (args.output.empty()) {
+    std::cout << out;
+  } else {
+    std::ofstream stream(args.output, std::ios::binary);
+    stream << out;
+    if (!stream) throw InputError({args.output, 0, 0}, "cannot write `" + args.output + "`");
+  }
+  return report::exit_code_for(findings, severity_named(args.fail_on)) == 0 ? kExitGood
+                                                                            : kExitNotGood;
+}
+
+}  // namespace
+
+Command add_lint_command(CLI::App& app) {
+  auto args = std::make_shared<LintArgs>();
+  CLI::App* lint = app.add_subcommand(
+      "lint", "check behaviour-tree files statically and report every finding with a rule id");
+  lint->add_option("files", args->files,
+                   "tree files (.xml), Code-BT code (.py) or LLM responses (.json), or globs")
+      ->required();
+  lint->add_option("--domain,-d", args->domain, "domain (.json or .pddl): leaves must be its APIs");
+  lint->add_option("--model,-m", args->model,
+                   "a file with a <TreeNodesModel> (e.g. nav2_tree_nodes.xml)");
+  lint->add_option("--task,-t", args->task,
+                   "task (.json or .pddl, needs --domain): objects exist; simulation checks");
+  lint->add_option("--format,-f", args->format, "output format")
+      ->check(CLI::IsMember({"text", "json", "sarif", "feedback", "junit", "github"}));
+  lint->add_option("--fail-on", args->fail_on, "lowest severity that makes the exit code 1")
+      ->check(CLI::IsMember({"error", "warning", "note"}));
+  lint->add_option("--output,-o", args->output, "write the report to this file, not stdout");
+  lint->add_option("--max-depth", args->max_depth, "nesting depth over which BT022 is reported")
+      ->check(CLI::Range(1, 1000));
+  add_code_input_options(*lint, args->code);
+  return {lint, [args] { return run_lint(*args); }};
+}
+
+}  // namespace btcheck::cli
