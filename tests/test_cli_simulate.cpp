@@ -18,55 +18,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli_test_support.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
-
-struct CliRun {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string shell_quote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) {
-    if (c == '\'')
-      out += "'\\''";
-    else
-      out += c;
-  }
-  return out + "'";
-}
-
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
-// Runs `btcheck <args>` with the source directory as working directory.
-CliRun run_cli(const std::vector<std::string>& args) {
-  static std::atomic<int> counter{0};
-  const fs::path dir = fs::temp_directory_path();
-  const std::string stem =
-      "btcheck_cli_" + std::to_string(::getpid()) + "_" + std::to_string(counter++);
-  const fs::path out = dir / (stem + ".out");
-  const fs::path err = dir / (stem + ".err");
-  std::string command =
-      "cd " + shell_quote(BTCHECK_SOURCE_DIR) + " && " + shell_quote(BTCHECK_BINARY);
-  for (const auto& a : args)
-    command += " " + shell_quote(a);
-  command += " >" + shell_quote(out.string()) + " 2>" + shell_quote(err.string());
-  const int status = std::system(command.c_str());
-  CliRun run;
-  run.exit_code = status != -1 && WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  run.out = slurp(out);
-  run.err = slurp(err);
-  std::error_code ec;
-  fs::remove(out, ec);
-  fs::remove(err, ec);
-  return run;
-}
+using btcheck::testing::CliRun;
+using btcheck::testing::run_cli;
+using btcheck::testing::slurp;
 
 const std::string kDoorDomain = "fixtures/sim/door/domain.json";
 const std::string kDoorTask = "fixtures/sim/door/task.json";
@@ -218,7 +177,7 @@ TEST(CliSimulate, BadJsonDomainFile) {
                      "fixtures/sim/errors/bad_domain.json:4:3: error: unknown key `acions` in a "
                      "domain file; did you mean `actions`?\n"
                      "  help: allowed keys: domain, description, types, constants, predicates, "
-                     "conditions, actions, events, predicates_are_conditions\n");
+                     "conditions, actions, events, queries, predicates_are_conditions\n");
 }
 
 TEST(CliSimulate, BadPddlDomainFile) {

@@ -598,12 +598,23 @@ class Checker {
     return combine(stmt, std::move(*test), negated, std::move(body), std::move(otherwise));
   }
 
+  // The `if <test>` part of an if statement: findings about the statement point there rather
+  // than at its whole body.
+  static Span header_of(const Stmt& stmt) {
+    Span span = stmt.span;
+    if (stmt.has_value) {
+      span.end_line = stmt.value.span.end_line;
+      span.end_column = stmt.value.span.end_column;
+    }
+    return span;
+  }
+
   void missing_else(const Stmt& stmt, bool negated, const Stmt* next) {
     const char* value = negated ? "True" : "False";
     const std::string indent(static_cast<std::size_t>(std::max(stmt.span.column - 1, 0)), ' ');
     if (next != nullptr && next->kind == Stmt::Kind::return_stmt) {
       Diagnostic& finding = report(
-          "CB009", stmt.span,
+          "CB009", header_of(stmt),
           fmt::format("`if` without `else`; the `return` on line {} after it must be its else "
                       "branch",
                       next->span.line),
@@ -614,7 +625,7 @@ class Checker {
       return;
     }
     Diagnostic& finding = report(
-        "CB009", stmt.span, "`if` without `else`",
+        "CB009", header_of(stmt), "`if` without `else`",
         fmt::format("add `else: return {}` (`if {}f():` {})", value, negated ? "not " : "",
                     negated ? "runs its body when f fails, so otherwise the (sub)tree "
                               "succeeds"
@@ -686,7 +697,7 @@ class Checker {
                        : "`if f():` must have `else: return False` and do the work in its body";
       }
     }
-    report("CB012", stmt.span, std::move(message), std::move(help));
+    report("CB012", header_of(stmt), std::move(message), std::move(help));
     return {};
   }
 

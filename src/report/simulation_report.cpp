@@ -131,6 +131,55 @@ std::string render_simulation_text(const sim::CompiledTree& tree,
   return out;
 }
 
+std::string render_simulation_feedback(const sim::CompiledTree& tree,
+                                       const sim::SimulationResult& result,
+                                       const SimulationReportOptions& options,
+                                       const std::string& answer_format) {
+  std::string out;
+  const uint64_t failing = result.initial_states - result.counts[0];
+  if (result.verdict == Verdict::good) {
+    out += fmt::format(
+        "The simulation of {} found no problem: the goal holds in all {} initial "
+        "state{}.\n",
+        options.tree_file, result.initial_states, result.initial_states == 1 ? "" : "s");
+    return out;
+  }
+  out +=
+      fmt::format("The simulation of {} found problems: {} in {} of {} initial state{} ({}).\n",
+                  options.tree_file, sim::to_string(result.verdict), failing, result.initial_states,
+                  result.initial_states == 1 ? "" : "s", describe_counts(result));
+  int number = 0;
+  for (const auto& cx : result.counterexamples) {
+    out += fmt::format("{}. {}", ++number, sim::to_string(cx.verdict));
+    if (cx.failing_node >= 0 && tree.info[cx.failing_node].where.known())
+      out += fmt::format(", line {}", tree.info[cx.failing_node].where.line);
+    out += ": " + cx.reason + "\n";
+    if (!cx.initial_state.empty()) {
+      out += "   initial state:";
+      for (const auto& a : cx.initial_state)
+        out += fmt::format(" {}={}", a.atom, a.value ? "true" : "false");
+      out += "\n";
+    }
+    for (const auto& c : cx.choices)
+      out += "   environment: " + c + "\n";
+  }
+  std::vector<std::string> never;
+  for (const auto& c : result.coverage)
+    if (!c.ticked() && (tree.info[c.node].is_action || tree.info[c.node].is_condition))
+      never.push_back(
+          fmt::format("line {} `{}`", tree.info[c.node].where.line, tree.info[c.node].label));
+  if (!never.empty()) {
+    out += "Never reached in any initial state: ";
+    for (std::size_t i = 0; i < never.size() && i < 10; ++i)
+      out += (i ? ", " : "") + never[i];
+    if (never.size() > 10) out += fmt::format(" and {} more", never.size() - 10);
+    out += ".\n";
+  }
+  out += "Fix each problem so that the goal holds in every initial state, then " + answer_format +
+         "\n";
+  return out;
+}
+
 nlohmann::ordered_json simulation_json(const sim::CompiledTree& tree,
                                        const sim::SimulationResult& result,
                                        const SimulationReportOptions& options) {

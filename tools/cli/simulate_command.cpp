@@ -4,12 +4,14 @@
 
 #include "btcheck/diagnostics/diagnostics.hpp"
 #include "btcheck/domain/domain.hpp"
+#include "btcheck/report/diagnostics_report.hpp"
 #include "btcheck/report/simulation_report.hpp"
 #include "btcheck/sim/compiled_tree.hpp"
 #include "btcheck/sim/problem.hpp"
 #include "btcheck/sim/simulate.hpp"
 #include "btcheck/tree/tree.hpp"
 #include "cli/cli.hpp"
+#include "cli/code_input.hpp"
 
 namespace btcheck::cli {
 namespace {
@@ -30,7 +32,15 @@ struct SimulateArgs {
   bool no_memo = false;
   bool stats = false;
   bool no_coverage = false;
+  CodeInputArgs code;
 };
+
+// The answer format restated by the feedback format.
+constexpr const char* kCodeAnswerFormat =
+    "answer with the corrected Code-BT code (functions of nested if/else over the given APIs, "
+    "each returning True or False).";
+constexpr const char* kTreeAnswerFormat =
+    "answer with the whole corrected tree as one BehaviorTree.CPP XML document.";
 
 int run_simulate(const SimulateArgs& args) {
   domain::Domain domain = domain::load_domain(args.domain);
@@ -40,7 +50,25 @@ int run_simulate(const SimulateArgs& args) {
     problem.add_unknown(domain::parse_ground_atom(atom, {"--vary", 0, 0}));
   for (const auto& group : args.oneof)
     problem.add_one_of(domain::parse_ground_atom_list(group, {"--oneof", 0, 0}));
-  tree::TreeDocument document = tree::load_tree_file(args.tree);
+  const bool code_input = is_code_input(args.tree);
+  tree::TreeDocument document;
+  if (code_input) {
+    // Code-BT code: lint and convert it first; code that breaks the rules is not simulated.
+    const codebt::CodeLintResult lint = lint_code_input(args.tree, domain, args.code, &task);
+    if (!lint.tree) {
+      report::SourceMap sources(lint.sources.begin(), lint.sources.end());
+      std::cout << (args.format == "feedback"
+                        ? report::render_feedback(lint.findings, sources,
+                                                  {"Your code", kCodeAnswerFormat})
+                        : report::render_text(lint.findings, sources));
+      if (args.format != "feedback")
+        std::cerr << "btcheck: error: not simulated: the code has errors (see above)\n";
+      return kExitNotGood;
+    }
+    document = *lint.tree;
+  } else {
+    document = tree::load_tree_file(args.tree);
+  }
   sim::CompileOptions compile_options;
   compile_options.tick_period_ms = args.tick_ms;
   const sim::NodeKindRegistry registry = sim::NodeKindRegistry::builtin();
@@ -61,6 +89,9 @@ int run_simulate(const SimulateArgs& args) {
   report_options.tree_file = args.tree;
   if (args.format == "json")
     std::cout << report::simulation_json(compiled, result, report_options).dump(2) << "\n";
+  else if (args.format == "feedback")
+    std::cout << report::render_simulation_feedback(
+        compiled, result, report_options, code_input ? kCodeAnswerFormat : kTreeAnswerFormat);
   else
     std::cout << report::render_simulation_text(compiled, result, report_options);
   return result.verdict == sim::Verdict::good ? kExitGood : kExitNotGood;
@@ -72,7 +103,8 @@ Command add_simulate_command(CLI::App& app) {
   auto args = std::make_shared<SimulateArgs>();
   CLI::App* simulate = app.add_subcommand(
       "simulate", "tick a tree over every initial state of a task and classify it");
-  simulate->add_option("tree", args->tree, "behaviour tree XML")->required();
+  simulate->add_option("tree", args->tree, "behaviour tree XML, or Code-BT code (.py / response)")
+      ->required();
   simulate->add_option("--domain,-d", args->domain, "domain: .json or .pddl")->required();
   simulate->add_option("--task,-t", args->task, "task: .json or .pddl")->required();
   simulate->add_option("--vary", args->vary,
@@ -95,12 +127,13 @@ Command add_simulate_command(CLI::App& app) {
                    "memo table budget in MiB (past it nothing more is memoised)")
       ->check(CLI::Range(std::size_t{0}, std::size_t{1} << 20));
   simulate->add_option("--format,-f", args->format, "output format")
-      ->check(CLI::IsMember({"text", "json"}));
+      ->check(CLI::IsMember({"text", "json", "feedback"}));
   simulate->add_flag("--trace", args->trace, "print every tick of each counterexample");
   simulate->add_flag("--no-memo", args->no_memo, "do not memoise configurations (for benchmarks)");
   simulate->add_flag("--stats", args->stats, "exploration statistics");
   simulate->add_flag("--no-coverage", args->no_coverage, "leave node coverage out");
 
+  add_code_input_options(*simulate, args->code);
   return {simulate, [args] { return run_simulate(*args); }};
 }
 

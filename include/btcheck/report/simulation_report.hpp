@@ -21,6 +21,14 @@ std::string render_simulation_text(const sim::CompiledTree& tree,
                                    const sim::SimulationResult& result,
                                    const SimulationReportOptions& options);
 
+// A compact block for an LLM's next prompt: the verdict, then one numbered item per
+// counterexample (its line when the failing node has one, the reason, the initial state and
+// the environment's choices), the nodes never ticked, and `answer_format` restated last.
+std::string render_simulation_feedback(const sim::CompiledTree& tree,
+                                       const sim::SimulationResult& result,
+                                       const SimulationReportOptions& options,
+                                       const std::string& answer_format);
+
 nlohmann::ordered_json simulation_json(const sim::CompiledTree& tree,
                                        const sim::SimulationResult& result,
                                        const SimulationReportOptions& options);

@@ -1,0 +1,153 @@
+#include "btcheck/codebt/lint.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "btcheck/codebt/response.hpp"
+
+namespace btcheck::codebt {
+namespace {
+
+bool is_raw_python(const std::string& path) {
+  const std::string ext = std::filesystem::path(path).extension().string();
+  return ext == ".py" || ext == ".PY";
+}
+
+// One round, read and parsed: its module, and how code positions map into its file.
+struct ParsedRound {
+  std::string code;
+  std::optional<ExtractedCode> response;  // for LLM responses
+  std::optional<Module> module;
+};
+
+}  // namespace
+
+CodeFile read_code_file(const std::string& path, std::size_t max_bytes) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec))
+    throw InputError({path, 0, 0}, fmt::format("cannot open `{}`: no such file", path));
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError({path, 0, 0}, fmt::format("`{}` is a directory, not a code file", path));
+  const auto size = std::filesystem::file_size(path, ec);
+  if (!ec && size > max_bytes)
+    throw InputError({path, 0, 0},
+                     fmt::format("`{}` is {} bytes; the limit is {} bytes", path, size, max_bytes));
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError({path, 0, 0}, fmt::format("cannot read `{}`", path));
+  return {path, std::string(std::istreambuf_iterator<char>(in), {})};
+}
+
+CodeLintResult lint_code(const std::vector<CodeFile>& rounds, const domain::Domain& domain,
+                         const CodeLintOptions& options) {
+  CodeLintResult result;
+  std::vector<ParsedRound> parsed(rounds.size());
+  bool usable = true;
+  for (std::size_t i = 0; i < rounds.size(); ++i) {
+    const CodeFile& file = rounds[i];
+    const bool under_check = i + 1 == rounds.size();
+    result.sources.emplace_back(file.path, file.text);
+    ParsedRound& round = parsed[i];
+    std::vector<Diagnostic> round_findings;
+    if (is_raw_python(file.path)) {
+      round.code = file.text;
+    } else {
+      round.response = extract_code(file.text, file.path, &domain);
+      round.code = round.response->code;
+      round_findings = round.response->findings;
+    }
+    const bool extracted = !round.code.empty() || is_raw_python(file.path);
+    if (extracted) {
+      ParseResult parse = parse_python(round.code, file.path, options.limits);
+      if (parse.syntax_error) {
+        Diagnostic error = *parse.syntax_error;
+        if (round.response) {
+          error.begin = round.response->map_to_file(error.begin.line, error.begin.column);
+          if (error.end.known())
+            error.end = round.response->map_to_file(error.end.line, error.end.column);
+        }
+        round_findings.push_back(std::move(error));
+      } else {
+        round.module = std::move(parse.module);
+      }
+    }
+    if (!under_check) {
+      for (const Diagnostic& finding : round_findings)
+        if (finding.severity == Severity::error)
+          throw InputError(
+              finding.begin,
+              fmt::format("earlier round `{}` cannot be used: {}", file.path, finding.message),
+              "context files are rounds accepted before; fix or drop this one");
+      if (!round.module)
+        throw InputError({file.path, 1, 1},
+                         fmt::format("earlier round `{}` holds no code", file.path));
+    }
+    if (!round.module) usable = false;
+    result.findings.insert(result.findings.end(), round_findings.begin(), round_findings.end());
+  }
+  if (!usable) return result;  // the code under check could not be read or parsed
+
+  std::vector<ProgramUnit> units;
+  for (std::size_t i = 0; i < rounds.size(); ++i) {
+    ProgramUnit unit;
+    unit.file = rounds[i].path;
+    unit.module = &*parsed[i].module;
+    unit.code = &parsed[i].code;
+    unit.under_check = i + 1 == rounds.size();
+    if (parsed[i].response) {
+      const ExtractedCode* response = &*parsed[i].response;
+      unit.locate = [response](int line, int column) {
+        return response->map_to_file(line, column);
+      };
+    }
+    units.push_back(std::move(unit));
+  }
+  ProgramResult program = check_program(units, domain, options.program);
+  result.findings.insert(result.findings.end(), program.findings.begin(), program.findings.end());
+  result.function_names = std::move(program.function_names);
+  const bool format_error =
+      std::any_of(result.findings.begin(), result.findings.end(),
+                  [](const Diagnostic& d) { return d.severity == Severity::error; });
+  if (!format_error) result.tree = std::move(program.tree);
+  return result;
+}
+
+Session load_session(const std::string& path) {
+  const CodeFile file = read_code_file(path, 1u << 20);
+  nlohmann::json json;
+  try {
+    json = nlohmann::json::parse(file.text, nullptr, true, false);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError(location_of_offset(file.text, e.byte > 0 ? e.byte - 1 : 0, path),
+                     "the session file is not valid JSON",
+                     "write {\"rounds\": [\"round1.py\", ...]}");
+  }
+  if (!json.is_object() || !json.contains("rounds") || !json["rounds"].is_array())
+    throw InputError({path, 1, 1}, "a session file is an object with a \"rounds\" array",
+                     "write {\"rounds\": [\"round1.py\", ...]}");
+  Session session;
+  const std::filesystem::path base = std::filesystem::path(path).parent_path();
+  for (const auto& round : json["rounds"]) {
+    if (!round.is_string())
+      throw InputError({path, 1, 1}, "each entry of \"rounds\" is a file path (a string)");
+    session.rounds.push_back((base / round.get<std::string>()).lexically_normal().string());
+  }
+  for (const auto& [key, value] : json.items()) {
+    if (key == "rounds") continue;
+    if (key == "domain" && value.is_string()) {
+      session.domain = (base / value.get<std::string>()).lexically_normal().string();
+      continue;
+    }
+    throw InputError({path, 1, 1},
+                     fmt::format("unknown key `{}` in the session file{}", key,
+                                 did_you_mean(key, {"rounds", "domain"})),
+                     "a session file has \"rounds\" and optionally \"domain\"");
+  }
+  return session;
+}
+
+}  // namespace btcheck::codebt

@@ -1,0 +1,168 @@
+// `btcheck lint` / `simulate` / `convert` on Code-BT code: exit codes (0 clean, 1 findings,
+// 2 unusable input), exact text and JSON output, multi-round context, responses.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_test_support.hpp"
+
+namespace {
+
+using btcheck::testing::CliRun;
+using btcheck::testing::run_cli;
+using btcheck::testing::slurp;
+
+const std::string kDomain = "fixtures/codebt/serve/domain.json";
+const std::string kTask = "fixtures/codebt/serve/task.json";
+const std::string kSessions = "fixtures/codebt/sessions/";
+
+TEST(CliCodeBt, CleanCodeExitsZero) {
+  const CliRun run = run_cli({"lint", "fixtures/codebt/serve/serve.py", "--domain", kDomain});
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_EQ(run.out, "0 errors, 0 warnings\n");
+}
+
+TEST(CliCodeBt, FindingsExitOneWithExactText) {
+  const CliRun run =
+      run_cli({"lint", "fixtures/codebt/rules/CB013_unknown_call.py", "--domain", kDomain});
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_EQ(run.out,
+            "fixtures/codebt/rules/CB013_unknown_call.py:4:8: error[CB013]: `goto` is neither an "
+            "API of the library nor a function defined before; did you mean `go_to`?\n"
+            "    if goto(\"table\"):\n"
+            "       ^~~~\n"
+            "  help: call `go_to`\n"
+            "fixtures/codebt/rules/CB013_unknown_call.py:5:12: error[CB013]: `robot.grasp` is not "
+            "a function of the library\n"
+            "        if robot.grasp(\"cup\"):\n"
+            "           ^~~~~~~~~~~\n"
+            "  help: call the API as `grasp(...)`\n"
+            "2 errors, 0 warnings\n");
+}
+
+TEST(CliCodeBt, SyntaxErrorIsAFindingNotUnusableInput) {
+  const CliRun run = run_cli(
+      {"lint", "fixtures/codebt/rules/CB001_syntax.py", "--domain", kDomain, "--format", "json"});
+  EXPECT_EQ(run.exit_code, 1);
+  const auto json = nlohmann::json::parse(run.out);
+  ASSERT_EQ(json.size(), 1u);
+  EXPECT_EQ(json[0]["code"], "CB001");
+  EXPECT_EQ(json[0]["message"], "expected ':'");
+  EXPECT_EQ(json[0]["location"]["row"], 4);
+  EXPECT_EQ(json[0]["location"]["column"], 20);
+}
+
+TEST(CliCodeBt, JsonFindingsCarryFixes) {
+  const CliRun run = run_cli({"lint", "fixtures/codebt/rules/CB009_missing_else_at_end.py",
+                              "--domain", kDomain, "--format", "json"});
+  EXPECT_EQ(run.exit_code, 1);
+  const auto json = nlohmann::json::parse(run.out);
+  ASSERT_EQ(json.size(), 1u);
+  EXPECT_EQ(json[0]["code"], "CB009");
+  EXPECT_EQ(json[0]["fix"]["message"], "add `else: return False`");
+  EXPECT_EQ(json[0]["fix"]["edits"][0]["content"], "\n    else:\n        return False");
+  EXPECT_EQ(json[0]["fix"]["edits"][0]["location"]["row"], 5);
+  EXPECT_EQ(json[0]["fix"]["edits"][0]["location"]["column"], 20);
+}
+
+TEST(CliCodeBt, FailOnWarning) {
+  const std::vector<std::string> args{"lint", "fixtures/codebt/rules/CB022_docstring.py",
+                                      "--domain", kDomain};
+  EXPECT_EQ(run_cli(args).exit_code, 0);
+  std::vector<std::string> strict = args;
+  strict.insert(strict.end(), {"--fail-on", "warning"});
+  EXPECT_EQ(run_cli(strict).exit_code, 1);
+}
+
+TEST(CliCodeBt, UnusableInputExitsTwo) {
+  CliRun missing = run_cli({"lint", "fixtures/codebt/nope.py", "--domain", kDomain});
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_EQ(missing.err,
+            "fixtures/codebt/nope.py: error: cannot open `fixtures/codebt/nope.py`: "
+            "no such file\n");
+  CliRun no_domain = run_cli({"lint", "fixtures/codebt/serve/serve.py"});
+  EXPECT_EQ(no_domain.exit_code, 2);
+  EXPECT_EQ(no_domain.err,
+            "fixtures/codebt/serve/serve.py: error: Code-BT code is checked against an API "
+            "library: give --domain\n  help: e.g. --domain domain.json (a PDDL domain works "
+            "too)\n");
+  CliRun bad_main =
+      run_cli({"lint", "fixtures/codebt/serve/serve.py", "--domain", kDomain, "--main", "serve"});
+  EXPECT_EQ(bad_main.exit_code, 2);
+  EXPECT_EQ(bad_main.err,
+            "--main: error: no function `serve` in the program; did you mean `serve_cup`?\n");
+}
+
+TEST(CliCodeBt, EarlierRoundsAreContext) {
+  // Round 2 calls fetch_cup from round 1: clean with the context, CB013 without it.
+  const std::string round2 = kSessions + "serve/round2.py";
+  CliRun alone = run_cli({"lint", round2, "--domain", kDomain});
+  EXPECT_EQ(alone.exit_code, 1);
+  EXPECT_NE(alone.out.find("error[CB013]: `fetch_cup` is neither an API"), std::string::npos)
+      << alone.out;
+  CliRun with_context =
+      run_cli({"lint", round2, "--domain", kDomain, "--context", kSessions + "serve/round1.py"});
+  EXPECT_EQ(with_context.exit_code, 0) << with_context.out;
+  CliRun with_session = run_cli({"lint", round2, "--session", kSessions + "serve/session.json"});
+  EXPECT_EQ(with_session.exit_code, 0) << with_session.out << with_session.err;
+  EXPECT_EQ(with_session.out, with_context.out);
+}
+
+TEST(CliCodeBt, BrokenEarlierRoundIsUnusableInput) {
+  CliRun run = run_cli({"lint", kSessions + "serve/round2.py", "--domain", kDomain, "--context",
+                        "fixtures/codebt/rules/CB001_syntax.py"});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_EQ(run.err,
+            "fixtures/codebt/rules/CB001_syntax.py:4:20: error: earlier round "
+            "`fixtures/codebt/rules/CB001_syntax.py` cannot be used: expected ':'\n"
+            "  help: context files are rounds accepted before; fix or drop this one\n");
+}
+
+TEST(CliCodeBt, RuleFindingsInAResponsePointIntoTheJson) {
+  CliRun run = run_cli(
+      {"lint", kSessions + "serve/round2_response.json", "--domain", kDomain, "--format", "json"});
+  EXPECT_EQ(run.exit_code, 1);
+  const auto json = nlohmann::json::parse(run.out);
+  ASSERT_EQ(json.size(), 1u);
+  EXPECT_EQ(json[0]["code"], "CB013");
+  EXPECT_EQ(json[0]["filename"], kSessions + "serve/round2_response.json");
+  // `fetch_cup()` is on the code's line 3, inside the JSON string on the file's line 2.
+  EXPECT_EQ(json[0]["location"]["row"], 2);
+  EXPECT_EQ(json[0]["location"]["column"], 82);
+}
+
+TEST(CliCodeBt, SimulateCodeNamesCodeLines) {
+  CliRun good = run_cli({"simulate", "fixtures/codebt/serve/serve.py", "--domain", kDomain,
+                         "--task", kTask, "--no-coverage"});
+  EXPECT_EQ(good.exit_code, 0) << good.err;
+  EXPECT_EQ(good.out,
+            "fixtures/codebt/serve/serve.py: good in all 1 initial state\n"
+            "  good 1 · bad_logic 0 · unreachable 0 · stuck 0\n");
+  CliRun bad = run_cli({"simulate", kSessions + "wrong_place.py", "--domain", kDomain, "--task",
+                        kTask, "--format", "feedback"});
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_EQ(bad.out,
+            "The simulation of fixtures/codebt/sessions/wrong_place.py found problems: bad_logic "
+            "in 1 of 1 initial state (good 0 · bad_logic 1 · unreachable 0 · stuck 0).\n"
+            "1. bad_logic, line 4: `grasp(cup)` at fixtures/codebt/sessions/wrong_place.py:4:12 "
+            "failed: precondition does not hold: `(on cup guest)` is false and `(robot-at "
+            "table)` is false (`go_to` can make it true) and `(robot-at kitchen)` is false "
+            "(`go_to` can make it true)\n"
+            "Never reached in any initial state: line 5 `hand_over(cup)`.\n"
+            "Fix each problem so that the goal holds in every initial state, then answer with "
+            "the corrected Code-BT code (functions of nested if/else over the given APIs, each "
+            "returning True or False).\n");
+}
+
+TEST(CliCodeBt, SimulateRefusesCodeThatBreaksRules) {
+  CliRun run = run_cli(
+      {"simulate", "fixtures/codebt/rules/CB010_elif.py", "--domain", kDomain, "--task", kTask});
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.out.find("error[CB010]: `elif` is not allowed"), std::string::npos) << run.out;
+  EXPECT_EQ(run.err, "btcheck: error: not simulated: the code has errors (see above)\n");
+}
+
+}  // namespace

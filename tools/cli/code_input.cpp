@@ -1,0 +1,56 @@
+#include "cli/code_input.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+
+namespace btcheck::cli {
+
+void add_code_input_options(CLI::App& command, CodeInputArgs& args) {
+  command.add_option("--context", args.context,
+                     "Code-BT: earlier rounds (.py or responses), oldest first; the code may call "
+                     "their functions");
+  command.add_option("--session", args.session,
+                     "Code-BT: a session file {\"rounds\": [...], \"domain\": ...} listing earlier "
+                     "rounds");
+  command.add_flag("--allow-and-or", args.allow_and_or,
+                   "Code-BT: allow `and` / `or` of calls in an if test (Sequence / Fallback)");
+  command.add_option("--main", args.main_function,
+                     "Code-BT: the function that is the main tree (default: the last one)");
+}
+
+bool is_code_input(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext != ".xml";
+}
+
+domain::Domain load_code_domain(const std::string& domain_path, const CodeInputArgs& args,
+                                const std::string& input) {
+  if (!domain_path.empty()) return domain::load_domain(domain_path);
+  if (!args.session.empty()) {
+    const codebt::Session session = codebt::load_session(args.session);
+    if (!session.domain.empty()) return domain::load_domain(session.domain);
+  }
+  throw InputError({input, 0, 0}, "Code-BT code is checked against an API library: give --domain",
+                   "e.g. --domain domain.json (a PDDL domain works too)");
+}
+
+codebt::CodeLintResult lint_code_input(const std::string& path, const domain::Domain& domain,
+                                       const CodeInputArgs& args, const domain::Task* task) {
+  std::vector<std::string> earlier;
+  if (!args.session.empty()) earlier = codebt::load_session(args.session).rounds;
+  earlier.insert(earlier.end(), args.context.begin(), args.context.end());
+  std::vector<codebt::CodeFile> rounds;
+  for (const std::string& file : earlier)
+    rounds.push_back(codebt::read_code_file(file));
+  rounds.push_back(codebt::read_code_file(path));
+  codebt::CodeLintOptions options;
+  options.program.allow_and_or = args.allow_and_or;
+  options.program.main_function = args.main_function;
+  options.program.task = task;
+  return codebt::lint_code(rounds, domain, options);
+}
+
+}  // namespace btcheck::cli
