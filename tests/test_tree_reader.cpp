@@ -792,7 +792,15 @@ TEST(TreeWriter, EscapesValues) {
   model.ports.push_back({"code", "input", "std::string", "1 < 2", true, "runs <code> & more"});
   doc.models.push_back(model);
   expect_round_trip(doc, Dialect::btcpp_v4, false);
-  EXPECT_THROW(write_tree_xml(doc, Dialect::besimulator), std::invalid_argument);
+  // BeSimulator's dialect keeps the node, its name and its escaped port (models are not written).
+  const TreeDocument back =
+      parse_tree_string(write_tree_xml(doc, Dialect::besimulator), "besim.xml");
+  ASSERT_EQ(back.trees.size(), 1u);
+  EXPECT_EQ(back.trees[0].root.type, "Script");
+  EXPECT_EQ(back.trees[0].root.name, tree.root.name);
+  ASSERT_EQ(back.trees[0].root.ports.size(), 1u);
+  EXPECT_EQ(back.trees[0].root.ports[0].value, tree.root.ports[0].value);
+  EXPECT_TRUE(back.models.empty());
 }
 
 // ------------------------------------------------------------------------------------------------

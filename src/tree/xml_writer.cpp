@@ -2,7 +2,12 @@
 // back), so that a tree read in any dialect can be handed to BT.CPP or Groot. The output is
 // made to read back into the same model: attribute values are escaped (including newlines and
 // tabs, which XML would otherwise normalise), and a format-3 file gets SubTreePlus rather than
-// v3's plain SubTree, whose attributes mean parent keys rather than values.
+// v3's plain SubTree, whose attributes mean parent keys rather than values. BeSimulator's
+// dialect has one tree per file and no SubTrees: the main tree is written with its SubTrees
+// inlined.
+#include <algorithm>
+#include <cctype>
+#include <initializer_list>
 #include <stdexcept>
 
 #include "btcheck/tree/tree.hpp"
@@ -191,11 +196,188 @@ class Writer {
   std::string out_;
 };
 
+// BeSimulator's dialect (docs/tree-dialects.md): one tree per file, the main tree with its
+// SubTrees inlined, written exactly as read_besimulator reads it back.
+class BesimWriter {
+ public:
+  explicit BesimWriter(const TreeDocument& document) : doc_(document) {}
+
+  std::string write() {
+    const BehaviorTree& main = main_tree();
+    out_ = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+    open_trees_.push_back(&main);
+    // The reader names a tree without the <BehaviorTree> wrapper "BehaviorTree".
+    if (main.id != "BehaviorTree") {
+      open_tag(out_, 0, "BehaviorTree", {{"ID", main.id}}, false);
+      write_node(main.root, 1, false);
+      close_tag(out_, 0, "BehaviorTree");
+    } else {
+      write_node(main.root, 0, false);
+    }
+    return std::move(out_);
+  }
+
+ private:
+  static constexpr std::size_t kMaxNodes = std::size_t{1} << 20;
+
+  [[noreturn]] static void fail(const SourceLocation& where, const std::string& message) {
+    throw InputError(where, message);
+  }
+
+  static std::string ticked(const std::string& s) { return "`" + s + "`"; }
+
+  const BehaviorTree& main_tree() const {
+    if (!doc_.main_tree.empty()) {
+      if (const BehaviorTree* t = doc_.find_tree(doc_.main_tree)) return *t;
+      fail(doc_.where, "the main tree " + ticked(doc_.main_tree) + " is not in the document");
+    }
+    if (doc_.trees.size() == 1) return doc_.trees.front();
+    std::vector<std::string> ids;
+    for (const auto& t : doc_.trees)
+      ids.push_back(t.id);
+    fail(
+        doc_.where, doc_.trees.empty()
+                        ? std::string("the document has no tree to write")
+                        : "a BeSimulator file holds one tree; set main_tree_to_execute to the "
+                          "one to write (" +
+                              [&] {
+                                std::string list;
+                                for (const auto& id : ids)
+                                  list += (list.empty() ? "" : ", ") + id;
+                                return list;
+                              }() +
+                              ")");
+  }
+
+  // Element and attribute names are XML names.
+  static bool xml_name(std::string_view name) {
+    if (name.empty()) return false;
+    for (std::size_t i = 0; i < name.size(); ++i) {
+      const auto c = static_cast<unsigned char>(name[i]);
+      const bool start = std::isalpha(c) || c == '_' || c == ':' || c >= 0x80;
+      if (!(start || (i > 0 && (std::isdigit(c) || c == '-' || c == '.')))) return false;
+    }
+    return true;
+  }
+
+  // `reserved` are attributes the reader takes as the node's class or name, not as ports.
+  void add_ports(Attributes& attributes, const Node& node, bool isolated,
+                 std::initializer_list<std::string_view> reserved) {
+    for (const Port& port : node.ports) {
+      const SourceLocation& where = port.where.known() ? port.where : node.where;
+      for (const std::string_view r : reserved) {
+        if (port.name == r) {
+          fail(where, "port " + ticked(port.name) + " of " + ticked(node.type) +
+                          " cannot be written in BeSimulator's dialect: the reader takes `" +
+                          std::string(r) + "` as the node's name or class");
+        }
+      }
+      if (!xml_name(port.name))
+        fail(where, "port name " + ticked(port.name) + " is not an XML name");
+      if (isolated && port.value.find('{') != std::string::npos) {
+        fail(where, "port " + ticked(port.name) + " of " + ticked(node.type) +
+                        " uses the blackboard (" + ticked(port.value) +
+                        ") inside a SubTree with its own blackboard; inlined into one BeSimulator "
+                        "tree it would share the caller's");
+      }
+      attributes.emplace_back(port.name, port.value);
+    }
+  }
+
+  void write_node(const Node& node, int indent, bool isolated) {
+    if (++written_ > kMaxNodes) {
+      fail(node.where, "inlining the SubTrees gives more than " + std::to_string(kMaxNodes) +
+                           " nodes; a BeSimulator file cannot share a subtree");
+    }
+    // The reader refuses deeper files (ReadOptions::max_depth); the element at `indent` is at
+    // nesting depth indent + 1 (the <BehaviorTree> wrapper, when written, is depth 1).
+    const int depth = indent + 1;
+    if (depth > ReadOptions{}.max_depth) {
+      fail(node.where, "with its SubTrees inlined the tree nests deeper than " +
+                           std::to_string(ReadOptions{}.max_depth) +
+                           " elements, more than the tree reader reads back");
+    }
+    if (node.category == CategoryTag::subtree) {
+      inline_subtree(node, indent, isolated);
+      return;
+    }
+    std::string element;
+    Attributes attributes;
+    if (node.category == CategoryTag::action) {
+      element = "Action";
+      attributes.emplace_back("class", node.type);
+      if (!node.name.empty()) attributes.emplace_back("instance_name", node.name);
+      add_ports(attributes, node, isolated,
+                node.name.empty()
+                    ? std::initializer_list<std::string_view>{"class", "instance_name", "name"}
+                    : std::initializer_list<std::string_view>{"class", "instance_name"});
+    } else if (node.category == CategoryTag::condition) {
+      // The reader names a condition by instance_name (then also its name) or, without it, by
+      // class with the name from `name`.
+      element = "Condition";
+      if (node.name == node.type) {
+        attributes.emplace_back("instance_name", node.type);
+        add_ports(attributes, node, isolated, {"instance_name"});
+      } else {
+        attributes.emplace_back("class", node.type);
+        if (!node.name.empty()) attributes.emplace_back("name", node.name);
+        add_ports(attributes, node, isolated, {"class", "instance_name", "name"});
+      }
+    } else {
+      if (node.type == "Action" || node.type == "Condition" || !xml_name(node.type)) {
+        fail(node.where,
+             "node type " + ticked(node.type) + " cannot be written as a BeSimulator element name");
+      }
+      element = node.type;
+      if (!node.name.empty()) attributes.emplace_back("instance_name", node.name);
+      add_ports(attributes, node, isolated,
+                node.name.empty() ? std::initializer_list<std::string_view>{"instance_name", "name"}
+                                  : std::initializer_list<std::string_view>{"instance_name"});
+    }
+    open_tag(out_, indent, element, attributes, node.children.empty());
+    if (node.children.empty()) return;
+    for (const Node& child : node.children)
+      write_node(child, indent + 1, isolated);
+    close_tag(out_, indent, element);
+  }
+
+  // A SubTree is replaced by its tree's root. `_autoremap="true"` shares the caller's
+  // blackboard, which is what inlining does; other remapping ports cannot be inlined.
+  void inline_subtree(const Node& node, int indent, bool isolated) {
+    bool shares = false;
+    for (const Port& port : node.ports) {
+      if (port.name == "_autoremap" && (port.value == "true" || port.value == "1")) {
+        shares = true;
+        continue;
+      }
+      fail(port.where.known() ? port.where : node.where,
+           "SubTree " + ticked(node.subtree_id) + " remaps " + ticked(port.name) +
+               "; BeSimulator has no SubTrees and an inlined tree cannot remap ports");
+    }
+    const BehaviorTree* tree = doc_.find_tree(node.subtree_id);
+    if (tree == nullptr)
+      fail(node.where, "SubTree " + ticked(node.subtree_id) + " refers to no tree");
+    if (std::find(open_trees_.begin(), open_trees_.end(), tree) != open_trees_.end()) {
+      std::string chain;
+      for (const BehaviorTree* t : open_trees_)
+        chain += t->id + " -> ";
+      fail(node.where, "SubTree recursion: " + chain + tree->id);
+    }
+    open_trees_.push_back(tree);
+    write_node(tree->root, indent, isolated || !shares);
+    open_trees_.pop_back();
+  }
+
+  const TreeDocument& doc_;
+  std::vector<const BehaviorTree*> open_trees_;  // the SubTree chain being inlined
+  std::size_t written_ = 0;
+  std::string out_;
+};
+
 }  // namespace
 
 std::string write_tree_xml(const TreeDocument& document, Dialect dialect) {
-  if (dialect == Dialect::besimulator)
-    throw std::invalid_argument("write_tree_xml: BeSimulator output is not supported");
+  if (dialect == Dialect::besimulator) return BesimWriter(document).write();
   return Writer(dialect).write(document);
 }
 

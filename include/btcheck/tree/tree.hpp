@@ -130,7 +130,8 @@ TreeDocument parse_tree_string(const std::string& text, const std::string& file_
 // success_count -> success_threshold ...). All trees go into one file (no <include>s). Reading
 // the result back gives the same trees and models (ignoring locations and `files`).
 // A format-4 node type that is a format-3 alias (a v4 file's "SequenceStar") cannot be written
-// to format 3 unchanged. `besimulator` is not an output dialect: it throws std::invalid_argument.
+// to format 3 unchanged. `besimulator` writes the main tree alone with its SubTrees inlined
+// (docs/tree-dialects.md); what one such tree cannot say is an InputError at the node.
 std::string write_tree_xml(const TreeDocument& document, Dialect dialect);
 
 }  // namespace btcheck::tree
