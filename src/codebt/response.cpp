@@ -8,6 +8,7 @@
 #include "btcheck/codebt/response.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <memory>
 #include <set>
 #include <tuple>
