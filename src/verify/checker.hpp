@@ -52,6 +52,9 @@ void check_nodes(Checker& checker);            // node_checks.cpp: BT002-008, 01
 void check_tree_graph(Checker& checker);       // tree_graph.cpp: BT009-016
 void check_blackboard_flow(Checker& checker);  // dataflow.cpp: BT018
 void check_with_task(Checker& checker);        // task_checks.cpp: BT027-031
+// xml_wellformed.cpp: BT001 for what XML forbids but tinyxml2 accepts.
+void check_xml_wellformed(std::string_view text, const std::string& file,
+                          std::vector<Diagnostic>& findings);
 
 // "`text`"
 inline std::string ticked(std::string_view text) {

@@ -105,7 +105,12 @@ class Flow {
         const tree::PortModel* spec = nullptr;
         for (const tree::PortModel& p : r.model->ports)
           if (p.name == port.name) spec = &p;
-        if (!key.empty() && spec) add(node, port, key, spec->direction != "input");
+        if (!spec) continue;
+        if (!key.empty()) {
+          add(node, port, key, spec->direction != "input");
+        } else if (c_.v3() && spec->direction != "input" && !port.value.empty()) {
+          add(node, port, port.value, true);  // format 3: a literal output names the entry
+        }
       } else if (!key.empty()) {
         add(node, port, key, true);  // direction unknown (domain APIs read their arguments,
                                      // but the simulator checks those)

@@ -87,6 +87,12 @@ ValueType value_type_of_model(std::string_view type) {
   return ValueType::text;
 }
 
+std::string with_article(std::string_view noun) {
+  const bool vowel =
+      !noun.empty() && std::string_view("aeiou").find(noun.front()) != std::string_view::npos;
+  return std::string(vowel ? "an " : "a ") + std::string(noun);
+}
+
 bool is_literal(const tree::Port& port) {
   return blackboard_key_of(port.value).empty();
 }
@@ -293,7 +299,8 @@ class NodeChecks {
   void check_value(const Node& node, const tree::Port& port, ValueType type, bool output,
                    bool key_port) {
     if (!is_literal(port)) return;
-    if (output && !key_port) {
+    // Format 3 took a literal output value as the entry's name; format 4 needs {key}.
+    if (output && !key_port && !c_.v3()) {
       c_.add("BT017", Severity::error, port_location(node, port),
              fmt::format("output port {} of {} is given the literal {}; an output must name a "
                          "blackboard entry",
@@ -303,10 +310,11 @@ class NodeChecks {
                          ticked(port.value.empty() ? port.name : port.value)));
       return;
     }
-    if (is_indirect(port.value) || converts_to(port.value, type)) return;
+    if (output || is_indirect(port.value) || converts_to(port.value, type)) return;
     c_.add("BT006", Severity::error, port_location(node, port),
-           fmt::format("port {} of {} takes a {}; {} does not convert", ticked(port.name),
-                       ticked(node.type), to_string(type), ticked(port.value)),
+           fmt::format("port {} of {} takes {}; {} does not convert", ticked(port.name),
+                       ticked(node.type), with_article(to_string(type)),
+                       port.value.empty() ? std::string("an empty value") : ticked(port.value)),
            "write a value of that type, or a blackboard entry {key}");
   }
 

@@ -71,8 +71,8 @@ const std::vector<RuleInfo>& tree_rules() {
        "Files include each other in a cycle; BehaviorTree.CPP crashes on it.",
        "Remove one <include> of the cycle; include shared trees from one place.", Severity::error},
       {"BT017", "Output port given a literal",
-       "An output port must name a blackboard entry {key}; a literal value cannot be written to "
-       "(BT.CPP issue #715).",
+       "In a format-4 file an output port must name a blackboard entry {key}; a literal value "
+       "cannot be written to (BT.CPP issue #715). Format 3 took the literal as the entry's name.",
        "Write the entry to store the output in, e.g. path=\"{path}\".", Severity::error},
       {"BT018", "Blackboard entry read before it is written",
        "An input port reads {key} that the tree writes only later in tick order, and nothing "

@@ -95,9 +95,13 @@ std::string rule_of(tree::ReadProblem::Kind kind) {
 std::optional<std::string> text_for_quotes(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return std::nullopt;
-  std::string text(tree::ReadOptions{}.max_bytes, '\0');
-  in.read(text.data(), static_cast<std::streamsize>(text.size()));
-  text.resize(static_cast<std::size_t>(std::max<std::streamsize>(in.gcount(), 0)));
+  const std::size_t limit = tree::ReadOptions{}.max_bytes;
+  std::string text;
+  std::vector<char> buffer(1 << 16);
+  while (text.size() < limit &&
+         in.read(buffer.data(), static_cast<std::streamsize>(buffer.size())).gcount() > 0)
+    text.append(buffer.data(), static_cast<std::size_t>(in.gcount()));
+  if (text.size() > limit) text.resize(limit);
   return text;
 }
 
@@ -113,6 +117,9 @@ TreeLint lint_document(const tree::TreeDocument& document, const VerifyOptions& 
   TreeLint out;
   out.sources = std::move(sources);
   collect_sources(document, out.sources);
+  for (const std::string& file : document.files)
+    if (const auto text = out.sources.find(file); text != out.sources.end())
+      detail::check_xml_wellformed(text->second, file, out.findings);
   for (const tree::ReadProblem& problem : document.problems) {
     Diagnostic d;
     d.rule_id = rule_of(problem.kind);
