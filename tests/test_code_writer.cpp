@@ -208,15 +208,16 @@ TEST(CodeWriter, ChainsDeeperThanTheIndentLimitContinueInAFunction) {
   CodeWriterOptions options;
   options.max_indent = 1;
   // Every function nests at most one test before its rest moves on.
+  // A Fallback's action is tested without `not` (the symmetric form): `go_to` comes first.
   EXPECT_EQ(code_of(xml, &house(), options), R"(def long_2():
     """Part of long: the rest of a long Fallback."""
-    if not go_to("sink"):
+    if go_to("sink"):
+        return True
+    else:
         if go_to("table"):
             return True
         else:
             return False
-    else:
-        return True
 
 
 def long_1():
@@ -279,6 +280,31 @@ TEST(CodeWriter, WithoutADomainArgumentsAreKeywordsInPortOrder) {
             return False
     else:
         return False
+)");
+}
+
+TEST(CodeWriter, AFallbackTriesAnActionWithoutNot) {
+  // `if not action():` would draw the linter's CB017 warning; the symmetric form is Fallback too.
+  const std::string xml = v4(R"(  <BehaviorTree ID="main">
+    <Fallback>
+      <Action ID="pick" obj="cup"/>
+      <pick_other/>
+      <Condition ID="done"/>
+    </Fallback>
+  </BehaviorTree>
+)");
+  EXPECT_EQ(code_of(xml, nullptr), R"(def main():
+    """Behavior tree main."""
+    if pick(obj="cup"):
+        return True
+    else:
+        if not pick_other():
+            if done():
+                return True
+            else:
+                return False
+        else:
+            return True
 )");
 }
 

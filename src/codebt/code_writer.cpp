@@ -177,7 +177,15 @@ class CodeWriter {
   void write_function(const std::string& name, const std::string& docstring, const tree::Node& root,
                       const std::string& tree_function) {
     std::string body;
-    block(root, 1, tree_function, body);
+    const bool builtin_constant = root.category == tree::CategoryTag::none &&
+                                  root.children.empty() &&
+                                  (root.type == "AlwaysSuccess" || root.type == "AlwaysFailure");
+    if (builtin_constant)
+      // A tree that is only AlwaysSuccess / AlwaysFailure: what a function of a lone
+      // `return True` / `return False` converts to.
+      line(body, 1, root.type == "AlwaysSuccess" ? "return True" : "return False");
+    else
+      block(root, 1, tree_function, body);
     out_ += out_.empty() ? "" : "\n\n";
     out_ += "def " + name + "():\n";
     out_ += "    \"\"\"" + docstring_text(docstring) + "\"\"\"\n";
@@ -288,12 +296,26 @@ class CodeWriter {
       chain(children, first + 1, kind, indent + 1, tree_function, out);
       line(out, indent, "else:");
       line(out, indent + 1, "return False");
+    } else if (is_action(child)) {
+      // `if not action():` would run the rest when the action fails, which the linter warns
+      // about (CB017: `not` tests conditions); the symmetric form says the same thing.
+      line(out, indent, "if " + test + ":");
+      line(out, indent + 1, "return True");
+      line(out, indent, "else:");
+      chain(children, first + 1, kind, indent + 1, tree_function, out);
     } else {
       line(out, indent, "if not " + test + ":");
       chain(children, first + 1, kind, indent + 1, tree_function, out);
       line(out, indent, "else:");
       line(out, indent + 1, "return True");
     }
+  }
+
+  // An action call (by the domain's kind, or without a domain by the node's category).
+  bool is_action(const tree::Node& node) const {
+    if (node.category == tree::CategoryTag::subtree || shape(node) != Shape::call) return false;
+    if (domain_ == nullptr) return node.category == tree::CategoryTag::action;
+    return api_kind(node) == ApiKind::action;
   }
 
   std::string helper_name(const std::string& tree_function) {

@@ -4,6 +4,7 @@
 //
 //   Sequence(c1, .., cn)  ->  if c1(..):  <Sequence(c2, .., cn)>  else: return False
 //   Fallback(c1, .., cn)  ->  if not c1(..):  <Fallback(c2, .., cn)>  else: return True
+//                             (an action c1: if c1(..): return True  else: <Fallback(c2..)>)
 //   a leaf or SubTree L   ->  if L(..): return True  else: return False   (the last child)
 //
 // Each <BehaviorTree> becomes one `def` with a docstring; callees come before callers and the
