@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "tree/btcpp_names.hpp"
 #include "verify/checker.hpp"
 
 namespace btcheck::verify::detail {
@@ -332,6 +333,14 @@ class NodeChecks {
       const auto spec = std::find_if(builtin.ports.begin(), builtin.ports.end(),
                                      [&](const BuiltinPort& p) { return p.name == port.name; });
       if (spec == builtin.ports.end()) {
+        const std::string_view renamed = tree::detail::v4_parallel_port_of_v3(port.name);
+        if (node.type == "Parallel" && renamed != port.name) {
+          c_.add("BT005", Severity::error, port_location(node, port),
+                 fmt::format("`Parallel` has no port {}: that is the format-3 name of {}",
+                             ticked(port.name), ticked(renamed)),
+                 fmt::format("write {}=\"{}\"", renamed, port.value));
+          continue;
+        }
         check_unknown_port(node, port, names, "BT005");
         continue;
       }

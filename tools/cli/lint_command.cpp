@@ -64,8 +64,9 @@ bool has_glob_characters(std::string_view s) {
 // `**` matches any number of directories (as in GitHub Actions' path filters); POSIX glob(3)
 // does not know it, so such patterns walk the tree below their fixed prefix with fnmatch(3).
 std::vector<std::string> expand_recursive(const std::string& pattern) {
-  const std::size_t star = pattern.find("**");
-  const std::size_t slash = pattern.rfind('/', star);
+  // The walk starts at the directory before the first wildcard of any kind.
+  const std::size_t wild = pattern.find_first_of("*?[");
+  const std::size_t slash = pattern.rfind('/', wild);
   const std::string base = slash == std::string::npos ? "." : pattern.substr(0, slash);
   std::string flat = pattern;  // "a/**/b" also matches "a/b"
   for (std::size_t p; (p = flat.find("**/")) != std::string::npos;)
