@@ -166,3 +166,48 @@ TEST(CliCodeBt, SimulateRefusesCodeThatBreaksRules) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(CliCodeBt, ConvertCodeToTreeAndBack) {
+  CliRun xml = run_cli({"convert", "fixtures/codebt/serve/serve.py", "--domain", kDomain});
+  EXPECT_EQ(xml.exit_code, 0) << xml.err;
+  EXPECT_EQ(xml.err, "");
+  EXPECT_NE(xml.out.find("<root BTCPP_format=\"4\" main_tree_to_execute=\"serve_cup\">"),
+            std::string::npos)
+      << xml.out;
+  EXPECT_NE(xml.out.find("<SubTree ID=\"fetch_cup\"/>"), std::string::npos);
+  CliRun v3 = run_cli({"convert", "fixtures/codebt/serve/serve.py", "--domain", kDomain,
+                       "--dialect", "v3", "--main", "fetch_cup"});
+  EXPECT_EQ(v3.exit_code, 0) << v3.err;
+  EXPECT_NE(v3.out.find("<root main_tree_to_execute=\"fetch_cup\">"), std::string::npos) << v3.out;
+
+  CliRun code = run_cli({"convert", "fixtures/sim/kitchen/good.xml", "--to", "python", "--domain",
+                         "fixtures/sim/kitchen/domain.pddl"});
+  EXPECT_EQ(code.exit_code, 0) << code.err;
+  EXPECT_NE(code.out.find("    if not door_open():\n"), std::string::npos) << code.out;
+  EXPECT_NE(code.out.find("        if go(\"hall\", \"kitchen\"):\n"), std::string::npos)
+      << code.out;
+}
+
+TEST(CliCodeBt, ConvertRefusesCodeWithErrorsAndTreesItCannotWrite) {
+  CliRun bad = run_cli({"convert", "fixtures/codebt/rules/CB010_elif.py", "--domain", kDomain});
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_EQ(bad.out, "");
+  EXPECT_NE(bad.err.find("error[CB010]"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("btcheck: error: not converted: the code has errors (see above)\n"),
+            std::string::npos);
+
+  CliRun wrong_to =
+      run_cli({"convert", "fixtures/codebt/serve/serve.py", "--domain", kDomain, "--to", "python"});
+  EXPECT_EQ(wrong_to.exit_code, 2);
+  EXPECT_EQ(wrong_to.err, "--to: error: Code-BT code converts to a tree: use --to xml\n");
+
+  CliRun decorator = run_cli({"convert", "fixtures/sim/deep/repeat_3000.xml", "--to", "python"});
+  EXPECT_EQ(decorator.exit_code, 2);
+  EXPECT_EQ(decorator.err,
+            "fixtures/sim/deep/repeat_3000.xml:5:5: error: node `Repeat` cannot be written as "
+            "Code-BT code: only Sequence, Fallback, SubTree, conditions and actions can\n");
+}
+
+}  // namespace
