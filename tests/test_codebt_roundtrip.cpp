@@ -232,7 +232,7 @@ std::string external(const std::string& name) {
   return std::string(BTCHECK_SOURCE_DIR) + "/../shared/fixtures/external/" + name;
 }
 
-bool python_identifier(const std::string& name) {
+bool is_plain_identifier(const std::string& name) {
   static const std::set<std::string> reserved{
       "False", "None",     "True",  "and",    "as",   "assert", "async",  "await",    "break",
       "class", "continue", "def",   "del",    "elif", "else",   "except", "finally",  "for",
@@ -257,7 +257,7 @@ bool synthesize_domain(const tree::TreeDocument& document, domain::Domain& domai
     if (!ok) return;
     if (node.category == tree::CategoryTag::subtree) {
       ok = node.ports.empty() && trees.count(node.subtree_id) != 0 &&
-           python_identifier(node.subtree_id);
+           is_plain_identifier(node.subtree_id);
       return;
     }
     if (is_composite(node)) {
@@ -266,7 +266,7 @@ bool synthesize_domain(const tree::TreeDocument& document, domain::Domain& domai
         visit(child);
       return;
     }
-    if (!node.children.empty() || !python_identifier(node.type) || trees.count(node.type) ||
+    if (!node.children.empty() || !is_plain_identifier(node.type) || trees.count(node.type) ||
         node.type == "AlwaysSuccess" || node.type == "AlwaysFailure") {
       ok = false;
       return;
@@ -288,7 +288,7 @@ bool synthesize_domain(const tree::TreeDocument& document, domain::Domain& domai
   for (const auto& [type, ports] : leaves) {
     std::vector<domain::Parameter> params;
     for (const auto& p : ports) {
-      if (!python_identifier(p)) return false;
+      if (!is_plain_identifier(p)) return false;
       params.push_back({p, "object", {}});
     }
     if (is_condition[type])

@@ -2,6 +2,8 @@
 // judged and, when it follows the rules, turned into the node it stands for.
 #include "btcheck/codebt/program.hpp"
 
+#include "btcheck/codebt/api_library.hpp"
+
 #include <algorithm>
 #include <map>
 #include <set>
@@ -20,7 +22,7 @@ using tree::Node;
 struct Api {
   enum class Kind { condition, action, query };
   Kind kind = Kind::condition;
-  std::string name;  // as the code calls it (see python_name)
+  std::string name;  // as the code calls it: python_identifier(domain name)
   const std::vector<domain::Parameter>* params = nullptr;
   const domain::Query* query = nullptr;
   std::string domain_name;  // as the domain declares it: the tree's node type
@@ -61,7 +63,7 @@ class Library {
  private:
   void add(Api api) {
     api.domain_name = api.name;
-    api.name = python_name(api.name);
+    api.name = python_identifier(api.name);
     if (index_.count(api.name) != 0) return;  // the first declaration wins, as in the simulator
     index_.emplace(api.name, apis_.size());
     names_.push_back(api.name);
@@ -74,14 +76,6 @@ class Library {
 };
 
 }  // namespace
-
-// PDDL names may hold `-`, which Python names cannot: the code calls `door-open` as
-// `door_open` (docs/codebt.md). Other names are used as they are.
-std::string python_name(std::string_view api_name) {
-  std::string name(api_name);
-  std::replace(name.begin(), name.end(), '-', '_');
-  return name;
-}
 
 namespace {
 
@@ -645,7 +639,7 @@ class Checker {
       report("CB017", stmt.value.span,
              fmt::format("`if not {}():` runs its body when the action fails; `not` tests a "
                          "condition",
-                         python_name(test.type)),
+                         python_identifier(test.type)),
              "test first, with a condition, whether the action is needed: `if not cond(): "
              "<action> else: return True`",
              Severity::warning);
@@ -881,9 +875,9 @@ class Checker {
   // Binds a call's arguments to the API's parameters; the values are object names.
   std::optional<std::vector<tree::Port>> arguments(const Expr& call, const Api& api) {
     const std::vector<domain::Parameter>& params = *api.params;
-    std::vector<std::string> param_names;
+    std::vector<std::string> param_names;  // as the code writes them (`from` is `from_`)
     for (const auto& p : params)
-      param_names.push_back(p.name);
+      param_names.push_back(python_identifier(p.name));
     const std::string signature = fmt::format("{}({})", api.name, fmt::join(param_names, ", "));
     std::vector<const Expr*> bound(params.size(), nullptr);
     bool ok = true;

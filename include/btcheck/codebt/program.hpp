@@ -11,7 +11,8 @@
 // a REST that is `return True` leaves f alone; nested Sequences (Fallbacks) are flattened.
 // A call to an earlier function becomes <SubTree ID=..>; an API call becomes <Condition> or
 // <Action> by the API's kind, its arguments ports named after the API's parameters, and a
-// query call in an argument (`locate("table")`) the object it names.
+// query call in an argument (`locate("table")`) the object it names. Code calls an API by
+// python_identifier(name) (api_library.hpp): PDDL's `door-open` is `door_open`.
 #pragma once
 
 #include <functional>
@@ -57,9 +58,6 @@ struct ProgramResult {
 // names no function (it is an option, not code).
 ProgramResult check_program(const std::vector<ProgramUnit>& units, const domain::Domain& domain,
                             const ProgramOptions& options = {});
-
-// The name code uses for an API: PDDL's `door-open` is `door_open` (Python names have no `-`).
-std::string python_name(std::string_view api_name);
 
 // Every CB0xx rule: id, short and full description, help, default severity (for SARIF and
 // docs/rules.md, which a test keeps in step with this list).
