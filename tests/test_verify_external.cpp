@@ -37,9 +37,18 @@ std::vector<fs::path> xml_files_under(const fs::path& dir) {
   return out;
 }
 
+// The external fixtures live beside the project (../shared), not in it: a clone elsewhere
+// skips these tests rather than failing them, as the reader's external tests do.
+class VerifyExternal : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!fs::exists(kExternal)) GTEST_SKIP() << "no external fixtures at " << kExternal;
+  }
+};
+
 }  // namespace
 
-TEST(VerifyExternal, Nav2NavigatorTreesHaveNoErrorWithTheirNodeModel) {
+TEST_F(VerifyExternal, Nav2NavigatorTreesHaveNoErrorWithTheirNodeModel) {
   verify::VerifyOptions options;
   options.models = verify::load_node_models(
       (kExternal / "nav2/nav2_behavior_tree/nav2_tree_nodes.xml").string());
@@ -50,7 +59,7 @@ TEST(VerifyExternal, Nav2NavigatorTreesHaveNoErrorWithTheirNodeModel) {
     EXPECT_EQ(errors_of(verify::lint_tree_file(tree.string(), options)), "") << tree;
 }
 
-TEST(VerifyExternal, Nav2DockingExampleUsesALowercaseInverter) {
+TEST_F(VerifyExternal, Nav2DockingExampleUsesALowercaseInverter) {
   // A true finding: BehaviorTree.CPP registers `Inverter`, not `inverter`.
   verify::VerifyOptions options;
   options.models = verify::load_node_models(
@@ -66,7 +75,7 @@ TEST(VerifyExternal, Nav2DockingExampleUsesALowercaseInverter) {
       << errors;
 }
 
-TEST(VerifyExternal, BehaviorTreeCppExamplesAndIncludeTestsHaveNoError) {
+TEST_F(VerifyExternal, BehaviorTreeCppExamplesAndIncludeTestsHaveNoError) {
   std::vector<fs::path> trees = xml_files_under(kExternal / "behaviortree_cpp/examples");
   for (const fs::path& t : xml_files_under(kExternal / "behaviortree_cpp/tests/trees"))
     trees.push_back(t);
@@ -75,7 +84,7 @@ TEST(VerifyExternal, BehaviorTreeCppExamplesAndIncludeTestsHaveNoError) {
     EXPECT_EQ(errors_of(verify::lint_tree_file(tree.string())), "") << tree;
 }
 
-TEST(VerifyExternal, BehaviorTreeCppFuzzingCorpusFindingsArePinned) {
+TEST_F(VerifyExternal, BehaviorTreeCppFuzzingCorpusFindingsArePinned) {
   // The fuzzing corpus is deliberately broken input; these are its true findings.
   std::map<std::string, int> per_rule;
   for (const fs::path& tree : xml_files_under(kExternal / "behaviortree_cpp/fuzzing"))
@@ -85,7 +94,7 @@ TEST(VerifyExternal, BehaviorTreeCppFuzzingCorpusFindingsArePinned) {
   EXPECT_EQ(per_rule, expected);
 }
 
-TEST(VerifyExternal, AllBtGenBotOutputsLintWithPinnedCountsPerRule) {
+TEST_F(VerifyExternal, AllBtGenBotOutputsLintWithPinnedCountsPerRule) {
   const fs::path dataset = kExternal / "btgenbot/dataset/bt_dataset.json";
   std::ifstream in(dataset);
   const nlohmann::json records = nlohmann::json::parse(in);
@@ -122,7 +131,7 @@ TEST(VerifyExternal, AllBtGenBotOutputsLintWithPinnedCountsPerRule) {
   EXPECT_EQ(with_errors.size(), 99u);
 }
 
-TEST(VerifyExternal, BtGenBotEvaluationTreesHaveNoError) {
+TEST_F(VerifyExternal, BtGenBotEvaluationTreesHaveNoError) {
   std::vector<fs::path> trees = xml_files_under(kExternal / "btgenbot/bt_client");
   for (const fs::path& t : xml_files_under(kExternal / "btgenbot/bt_validator"))
     trees.push_back(t);
