@@ -116,8 +116,9 @@ TEST(CodeBtRules, EachFailingFixtureGivesExactlyItsFindings) {
 }
 
 TEST(CodeBtRules, CleanFixturesGiveNoFindings) {
-  const auto paths = fixtures_in(BTCHECK_SOURCE_DIR "/fixtures/codebt/clean");
-  ASSERT_GE(paths.size(), 3u);
+  auto paths = fixtures_in(BTCHECK_SOURCE_DIR "/fixtures/codebt/clean");
+  paths.push_back(BTCHECK_SOURCE_DIR "/fixtures/codebt/serve/serve.py");
+  ASSERT_GE(paths.size(), 4u);
   for (const auto& path : paths)
     expect_fixture(path);
 }

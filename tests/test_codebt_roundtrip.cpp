@@ -127,7 +127,8 @@ std::optional<tree::TreeDocument> through_code(const tree::TreeDocument& documen
 
 TEST(CodeBtRoundTrip, CodeToTreeToCodeToTreeIsStable) {
   std::vector<fs::path> files;
-  for (const char* dir : {"/fixtures/codebt/clean", "/fixtures/codebt/sessions"})
+  for (const char* dir :
+       {"/fixtures/codebt/clean", "/fixtures/codebt/sessions", "/fixtures/codebt/serve"})
     for (const auto& entry :
          fs::recursive_directory_iterator(BTCHECK_SOURCE_DIR + std::string(dir)))
       if (entry.path().extension() == ".py") files.push_back(entry.path());

@@ -14,5 +14,5 @@ cmake --build build/release -j"$jobs"
 cmake -S . -B build/asan -DCMAKE_BUILD_TYPE=Debug -DBTCHECK_SANITIZE=ON -DBTCHECK_BUILD_TESTS=ON -DBTCHECK_BUILD_BENCH=OFF >/dev/null
 cmake --build build/asan -j"$jobs"
 (cd build/asan && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  LSAN_OPTIONS=suppressions="$PWD/../../tools/lsan.supp" \
+  LSAN_OPTIONS=suppressions="$PWD/../../tools/lsan.supp":print_suppressions=0 \
   ctest --output-on-failure --no-tests=error -j"$jobs")

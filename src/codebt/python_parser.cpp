@@ -200,26 +200,25 @@ class AstConverter {
     return value;
   }
 
-  std::vector<Stmt> statements(PyObject* node, const char* name) {
-    std::vector<Stmt> out;
+  // The elements of a list field, each converted by `convert`.
+  template <typename T, typename Convert>
+  std::vector<T> converted_list(PyObject* node, const char* name, Convert convert) {
+    std::vector<T> out;
     PyRef list = field(node, name);
     if (!list || !PyList_Check(list.get())) return out;
     const Py_ssize_t size = PyList_GET_SIZE(list.get());
     out.reserve(static_cast<std::size_t>(size));
     for (Py_ssize_t i = 0; i < size; ++i)
-      out.push_back(statement(PyList_GET_ITEM(list.get(), i)));
+      out.push_back(convert(PyList_GET_ITEM(list.get(), i)));
     return out;
   }
 
+  std::vector<Stmt> statements(PyObject* node, const char* name) {
+    return converted_list<Stmt>(node, name, [this](PyObject* item) { return statement(item); });
+  }
+
   std::vector<Expr> expressions(PyObject* node, const char* name) {
-    std::vector<Expr> out;
-    PyRef list = field(node, name);
-    if (!list || !PyList_Check(list.get())) return out;
-    const Py_ssize_t size = PyList_GET_SIZE(list.get());
-    out.reserve(static_cast<std::size_t>(size));
-    for (Py_ssize_t i = 0; i < size; ++i)
-      out.push_back(expression(PyList_GET_ITEM(list.get(), i)));
-    return out;
+    return converted_list<Expr>(node, name, [this](PyObject* item) { return expression(item); });
   }
 
   std::size_t list_size(PyObject* node, const char* name) {

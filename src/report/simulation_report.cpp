@@ -34,6 +34,18 @@ nlohmann::ordered_json node_json(const sim::CompiledTree& tree, int32_t node) {
   return j;
 }
 
+// A counterexample's initial state and environment choices, one line each, indented.
+void describe_situation(const sim::Counterexample& cx, std::string_view indent, std::string& out) {
+  if (!cx.initial_state.empty()) {
+    out += fmt::format("{}initial state:", indent);
+    for (const auto& a : cx.initial_state)
+      out += fmt::format(" {}={}", a.atom, a.value ? "true" : "false");
+    out += "\n";
+  }
+  for (const auto& c : cx.choices)
+    out += fmt::format("{}environment: {}\n", indent, c);
+}
+
 std::string describe_counts(const sim::SimulationResult& r) {
   return fmt::format(
       "good {} · bad_logic {} · unreachable {} · stuck {}",
@@ -88,14 +100,7 @@ std::string render_simulation_text(const sim::CompiledTree& tree,
   }
   for (const auto& cx : result.counterexamples) {
     out += fmt::format("\ncounterexample ({}):\n", sim::to_string(cx.verdict));
-    if (!cx.initial_state.empty()) {
-      out += "  initial state:";
-      for (const auto& a : cx.initial_state)
-        out += fmt::format(" {}={}", a.atom, a.value ? "true" : "false");
-      out += "\n";
-    }
-    for (const auto& c : cx.choices)
-      out += "  environment: " + c + "\n";
+    describe_situation(cx, "  ", out);
     out += "  reason: " + cx.reason + "\n";
     if (options.trace) {
       out += "  trace:\n";
@@ -154,14 +159,7 @@ std::string render_simulation_feedback(const sim::CompiledTree& tree,
     if (cx.failing_node >= 0 && tree.info[cx.failing_node].where.known())
       out += fmt::format(", line {}", tree.info[cx.failing_node].where.line);
     out += ": " + cx.reason + "\n";
-    if (!cx.initial_state.empty()) {
-      out += "   initial state:";
-      for (const auto& a : cx.initial_state)
-        out += fmt::format(" {}={}", a.atom, a.value ? "true" : "false");
-      out += "\n";
-    }
-    for (const auto& c : cx.choices)
-      out += "   environment: " + c + "\n";
+    describe_situation(cx, "   ", out);
   }
   std::vector<std::string> never;
   for (const auto& c : result.coverage)
