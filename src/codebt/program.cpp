@@ -189,7 +189,6 @@ struct Piece {
 
 struct FunctionEntry {
   std::string name;
-  std::size_t order = 0;  // position in the program
   std::size_t unit = 0;
   const Stmt* def = nullptr;
   std::set<std::string> callees;
@@ -342,7 +341,7 @@ class Checker {
             continue;
           }
           seen.emplace(stmt.name, functions_.size());
-          functions_.push_back({stmt.name, functions_.size(), u, &stmt, {}});
+          functions_.push_back({stmt.name, u, &stmt, {}});
         } else if (i == 0 && is_docstring(stmt)) {
           continue;  // a module docstring
         } else if (forbidden_statement(stmt)) {
@@ -374,14 +373,11 @@ class Checker {
     if (def.decorator_count > 0)
       report("CB019", def.span, fmt::format("`{}` has decorators", def.name),
              "remove the decorators");
-    if (!def.params.empty()) {
-      Diagnostic& finding =
-          report("CB019", def.name_span,
-                 fmt::format("`{}` takes parameters ({}); Code-BT functions take none", def.name,
-                             fmt::join(def.params, ", ")),
-                 "a subtree has no arguments: write the objects into its calls as strings");
-      (void)finding;
-    }
+    if (!def.params.empty())
+      report("CB019", def.name_span,
+             fmt::format("`{}` takes parameters ({}); Code-BT functions take none", def.name,
+                         fmt::join(def.params, ", ")),
+             "a subtree has no arguments: write the objects into its calls as strings");
   }
 
   static bool is_docstring(const Stmt& stmt) {
@@ -498,7 +494,7 @@ class Checker {
     }
     if (main == nullptr) {
       if (!broken || stmts.size() == first)
-        report("CB006", function_body ? owner : owner,
+        report("CB006", owner,
                function_body
                    ? fmt::format("function `{}` does not return", functions_[current_].name)
                    : std::string("this branch does not return"),
@@ -1030,18 +1026,19 @@ class Checker {
                                             const domain::Parameter& param) {
     const domain::Task* task = options_.task;
     std::string type;
-    std::vector<std::string> names;
-    for (const auto& c : domain_.constants) {
-      names.push_back(c.name);
+    for (const auto& c : domain_.constants)
       if (c.name == object) type = c.type;
-    }
     if (task != nullptr)
-      for (const auto& o : task->objects) {
-        names.push_back(o.name);
+      for (const auto& o : task->objects)
         if (o.name == object) type = o.type;
-      }
     if (type.empty()) {
       if (task == nullptr) return object;  // objects are known only with a task
+      // The candidates for the did-you-mean are collected only for the error.
+      std::vector<std::string> names;
+      for (const auto& c : domain_.constants)
+        names.push_back(c.name);
+      for (const auto& o : task->objects)
+        names.push_back(o.name);
       report(
           "CB018", span,
           fmt::format("`{}` is not an object of the task{}", object, did_you_mean(object, names)),
