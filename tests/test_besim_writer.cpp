@@ -162,10 +162,10 @@ TEST(TreeWriterBesimErrors, NamesTheReaderWouldTakeForSomethingElse) {
 }
 
 TEST(TreeWriterBesimErrors, InliningIsBounded) {
-  // 87 nested Sequences and a SubTree read fine (90 levels with <root> and <BehaviorTree>);
-  // inlining the SubTree's three levels goes past 90.
+  // 95 nested Sequences and a SubTree read fine (98 levels with <root> and <BehaviorTree>);
+  // inlining the SubTree's three levels goes past 98.
   std::string open, close;
-  for (int i = 0; i < 87; ++i) {
+  for (int i = 0; i < 95; ++i) {
     open += "<Sequence>";
     close += "</Sequence>";
   }
@@ -176,7 +176,7 @@ TEST(TreeWriterBesimErrors, InliningIsBounded) {
       "</BehaviorTree>\n<BehaviorTree ID=\"s\"><Sequence><Sequence>"
       "<A/></Sequence></Sequence></BehaviorTree></root>";
   EXPECT_EQ(error_of(deep),
-            "t.xml:2:42: with its SubTrees inlined the tree nests deeper than 90 elements, "
+            "t.xml:2:42: with its SubTrees inlined the tree nests deeper than 98 elements, "
             "more than the tree reader reads back");
   // A diamond chain doubles at every level: 21 levels are 2^21 leaves.
   std::string diamond = "<root BTCPP_format=\"4\" main_tree_to_execute=\"t0\">";

@@ -246,7 +246,7 @@ TEST(CliSimulate, MaxStatesExceeded) {
 TEST(CliSimulate, MissingTreeFile) {
   expect_input_error(simulate("fixtures/sim/door/no_such_tree.xml", kDoorDomain, kDoorTask),
                      "fixtures/sim/door/no_such_tree.xml: error: cannot open "
-                     "`fixtures/sim/door/no_such_tree.xml`: no such file\n");
+                     "`fixtures/sim/door/no_such_tree.xml`: No such file or directory\n");
 }
 
 TEST(CliSimulate, MissingDomainAndTaskFiles) {

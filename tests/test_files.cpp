@@ -64,7 +64,7 @@ TEST_F(FilesTest, ReadsARegularFileWhole) {
 
 TEST_F(FilesTest, RefusesMissingFilesDirectoriesAndOversizedFiles) {
   EXPECT_EQ(message_of([&] { read_input_file((dir_ / "nope").string()); }),
-            "cannot open `" + (dir_ / "nope").string() + "`: no such file");
+            "cannot open `" + (dir_ / "nope").string() + "`: No such file or directory");
   EXPECT_EQ(message_of([&] {
               read_input_file(dir_.string(),
                               options_with([](InputFileOptions& o) { o.what = "a tree file"; }));
@@ -145,10 +145,10 @@ TEST_F(FilesTest, OutputOverAnInputIsRefusedWhateverTheSpelling) {
     EXPECT_EQ(slurp(input), "<root/>") << out;
   }
   EXPECT_EQ(message_of([&] { write_output_file(input, "x", {input}, "-o"); }),
-            "-o `" + input + "` would overwrite an input: it is (an input of this run)");
+            "-o `" + input + "` would overwrite an input: it is an input of this run");
   EXPECT_EQ(message_of([&] { write_output_file(hard, "x", {input}); }),
             "--output `" + hard + "` would overwrite an input: it is the same file as `" + input +
-                "` (an input of this run)");
+                "`, an input of this run");
   // A new file, and a device, are fine.
   write_output_file((dir_ / "new.xml").string(), "new", {input});
   EXPECT_EQ(slurp((dir_ / "new.xml").string()), "new");
@@ -184,6 +184,23 @@ TEST_F(FilesTest, ASymbolicLinkTargetIsFollowedAndPermissionsKept) {
   EXPECT_EQ(slurp(real), "new");
   struct stat status {};
   ASSERT_EQ(::stat(real.c_str(), &status), 0);
+  EXPECT_EQ(status.st_mode & 0777, 0640u);
+}
+
+TEST_F(FilesTest, ADanglingSymbolicLinkCreatesTheFileItNames) {
+  const std::string link = (dir_ / "link.txt").string();
+  fs::create_symlink(dir_ / "made.txt", link);
+  write_output_file(link, "made", {});
+  EXPECT_TRUE(fs::is_symlink(link));
+  EXPECT_EQ(slurp((dir_ / "made.txt").string()), "made");
+}
+
+TEST_F(FilesTest, ANewFileGetsTheUmaskedDefaultMode) {
+  const mode_t old = ::umask(027);
+  write_output_file((dir_ / "new.txt").string(), "x", {});
+  ::umask(old);
+  struct stat status {};
+  ASSERT_EQ(::stat((dir_ / "new.txt").string().c_str(), &status), 0);
   EXPECT_EQ(status.st_mode & 0777, 0640u);
 }
 

@@ -370,7 +370,8 @@ TEST(JsonErrors, MissingFileAndDirectory) {
   expect_error([&] { load_domain_json(missing); }, missing,
                "cannot open `" + missing + "`: No such file or directory");
   const std::string dir = std::string(BTCHECK_SOURCE_DIR) + "/fixtures/json";
-  expect_error([&] { load_domain_json(dir); }, dir, "cannot read `" + dir + "`: it is a directory");
+  expect_error([&] { load_domain_json(dir); }, dir,
+               "`" + dir + "` is a directory, not a domain or task file");
 }
 
 TEST(JsonErrors, RequiredKeysAndRootType) {

@@ -508,7 +508,8 @@ TEST(TreeReader, IncludeCycleOfTwoFiles) {
 TEST(TreeReader, IncludeErrors) {
   expect_input_error(
       [] { load_tree_file(fixture("include_errors/missing.xml")); },
-      "cannot open `" + fixture("include_errors/no_such_file.xml") + "`: no such file", 3, 3);
+      "cannot open `" + fixture("include_errors/no_such_file.xml") + "`: No such file or directory",
+      3, 3);
   expect_input_error([] { load_tree_file(fixture("include_errors/ros_pkg.xml")); },
                      "ros_pkg includes are not supported", 2, 12);
   expect_string_error("<root BTCPP_format=\"4\">\n<include/>\n</root>",
@@ -626,12 +627,13 @@ TEST(TreeReaderErrors, ContentAroundTheRoot) {
 }
 
 TEST(TreeReaderErrors, FilesThatCannotBeRead) {
-  expect_input_error([] { load_tree_file(fixture("no_such_file.xml")); }, "no such file", 0);
+  expect_input_error([] { load_tree_file(fixture("no_such_file.xml")); },
+                     "No such file or directory", 0);
   expect_input_error([] { load_tree_file(fixture("include")); }, "is a directory", 0);
   ReadOptions small;
   small.max_bytes = 100;
   expect_input_error([&] { load_tree_file(fixture("v4_features.xml"), small); },
-                     "too large: more than 100 bytes", 0);
+                     "is larger than 100 bytes, the input size limit", 0);
   expect_string_error(std::string(200, ' '), "file too large", 0, -1, small);
 }
 
@@ -651,10 +653,12 @@ std::string nested(const std::string& head, int depth, const std::string& tail) 
 TEST(TreeHostile, DeepNesting) {
   const std::string head = "<root BTCPP_format=\"4\"><BehaviorTree ID=\"T\">\n";
   const std::string tail = "</BehaviorTree></root>";
-  expect_string_error(nested(head, 10000, tail), "nesting deeper than 90 elements", 2,
-                      1 + 10 * 88);  // root and BehaviorTree are levels 1 and 2
-  expect_string_error(nested("", 10000, ""), "nesting deeper than 90 elements", 1, 1 + 10 * 90);
-  EXPECT_NO_THROW(parse_tree_string(nested(head, 87, tail), "ok.xml"));  // 90 levels with <A/>
+  expect_string_error(nested(head, 10000, tail), "nesting deeper than 98 elements", 2,
+                      1 + 10 * 96);  // root and BehaviorTree are levels 1 and 2
+  expect_string_error(nested("", 10000, ""), "nesting deeper than 98 elements", 1, 1 + 10 * 98);
+  // 98 levels with <A/>: the most tinyxml2 9 parses, and so the default limit.
+  EXPECT_NO_THROW(parse_tree_string(nested(head, 95, tail), "ok.xml"));
+  expect_string_error(nested(head, 96, tail), "nesting deeper than 98 elements", 2, 1 + 10 * 96);
   // With the limit raised past tinyxml2's own, its failure is still a clean error.
   ReadOptions deep;
   deep.max_depth = 1000;
@@ -722,7 +726,8 @@ TEST(TreeHostile, DeviceThatNeverEnds) {
   if (!fs::exists("/dev/zero")) GTEST_SKIP() << "no /dev/zero";
   ReadOptions small;
   small.max_bytes = 1 << 20;
-  expect_input_error([&] { load_tree_file("/dev/zero", small); }, "too large", 0);
+  expect_input_error([&] { load_tree_file("/dev/zero", small); },
+                     "does not end: more than 1 MiB read from a pipe or device", 0);
 }
 
 // ------------------------------------------------------------------------------------------------
@@ -828,7 +833,10 @@ TEST(TreeExternal, EveryFileLoadsAndRoundTrips) {
     SCOPED_TRACE(file.string());
     TreeDocument doc;
     try {
-      doc = load_tree_file(file.string());
+      // BT.CPP's include tests include `../` files: their folder is allowed explicitly.
+      ReadOptions read;
+      read.include_roots = {external("behaviortree_cpp/tests/trees")};
+      doc = load_tree_file(file.string(), read);
     } catch (const InputError& e) {
       ADD_FAILURE() << e.what();
       continue;

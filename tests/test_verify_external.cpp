@@ -80,8 +80,11 @@ TEST_F(VerifyExternal, BehaviorTreeCppExamplesAndIncludeTestsHaveNoError) {
   for (const fs::path& t : xml_files_under(kExternal / "behaviortree_cpp/tests/trees"))
     trees.push_back(t);
   ASSERT_EQ(trees.size(), 14u);
+  // BT.CPP's include tests include `../` files: their folder is allowed explicitly.
+  verify::VerifyOptions options;
+  options.include_roots = {(kExternal / "behaviortree_cpp/tests/trees").string()};
   for (const fs::path& tree : trees)
-    EXPECT_EQ(errors_of(verify::lint_tree_file(tree.string())), "") << tree;
+    EXPECT_EQ(errors_of(verify::lint_tree_file(tree.string(), options)), "") << tree;
 }
 
 TEST_F(VerifyExternal, BehaviorTreeCppFuzzingCorpusFindingsArePinned) {

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "btcheck/diagnostics/diagnostics.hpp"
+#include "btcheck/diagnostics/files.hpp"
 #include "cli/cli.hpp"
 
 int main(int argc, char** argv) {
@@ -33,8 +34,13 @@ int main(int argc, char** argv) {
     return kExitUnusable;
   }
   try {
-    for (const Command& command : commands)
-      if (*command.app) return command.run();
+    for (const Command& command : commands) {
+      if (!*command.app) continue;
+      const int code = command.run();
+      // A full disk or a closed pipe under stdout is an error, not a result.
+      btcheck::finish_stdout();
+      return code;
+    }
   } catch (const btcheck::InputError& e) {
     std::cerr << btcheck::to_string(e.where()) << ": error: " << e.message() << "\n";
     if (!e.help().empty()) std::cerr << "  help: " << e.help() << "\n";

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -68,18 +69,17 @@ std::string read_input_file(const std::string& path, const InputFileOptions& opt
   const SourceLocation where =
       options.blame.file.empty() ? SourceLocation{path, 0, 0} : options.blame;
   const auto fail = [&](const std::string& message) { throw InputError(where, message); };
+  const std::string shown = options.display.empty() ? path : std::string(options.display);
   // Non-blocking, so that opening a FIFO nobody writes to does not wait forever.
   const Descriptor fd(::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK | O_NOCTTY));
   if (fd.get() < 0) {
-    const int error = errno;
-    if (error == ENOENT) fail("cannot open " + ticked(path) + ": no such file");
-    fail("cannot open " + ticked(path) + ": " + error_text(error));
+    fail("cannot open " + ticked(shown) + ": " + error_text(errno));
   }
   struct stat status {};
   if (::fstat(fd.get(), &status) != 0)
-    fail("cannot read " + ticked(path) + ": " + error_text(errno));
+    fail("cannot read " + ticked(shown) + ": " + error_text(errno));
   if (S_ISDIR(status.st_mode))
-    fail(ticked(path) + " is a directory, not " + std::string(options.what));
+    fail(ticked(shown) + " is a directory, not " + std::string(options.what));
   const bool regular = S_ISREG(status.st_mode);
   if (regular) {
     // Blocking reads for regular files (O_NONBLOCK has no effect on them, but be explicit).
@@ -92,7 +92,7 @@ std::string read_input_file(const std::string& path, const InputFileOptions& opt
     // A pipe or device is polled before every read: a FIFO whose writer has not connected yet
     // reads as "end of file" without it, and one that never writes would block for ever.
     if (!regular && !wait_readable(fd.get(), options.idle_timeout_ms))
-      fail(ticked(path) + " gave no data for " + duration_text(options.idle_timeout_ms) +
+      fail(ticked(shown) + " gave no data for " + duration_text(options.idle_timeout_ms) +
            "; btcheck does not wait for pipes or devices that fall silent");
     const std::size_t room = options.max_bytes + 1 - text.size();
     const ssize_t got = ::read(fd.get(), chunk.data(), std::min(chunk.size(), room));
@@ -100,16 +100,16 @@ std::string read_input_file(const std::string& path, const InputFileOptions& opt
       text.append(chunk.data(), static_cast<std::size_t>(got));
       if (text.size() > options.max_bytes) {
         if (regular)
-          fail(ticked(path) + " is larger than " + size_text(options.max_bytes) +
+          fail(ticked(shown) + " is larger than " + size_text(options.max_bytes) +
                ", the input size limit");
-        fail(ticked(path) + " does not end: more than " + size_text(options.max_bytes) +
+        fail(ticked(shown) + " does not end: more than " + size_text(options.max_bytes) +
              " read from a pipe or device, the input size limit");
       }
       continue;
     }
     if (got == 0) break;
     if (errno == EINTR || errno == EAGAIN || errno == EWOULDBLOCK) continue;
-    fail("cannot read " + ticked(path) + ": " + error_text(errno));
+    fail("cannot read " + ticked(shown) + ": " + error_text(errno));
   }
   return text;
 }
@@ -131,55 +131,70 @@ void refuse_output_over_input(const std::string& output, const std::vector<std::
   if (::stat(output.c_str(), &status) == 0 && !S_ISREG(status.st_mode)) return;
   for (const std::string& input : inputs) {
     if (identity_of(input) != out) continue;
-    const std::string same = input == output ? "it is" : "it is the same file as";
-    throw InputError({output, 0, 0},
-                     std::string(option) + " " + ticked(output) +
-                         " would overwrite an input: " + same +
-                         (input == output ? "" : " " + ticked(input)) + " (an input of this run)",
-                     "write the output to a new file");
+    const std::string what =
+        input == output ? "it is an input of this run"
+                        : "it is the same file as " + ticked(input) + ", an input of this run";
+    throw InputError(
+        {output, 0, 0},
+        std::string(option) + " " + ticked(output) + " would overwrite an input: " + what,
+        "write the output to a new file");
   }
 }
 
 // ------------------------------------------------------------------------------------------------
 // AtomicOutputFile
 
+namespace {
+
+// A name in `folder` for the temporary file, unlikely to exist (open's O_EXCL makes sure).
+std::string temporary_name(const fs::path& folder, const fs::path& target, unsigned attempt) {
+  const auto stamp =
+      static_cast<unsigned long long>(std::chrono::steady_clock::now().time_since_epoch().count());
+  return (folder / ("." + target.filename().string() + ".btcheck-" + std::to_string(::getpid()) +
+                    "-" + std::to_string(stamp % 1000000007ULL) + "-" + std::to_string(attempt)))
+      .string();
+}
+
+}  // namespace
+
 AtomicOutputFile::AtomicOutputFile(std::string path) : path_(std::move(path)) {
   const auto fail = [&](const std::string& message) { throw InputError({path_, 0, 0}, message); };
   if (path_.empty()) fail("an empty output path");
-  std::error_code ec;
   target_ = path_;
   struct stat status {};
-  if (::stat(path_.c_str(), &status) == 0) {
-    if (S_ISDIR(status.st_mode)) fail("cannot write " + ticked(path_) + ": it is a directory");
-    if (!S_ISREG(status.st_mode)) {  // a device or a pipe: write straight into it
-      fd_ = ::open(path_.c_str(), O_WRONLY | O_CLOEXEC | O_NOCTTY);
-      if (fd_ < 0) fail("cannot open " + ticked(path_) + " for writing: " + error_text(errno));
-      return;
-    }
-    const fs::path resolved = fs::canonical(path_, ec);  // follow symbolic links
-    if (!ec) target_ = resolved.string();
+  // Replace the file a link names (existing or not), never the link itself. Links are followed
+  // one by one, since weakly_canonical stops at a link whose target does not exist yet.
+  for (int hops = 0; ::lstat(target_.c_str(), &status) == 0 && S_ISLNK(status.st_mode); ++hops) {
+    std::error_code ec;
+    const fs::path next = fs::read_symlink(target_, ec);
+    if (ec || hops == 40) fail("cannot write " + ticked(path_) + ": too many symbolic links");
+    target_ = (next.is_absolute() ? next : fs::path(target_).parent_path() / next).string();
+  }
+  const bool exists = ::stat(target_.c_str(), &status) == 0;
+  if (exists && S_ISDIR(status.st_mode))
+    fail("cannot write " + ticked(path_) + ": it is a directory");
+  if (exists && !S_ISREG(status.st_mode)) {  // a device or a pipe: write straight into it
+    fd_ = ::open(target_.c_str(), O_WRONLY | O_CLOEXEC | O_NOCTTY);
+    if (fd_ < 0) fail("cannot open " + ticked(path_) + " for writing: " + error_text(errno));
+    return;
   }
   fs::path folder = fs::path(target_).parent_path();
   if (folder.empty()) folder = ".";
-  std::string name =
-      (folder / ("." + fs::path(target_).filename().string() + ".btcheck-XXXXXX")).string();
-  std::vector<char> pattern(name.begin(), name.end());
-  pattern.push_back('\0');
-  fd_ = ::mkostemp(pattern.data(), O_CLOEXEC);
-  if (fd_ < 0)
-    fail("cannot write " + ticked(path_) + ": cannot create a file in " + ticked(folder.string()) +
-         ": " + error_text(errno));
-  temporary_ = pattern.data();
-  // A replaced file keeps its permissions; a new one gets the usual 0666 less the umask.
-  mode_t mode = 0;
-  if (::stat(target_.c_str(), &status) == 0) {
-    mode = status.st_mode & 07777;
-  } else {
-    const mode_t mask = ::umask(0);
-    ::umask(mask);
-    mode = 0666 & ~mask;
+  // Created with 0666: the kernel applies the umask, as for any new file (no umask() call,
+  // which would change it for the whole process).
+  for (unsigned attempt = 0; fd_ < 0; ++attempt) {
+    temporary_ = temporary_name(folder, target_, attempt);
+    fd_ = ::open(temporary_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC | O_NOCTTY, 0666);
+    if (fd_ >= 0) break;
+    if (errno != EEXIST || attempt > 100) {
+      const int error = errno;
+      temporary_.clear();
+      fail("cannot write " + ticked(path_) + ": cannot create a file in " +
+           ticked(folder.string()) + ": " + error_text(error));
+    }
   }
-  ::fchmod(fd_, mode);
+  // A replaced file keeps its permissions.
+  if (exists) ::fchmod(fd_, status.st_mode & 07777);
 }
 
 AtomicOutputFile::~AtomicOutputFile() {
@@ -239,13 +254,14 @@ void write_stdout(std::string_view bytes) {
 }
 
 void finish_stdout() {
+  errno = 0;
   std::cout.flush();
-  const bool failed = !std::cout || std::fflush(stdout) != 0 || std::ferror(stdout) != 0;
-  if (failed) {
-    std::cout.clear();
-    throw InputError({"<stdout>", 0, 0},
-                     "cannot write the output: " + error_text(errno == 0 ? EIO : errno));
-  }
+  int error = std::cout ? 0 : (errno != 0 ? errno : EIO);
+  if (error == 0 && std::fflush(stdout) != 0) error = errno != 0 ? errno : EIO;
+  if (error == 0 && std::ferror(stdout) != 0) error = EIO;
+  if (error == 0) return;
+  std::cout.clear();
+  throw InputError({"<stdout>", 0, 0}, "cannot write the output: " + error_text(error));
 }
 
 }  // namespace btcheck

@@ -564,6 +564,7 @@ BddlTask apply_bddl_overlay(const BddlOverlay& overlay, const Domain& base,
   t.blackboard = overlay.task.blackboard;
   if (overlay.has_goal) t.goal = overlay.task.goal;
   t.source_file = overlay.task.source_file;
+  t.also_read.push_back(overlay.bddl_path);
   validate(t, loaded.domain);
   return loaded;
 }

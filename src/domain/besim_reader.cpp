@@ -233,6 +233,7 @@ Domain apply_besim_annotation(Domain annotation, const std::string& annotates,
   validate(task);
 
   Domain merged = std::move(annotation);
+  merged.also_read.push_back(task_path);
   if (merged.name.empty()) merged.name = task.name;
   if (merged.description.empty()) merged.description = task.description;
   merged.conditions = annotate(std::move(merged.conditions), task.conditions, task.actions,

@@ -2,16 +2,15 @@
 // format-dispatching loaders.
 
 #include <algorithm>
-#include <cerrno>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <set>
 #include <string>
 #include <unordered_map>
 #include <unordered_set>
 #include <vector>
 
+#include "besim_reader.hpp"
 #include "btcheck/domain/bddl.hpp"
 #include "btcheck/domain/domain.hpp"
 
@@ -790,37 +789,24 @@ void Checker::task(const Task& t) {
 enum class Format { json, pddl };
 
 // Decides by extension, else by the first significant character: JSON starts with `{`, PDDL
-// with `(` or a `;` comment. Reads only as far as that character (but never past the input
-// cap, so a huge file of spaces cannot hang it).
-Format format_of(const std::string& path) {
+// with `(` or a `;` comment. The text is read once, by the caller, so that a pipe works too.
+Format format_of(const std::string& path, std::string_view text) {
   const std::string ext = lower_ascii(std::filesystem::path(path).extension().string());
   if (ext == ".json") return Format::json;
   if (ext == ".pddl") return Format::pddl;
-  const SourceLocation file_only{path, 0, 0};
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
-    throw InputError(file_only, "`" + path + "` is a directory, not a file");
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(file_only, "cannot open `" + path + "`: " + std::strerror(errno));
-  constexpr std::size_t kMaxScan = std::size_t{64} << 20;
-  std::string seen;
-  char c = 0;
-  while (seen.size() < kMaxScan && in.get(c)) {
-    seen.push_back(c);
-    const unsigned char u = static_cast<unsigned char>(c);
-    if (u == ' ' || u == '\t' || u == '\n' || u == '\r' || u == '\f' || u == '\v') continue;
-    // A UTF-8 byte-order mark is not content.
-    if (seen.size() <= 3 && (u == 0xEF || u == 0xBB || u == 0xBF)) continue;
-    if (c == '{') return Format::json;
-    if (c == '(' || c == ';') return Format::pddl;
-    std::string shown(1, c);
-    if (u < 0x20 || u >= 0x7F) shown = "byte " + std::to_string(u);
-    throw InputError(location_of_offset(seen, seen.size() - 1, path),
-                     "cannot tell whether `" + path + "` is JSON or PDDL: it starts with `" +
-                         shown + "`, expected `{` or `(` (or name the file .json or .pddl)");
-  }
-  throw InputError(file_only, "`" + path + "` is empty: expected a JSON or PDDL domain");
+  // A UTF-8 byte-order mark is not content.
+  const std::size_t skip = text.substr(0, 3) == "\xEF\xBB\xBF" ? 3 : 0;
+  const std::size_t first = text.find_first_not_of(" \t\n\r\f\v", skip);
+  if (first == std::string_view::npos)
+    throw InputError({path, 0, 0}, "`" + path + "` is empty: expected a JSON or PDDL domain");
+  const char c = text[first];
+  if (c == '{') return Format::json;
+  if (c == '(' || c == ';') return Format::pddl;
+  const unsigned char u = static_cast<unsigned char>(c);
+  const std::string shown = u < 0x20 || u >= 0x7F ? "byte " + std::to_string(u) : std::string(1, c);
+  throw InputError(location_of_offset(text, first, path),
+                   "cannot tell whether `" + path + "` is JSON or PDDL: it starts with `" + shown +
+                       "`, expected `{` or `(` (or name the file .json or .pddl)");
 }
 
 }  // namespace
@@ -833,25 +819,39 @@ void validate(const Task& task, const Domain& domain) {
   Checker(domain).task(task);
 }
 
-// Both readers validate what they read, so the dispatchers only dispatch.
+// Both readers validate what they read, so the dispatchers only dispatch. Each file is read
+// once (sniffing and parsing share the text), so that a pipe or /dev/stdin works.
 Domain load_domain(const std::string& path) {
-  return format_of(path) == Format::pddl ? load_domain_pddl(path) : load_domain_json(path);
+  const std::string text = read_domain_file(path);
+  return format_of(path, text) == Format::pddl ? parse_domain_pddl(text, path)
+                                               : parse_domain_json(text, path);
 }
 
 bool is_bddl_file(const std::string& path) {
   return lower_ascii(std::filesystem::path(path).extension().string()) == ".bddl";
 }
 
+namespace {
+
+InputError bddl_needs_its_domain(const std::string& path) {
+  return InputError(SourceLocation{path, 0, 0},
+                    "`" + path +
+                        "` is a BDDL activity, which extends its domain with its object types; "
+                        "load it together with its domain (load_domain_and_task), as `--task` "
+                        "does");
+}
+
+Task parse_task_as_its_format(const std::string& text, const std::string& path,
+                              const Domain& domain) {
+  return format_of(path, text) == Format::pddl ? parse_task_pddl(text, path, domain)
+                                               : parse_task_json(text, path, domain);
+}
+
+}  // namespace
+
 Task load_task(const std::string& path, const Domain& domain) {
-  if (is_bddl_file(path)) {
-    throw InputError(SourceLocation{path, 0, 0},
-                     "`" + path +
-                         "` is a BDDL activity, which extends its domain with its object types; "
-                         "load it together with its domain (load_domain_and_task), as `--task` "
-                         "does");
-  }
-  return format_of(path) == Format::pddl ? load_task_pddl(path, domain)
-                                         : load_task_json(path, domain);
+  if (is_bddl_file(path)) throw bddl_needs_its_domain(path);
+  return parse_task_as_its_format(read_domain_file(path), path, domain);
 }
 
 // A BDDL activity, or a JSON task naming one (an overlay), extends the domain; other tasks
@@ -859,13 +859,14 @@ Task load_task(const std::string& path, const Domain& domain) {
 DomainAndTask load_domain_and_task(const std::string& domain_path, const std::string& task_path) {
   Domain domain = load_domain(domain_path);
   if (is_bddl_file(task_path)) return load_bddl_task(task_path, domain);
-  if (format_of(task_path) == Format::json) {
-    if (auto overlay = load_bddl_overlay_json(task_path)) {
+  const std::string text = read_domain_file(task_path);
+  if (format_of(task_path, text) == Format::json) {
+    if (auto overlay = parse_bddl_overlay_json(text, task_path)) {
       return apply_bddl_overlay(*overlay, domain);
     }
   }
   DomainAndTask loaded{std::move(domain), {}};
-  loaded.task = load_task(task_path, loaded.domain);
+  loaded.task = parse_task_as_its_format(text, task_path, loaded.domain);
   return loaded;
 }
 

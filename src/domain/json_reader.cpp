@@ -6,11 +6,9 @@
 // effects are PDDL text inside JSON strings; they are parsed by the shared PDDL fragment
 // parser with the string's position, so their errors point into the JSON file too.
 #include <algorithm>
-#include <cerrno>
 #include <cstdint>
 #include <deque>
 #include <filesystem>
-#include <fstream>
 #include <initializer_list>
 #include <iterator>
 #include <limits>
@@ -28,6 +26,7 @@
 
 #include "besim_reader.hpp"
 #include "btcheck/diagnostics/diagnostics.hpp"
+#include "btcheck/diagnostics/files.hpp"
 #include "btcheck/domain/bddl.hpp"
 #include "btcheck/domain/domain.hpp"
 #include "json/located_json.hpp"
@@ -424,27 +423,12 @@ class TaskReader {
 
 }  // namespace
 
-// Reads a whole file, refusing more than the size cap without reading it all.
+// Reads a whole file through the project's capped reader.
 std::string read_domain_file(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
-    throw InputError(SourceLocation{path, 0, 0}, "cannot read `" + path + "`: it is a directory");
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw InputError(SourceLocation{path, 0, 0},
-                     "cannot open `" + path + "`: " + std::generic_category().message(errno));
-  }
-  std::string text;
-  char buffer[1 << 16];
-  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
-    text.append(buffer, static_cast<std::size_t>(in.gcount()));
-    if (text.size() > kMaxFileBytes) {
-      throw InputError(SourceLocation{path, 0, 0}, "file is too large (more than 64 MiB)");
-    }
-  }
-  if (in.bad()) throw InputError(SourceLocation{path, 0, 0}, "cannot read `" + path + "`");
-  return text;
+  InputFileOptions options;
+  options.what = "a domain or task file";
+  options.max_bytes = kMaxFileBytes;
+  return read_input_file(path, options);
 }
 
 Domain parse_domain_json(const std::string& text, const std::string& file_name) {

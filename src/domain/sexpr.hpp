@@ -6,11 +6,9 @@
 #pragma once
 
 #include <algorithm>
-#include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <optional>
 #include <string>
@@ -20,6 +18,7 @@
 #include <vector>
 
 #include "btcheck/diagnostics/diagnostics.hpp"
+#include "btcheck/diagnostics/files.hpp"
 #include "btcheck/domain/domain.hpp"
 
 namespace btcheck::domain::sexpr {
@@ -55,29 +54,13 @@ inline void check_input_size(std::string_view text, const SourceLocation& where,
   }
 }
 
-// Reads a whole file, but never more than the cap (also for pipes and devices, whose size is
-// not known up front).
+// Reads a whole file through the project's capped reader (pipes and devices included).
 inline std::string read_capped(const std::string& path, std::string_view format) {
-  const SourceLocation where{path, 0, 0};
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
-    throw InputError(where,
-                     "`" + path + "` is a directory, not a " + std::string(format) + " file");
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(where, "cannot open `" + path + "`: " + std::strerror(errno));
-  std::string text;
-  std::vector<char> buffer(1 << 16);
-  while (in) {
-    in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
-    text.append(buffer.data(), static_cast<std::size_t>(in.gcount()));
-    if (text.size() > kMaxInputBytes) {
-      throw InputError(where, "`" + path + "` is larger than 64 MiB; btcheck does not read " +
-                                  std::string(format) + " files that big");
-    }
-  }
-  if (in.bad()) throw InputError(where, "cannot read `" + path + "`");
-  return text;
+  const std::string what = "a " + std::string(format) + " file";
+  InputFileOptions options;
+  options.what = what;
+  options.max_bytes = kMaxInputBytes;
+  return read_input_file(path, options);
 }
 
 struct Token {

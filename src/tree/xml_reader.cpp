@@ -42,6 +42,7 @@
 #include <set>
 #include <unordered_map>
 
+#include "btcheck/diagnostics/files.hpp"
 #include "btcheck/tree/tree.hpp"
 #include "tree/btcpp_names.hpp"
 
@@ -225,10 +226,11 @@ PreScan pre_scan(std::string_view text, std::size_t start, const std::string& fi
       const std::size_t depth = open.size() + 1;
       if (depth > static_cast<std::size_t>(std::max(options.max_depth, 1)))
         fail({file, tag.at.line, tag.at.column},
-             "nesting deeper than " + std::to_string(options.max_depth) + " elements",
-             "btcheck (and tinyxml2, which fails at about 100) reads at most " +
-                 std::to_string(options.max_depth) + " nested elements; flatten the tree or " +
-                 "move parts into <SubTree>s");
+             "nesting deeper than " + std::to_string(options.max_depth) +
+                 " elements (<root> and <BehaviorTree> included)",
+             "btcheck parses XML with tinyxml2 9 (Debian 12), which reads at most 98 nested "
+             "elements; BehaviorTree.CPP 4 loads trees up to 256 deep with its own copy. Move "
+             "deep parts into <SubTree>s (each SubTree starts its own nesting)");
       bool self_closing = false;
       while (k < n) {
         const char c = text[k];
@@ -525,29 +527,16 @@ std::string canonical_key(const fs::path& path) {
   return p.string();
 }
 
-// Reads at most max_bytes + 1 bytes, so that a huge file or a device that never ends (/dev/zero)
-// cannot exhaust memory; the extra byte tells "at the limit" from "over it".
+// Through the project's capped reader: a huge file or a device that never ends (/dev/zero)
+// cannot exhaust memory or time.
 std::string read_text(const fs::path& path, const std::string& display, const SourceLocation& site,
                       const ReadOptions& options) {
-  std::error_code ec;
-  const auto status = fs::status(path, ec);
-  if (ec || !fs::exists(status)) fail(site, "cannot open " + ticked(display) + ": no such file");
-  if (fs::is_directory(status)) fail(site, ticked(display) + " is a directory, not a tree file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail(site, "cannot open " + ticked(display) + ": " + std::strerror(errno));
-  std::string text;
-  std::vector<char> buffer(1 << 16);
-  while (text.size() <= options.max_bytes) {
-    in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
-    const auto got = in.gcount();
-    if (got <= 0) break;
-    text.append(buffer.data(), static_cast<std::size_t>(got));
-  }
-  if (in.bad()) fail(site, "cannot read " + ticked(display));
-  if (text.size() > options.max_bytes)
-    fail(site, "file " + ticked(display) + " too large: more than " +
-                   std::to_string(options.max_bytes) + " bytes (the input size limit)");
-  return text;
+  InputFileOptions read;
+  read.what = "a tree file";
+  read.max_bytes = options.max_bytes;
+  read.blame = site;
+  read.display = display;
+  return read_input_file(path.string(), read);
 }
 
 // ------------------------------------------------------------------------------------------------
@@ -578,24 +567,53 @@ class Loader {
   TreeDocument load_path(const std::string& path) {
     const fs::path p(path);
     std::string text = read_text(p, path, {path, 0, 0}, options_);
+    allow_includes_under(p);
     read_file(std::move(text), path, canonical_key(p), true);
     return std::move(doc_);
   }
 
   TreeDocument load_text(const std::string& text, const std::string& file_name) {
-    read_file(text, file_name,
-              canonical_key(file_name.empty() ? fs::path("<input>") : fs::path(file_name)), true);
+    const fs::path p = file_name.empty() ? fs::path("<input>") : fs::path(file_name);
+    allow_includes_under(p);
+    read_file(text, file_name, canonical_key(p), true);
     return std::move(doc_);
   }
 
  private:
+  // The folders includes may resolve into: the first file's, and the caller's include roots.
+  void allow_includes_under(const fs::path& first_file) {
+    std::error_code ec;
+    fs::path folder = first_file.parent_path();
+    if (folder.empty()) folder = ".";
+    include_roots_.push_back(fs::weakly_canonical(fs::absolute(folder, ec), ec));
+    for (const std::string& root : options_.include_roots)
+      include_roots_.push_back(fs::weakly_canonical(fs::absolute(root, ec), ec));
+  }
+
+  // True when `path`, after symbolic links, lies inside one of the include roots.
+  bool inside_include_roots(const fs::path& path) const {
+    std::error_code ec;
+    const fs::path real = fs::weakly_canonical(fs::absolute(path, ec), ec);
+    if (ec) return false;
+    for (const fs::path& root : include_roots_) {
+      const auto r = std::mismatch(root.begin(), root.end(), real.begin(), real.end()).first;
+      // A trailing empty component ("dir/") is a path that ends in a separator.
+      if (r == root.end() || (std::next(r) == root.end() && r->empty())) return true;
+    }
+    return false;
+  }
+
   void read_file(std::string text, const std::string& display, const std::string& key, bool top) {
-    doc_.files.push_back(display);
     ParsedFile file;
     file.display = display;
     file.text = std::move(text);
     parse_file(file, options_);
     const XMLElement* root = file.xml.RootElement();
+    const bool tree_file = top || std::string_view(root->Name()) == "root";
+    if (tree_file) {
+      doc_.files.push_back(display);
+      if (options_.keep_texts) doc_.texts.emplace(display, file.text);
+    }
     open_keys_.push_back(key);
     open_files_.push_back(display);
     if (std::string_view(root->Name()) == "root") {
@@ -852,6 +870,15 @@ class Loader {
     const std::string key = canonical_key(resolved);
     doc_.includes.push_back(IncludeEdge{file.display, display, site, false});
     const std::size_t edge = doc_.includes.size() - 1;
+    if (!inside_include_roots(resolved)) {
+      problem(ReadProblem::Kind::missing_include, site,
+              "<include> of " + ticked(path) + " resolves to " + ticked(key) +
+                  ", outside the tree's folder " + ticked(include_roots_.front().string()),
+              "btcheck reads includes only inside the folder of the tree file it was given, so "
+              "that a tree cannot make it read other files; move the file there, or allow its "
+              "folder with --include-root DIR");
+      return;
+    }
     if (const auto it = std::find(open_keys_.begin(), open_keys_.end(), key);
         it != open_keys_.end()) {
       if (options_.lenient) return;  // the verifier finds the cycle in doc_.includes
@@ -961,6 +988,7 @@ class Loader {
   }
 
   const ReadOptions& options_;
+  std::vector<fs::path> include_roots_;  // canonical
   TreeDocument doc_;
   std::vector<std::string> open_keys_;   // canonical paths of the include chain being read
   std::vector<std::string> open_files_;  // the same, as displayed

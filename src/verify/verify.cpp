@@ -2,6 +2,8 @@
 // check families (see checker.hpp).
 #include "btcheck/verify/verify.hpp"
 
+#include "btcheck/diagnostics/files.hpp"
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -90,26 +92,11 @@ std::string rule_of(tree::ReadProblem::Kind kind) {
   return "BT023";
 }
 
-// The text of `path` for quoting source lines, at most the reader's size limit of it (the file
-// may be a device that never ends); nullopt when it cannot be read.
-std::optional<std::string> text_for_quotes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return std::nullopt;
-  const std::size_t limit = tree::ReadOptions{}.max_bytes;
-  std::string text;
-  std::vector<char> buffer(1 << 16);
-  while (text.size() < limit &&
-         in.read(buffer.data(), static_cast<std::streamsize>(buffer.size())).gcount() > 0)
-    text.append(buffer.data(), static_cast<std::size_t>(in.gcount()));
-  if (text.size() > limit) text.resize(limit);
-  return text;
-}
-
-// Reads what it can of every file the document names, for source lines in reports.
+// The texts of every tree file the document read, for source lines in reports. Files that
+// did not parse as trees (a malformed or non-XML include) are never quoted.
 void collect_sources(const tree::TreeDocument& document, SourceTexts& sources) {
-  for (const std::string& file : document.files)
-    if (sources.count(file) == 0)
-      if (auto text = text_for_quotes(file)) sources.emplace(file, std::move(*text));
+  for (const auto& [file, text] : document.texts)
+    if (sources.count(file) == 0) sources.emplace(file, text);
 }
 
 TreeLint lint_document(const tree::TreeDocument& document, const VerifyOptions& options,
@@ -137,9 +124,11 @@ TreeLint lint_document(const tree::TreeDocument& document, const VerifyOptions& 
   return out;
 }
 
-tree::ReadOptions lenient_reading() {
+tree::ReadOptions lenient_reading(const VerifyOptions& options) {
   tree::ReadOptions read;
   read.lenient = true;
+  read.keep_texts = true;
+  read.include_roots = options.include_roots;
   return read;
 }
 
@@ -164,29 +153,19 @@ TreeLint lint_tree_text(const std::string& text, const std::string& file_name,
   SourceTexts sources{{file_name, text}};
   tree::TreeDocument document;
   try {
-    document = tree::parse_tree_string(text, file_name, lenient_reading());
+    document = tree::parse_tree_string(text, file_name, lenient_reading(options));
   } catch (const InputError& error) {
     return unreadable(error, file_name, std::move(sources));
   }
   return lint_document(document, options, std::move(sources));
 }
 
+// Read once: the same text is parsed and quoted (a pipe cannot be read twice).
 TreeLint lint_tree_file(const std::string& path, const VerifyOptions& options) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  if (!fs::exists(path, ec))
-    throw InputError({path, 0, 0}, "cannot open `" + path + "`: no such file");
-  if (fs::is_directory(path, ec))
-    throw InputError({path, 0, 0}, "`" + path + "` is a directory, not a tree file");
-  tree::TreeDocument document;
-  try {
-    document = tree::load_tree_file(path, lenient_reading());
-  } catch (const InputError& error) {
-    SourceTexts sources;
-    if (auto text = text_for_quotes(path)) sources.emplace(path, std::move(*text));
-    return unreadable(error, path, std::move(sources));
-  }
-  return lint_document(document, options, {});
+  InputFileOptions read;
+  read.what = "a tree file";
+  read.max_bytes = tree::ReadOptions{}.max_bytes;
+  return lint_tree_text(read_input_file(path, read), path, options);
 }
 
 std::vector<tree::NodeModel> load_node_models(const std::string& path) {

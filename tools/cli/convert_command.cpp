@@ -1,5 +1,4 @@
 // `btcheck convert`: Code-BT code -> behaviour-tree XML, and tree XML -> Code-BT code.
-#include <fstream>
 #include <iostream>
 #include <memory>
 
@@ -9,6 +8,7 @@
 #include "btcheck/tree/tree.hpp"
 #include "cli/cli.hpp"
 #include "cli/code_input.hpp"
+#include "cli/output.hpp"
 
 namespace btcheck::cli {
 namespace {
@@ -19,17 +19,17 @@ struct ConvertArgs {
   std::string output;
   std::string dialect = "v4";
   std::string to;  // "xml" or "python"; default by the input's kind
+  std::vector<std::string> include_roots;
   CodeInputArgs code;
 };
 
-void write_output(const std::string& text, const std::string& path) {
-  if (path.empty() || path == "-") {
-    std::cout << text;
-    return;
-  }
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  if (!out) throw InputError({path, 0, 0}, "cannot write `" + path + "`");
+// The files every conversion reads besides what it loads: the input, domain and rounds.
+RunInputs named_inputs(const ConvertArgs& args) {
+  RunInputs inputs;
+  for (const std::string& path : {args.input, args.domain, args.code.session})
+    inputs.add(path);
+  inputs.add(args.code.context);
+  return inputs;
 }
 
 tree::Dialect dialect_named(const std::string& name) {
@@ -52,16 +52,24 @@ int convert_code_to_tree(const ConvertArgs& args) {
     report::SourceMap sources(lint.sources.begin(), lint.sources.end());
     std::cerr << report::render_text(lint.findings, sources);
   }
-  write_output(tree::write_tree_xml(*lint.tree, dialect_named(args.dialect)), args.output);
+  RunInputs inputs = named_inputs(args);
+  inputs.add(domain);
+  write_result(args.output, tree::write_tree_xml(*lint.tree, dialect_named(args.dialect)), inputs);
   return kExitGood;
 }
 
 int convert_tree_to_code(const ConvertArgs& args) {
   std::optional<domain::Domain> domain;
   if (!args.domain.empty()) domain = domain::load_domain(args.domain);
-  const tree::TreeDocument document = tree::load_tree_file(args.input);
+  tree::ReadOptions read;
+  read.include_roots = args.include_roots;
+  const tree::TreeDocument document = tree::load_tree_file(args.input, read);
   codebt::CodeWriterOptions options;
-  write_output(codebt::write_code(document, domain ? &*domain : nullptr, options), args.output);
+  RunInputs inputs = named_inputs(args);
+  inputs.add(document);
+  if (domain) inputs.add(*domain);
+  write_result(args.output, codebt::write_code(document, domain ? &*domain : nullptr, options),
+               inputs);
   return kExitGood;
 }
 
@@ -92,6 +100,7 @@ Command add_convert_command(CLI::App& app) {
       ->check(CLI::IsMember({"v4", "v3", "besim"}));
   convert->add_option("--to", args->to, "what to write (default: the other kind of the input)")
       ->check(CLI::IsMember({"xml", "python"}));
+  add_include_root_option(*convert, args->include_roots);
   add_code_input_options(*convert, args->code);
   return {convert, [args] { return run_convert(*args); }};
 }

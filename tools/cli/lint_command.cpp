@@ -9,7 +9,6 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -23,6 +22,7 @@
 #include "btcheck/verify/verify.hpp"
 #include "cli/cli.hpp"
 #include "cli/code_input.hpp"
+#include "cli/output.hpp"
 
 namespace btcheck::cli {
 namespace {
@@ -40,6 +40,7 @@ struct LintArgs {
   std::string fail_on = "error";
   std::string output;
   int max_depth = 32;
+  std::vector<std::string> include_roots;
   CodeInputArgs code;  // Code-BT inputs: earlier rounds, --allow-and-or, --main
 };
 
@@ -174,6 +175,7 @@ LintContext load_context(const LintArgs& args) {
   if (context.domain) context.tree_options.domain = &*context.domain;
   if (!args.model.empty()) context.tree_options.models = verify::load_node_models(args.model);
   context.tree_options.max_depth = args.max_depth;
+  context.tree_options.include_roots = args.include_roots;
   return context;
 }
 
@@ -241,14 +243,16 @@ int run_lint(const LintArgs& args) {
                     std::make_move_iterator(linted.findings.end()));
     sources.merge(linted.sources);
   }
-  const std::string out = rendered(args, files, findings, sources);
-  if (args.output.empty()) {
-    std::cout << out;
-  } else {
-    std::ofstream stream(args.output, std::ios::binary);
-    stream << out;
-    if (!stream) throw InputError({args.output, 0, 0}, "cannot write `" + args.output + "`");
-  }
+  RunInputs inputs;
+  inputs.add(files);
+  for (const std::string& path : {args.domain, args.task, args.model, args.code.session})
+    inputs.add(path);
+  inputs.add(args.code.context);
+  for (const auto& [file, text] : sources)
+    inputs.add(file);
+  if (context.domain) inputs.add(*context.domain);
+  if (context.task) inputs.add(*context.task);
+  write_result(args.output, rendered(args, files, findings, sources), inputs);
   return report::exit_code_for(findings, severity_named(args.fail_on)) == 0 ? kExitGood
                                                                             : kExitNotGood;
 }
@@ -272,6 +276,7 @@ Command add_lint_command(CLI::App& app) {
   lint->add_option("--fail-on", args->fail_on, "lowest severity that makes the exit code 1")
       ->check(CLI::IsMember({"error", "warning", "note"}));
   lint->add_option("--output,-o", args->output, "write the report to this file, not stdout");
+  add_include_root_option(*lint, args->include_roots);
   lint->add_option("--max-depth", args->max_depth, "nesting depth over which BT022 is reported")
       ->check(CLI::Range(1, 1000));
   add_code_input_options(*lint, args->code);

@@ -12,6 +12,7 @@
 #include "btcheck/tree/tree.hpp"
 #include "cli/cli.hpp"
 #include "cli/code_input.hpp"
+#include "cli/output.hpp"
 
 namespace btcheck::cli {
 namespace {
@@ -32,6 +33,7 @@ struct SimulateArgs {
   bool no_memo = false;
   bool stats = false;
   bool no_coverage = false;
+  std::vector<std::string> include_roots;
   CodeInputArgs code;
 };
 
@@ -66,7 +68,9 @@ int run_simulate(const SimulateArgs& args) {
     }
     document = *lint.tree;
   } else {
-    document = tree::load_tree_file(args.tree);
+    tree::ReadOptions read;
+    read.include_roots = args.include_roots;
+    document = tree::load_tree_file(args.tree, read);
   }
   sim::CompileOptions compile_options;
   compile_options.tick_period_ms = args.tick_ms;
@@ -132,6 +136,7 @@ Command add_simulate_command(CLI::App& app) {
   simulate->add_flag("--stats", args->stats, "exploration statistics");
   simulate->add_flag("--no-coverage", args->no_coverage, "leave node coverage out");
 
+  add_include_root_option(*simulate, args->include_roots);
   add_code_input_options(*simulate, args->code);
   return {simulate, [args] { return run_simulate(*args); }};
 }

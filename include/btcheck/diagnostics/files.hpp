@@ -28,6 +28,8 @@ struct InputFileOptions {
   int idle_timeout_ms = 30'000;
   // Where an error is reported; unknown: the file itself (`path` with no line).
   SourceLocation blame;
+  // How messages name the file (an include's spelling in the tree); empty: `path`.
+  std::string_view display;
 };
 
 // The whole content of `path`. Reads through one descriptor in chunks, never more than

@@ -186,6 +186,7 @@ struct Domain {
   std::vector<ExogenousEvent> events;
   std::vector<Query> queries;
   std::string source_file;
+  std::vector<std::string> also_read;  // other files it was built from (an annotated BeSim task)
   // PDDL: every predicate is also usable as a condition testing that atom (the binding rule).
   bool predicates_are_conditions = false;
 
@@ -224,6 +225,7 @@ struct Task {
   Formula goal;
   std::map<std::string, std::string> blackboard;  // initial blackboard values of the main tree
   std::string source_file;
+  std::vector<std::string> also_read;  // other files it was built from (an overlay's BDDL file)
   SourceLocation where;
 };
 

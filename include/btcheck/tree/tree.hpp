@@ -3,6 +3,7 @@
 // fill it; the simulator compiles it.
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -93,8 +94,11 @@ struct TreeDocument {
   std::string main_tree;  // main_tree_to_execute, or the only tree
   std::vector<BehaviorTree> trees;
   std::vector<NodeModel> models;
-  std::vector<std::string> files;  // the file and everything it includes, in reading order
-  SourceLocation where;            // the <root> element
+  // The file and the tree files it includes, in reading order: files that parsed as XML with a
+  // <root> (an include that did not is a problem, not a file, and is never quoted).
+  std::vector<std::string> files;
+  std::map<std::string, std::string> texts;  // files' texts, with ReadOptions::keep_texts
+  SourceLocation where;                      // the <root> element
   // What the first file's <root> said (for the verifier): BTCPP_format as written (empty when
   // absent) and main_tree_to_execute's attribute position (unknown when absent).
   std::string format_attribute;
@@ -106,7 +110,9 @@ struct TreeDocument {
 };
 
 struct ReadOptions {
-  int max_depth = 90;  // element nesting (tinyxml2 itself fails past ~100)
+  // Element nesting, <root> and <BehaviorTree> included: the most tinyxml2 9 (Debian 12) parses.
+  // BehaviorTree.CPP 4 reads deeper trees with its own copy of tinyxml2; see docs/limits.md.
+  int max_depth = 98;
   std::size_t max_bytes = 64u << 20;
   std::size_t max_attributes_per_element = 256;
   int max_include_depth = 32;
@@ -115,6 +121,12 @@ struct ReadOptions {
   // unknown elements, missing IDs, a <BehaviorTree> without exactly one root node (the first is
   // kept). A malformed first file still throws.
   bool lenient = false;
+  // An <include> must resolve, after symbolic links, inside the folder of the file read first
+  // (the root of the include graph) or inside one of these folders; others are refused at the
+  // <include>, so that a tree cannot make btcheck read (and quote) any file on the machine.
+  std::vector<std::string> include_roots;
+  // Keep the text of every file read in TreeDocument::texts (for quoting source lines).
+  bool keep_texts = false;
 };
 
 // Reads a tree file and its <include>s (paths relative to the including file). The dialect is

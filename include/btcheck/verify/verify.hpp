@@ -25,6 +25,7 @@ struct VerifyOptions {
   std::vector<tree::NodeModel> models;     // --model: node types besides the file's own models
   int max_depth = 32;                      // BT022: deeper nesting (within one tree) is reported
   sim::SimulationOptions simulation;       // for the --task checks
+  std::vector<std::string> include_roots;  // --include-root (tree::ReadOptions::include_roots)
 };
 
 struct TreeLint {
