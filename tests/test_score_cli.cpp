@@ -170,6 +170,11 @@ TEST(CliScore, RecordsAreTheSameBytesForAnyJobs) {
   ASSERT_EQ(lines.size(), 11u);
   EXPECT_EQ(lines[0]["id"], "xml-good");
   EXPECT_FALSE(lines[0].contains("time_ms"));
+  // The key --resume matches records by: 16 hex digits, its value tested in the library tests.
+  const std::string hash = lines[0].at("input_hash").get<std::string>();
+  EXPECT_EQ(hash.size(), 16u);
+  EXPECT_EQ(hash.find_first_not_of("0123456789abcdef"), std::string::npos) << hash;
+  lines[0].erase("input_hash");
   EXPECT_EQ(
       lines[0].dump(),
       R"({"counts":{"bad_logic":0,"good":2,"stuck":0,"unreachable":0},"domain":"fixtures/sim/door/domain.json","error":null,"expected":{"verdict":"good"},"findings":[],"id":"xml-good","initial_states":2,"match":true,"meta":{"method":"xml","model":"alpha"},"mismatch":null,"reasons":[],"source":"tree","task":"fixtures/sim/door/task.json","verdict":"good"})");

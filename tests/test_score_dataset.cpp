@@ -282,12 +282,14 @@ TEST(ScoreRows, AnUnreadableRowNeverMatches) {
       "allowed keys: "
       "id, tree, tree_xml, code, code_text, response, response_text, session, domain, task, vary, "
       "oneof, max_ticks, expected, why, meta)";
-  EXPECT_EQ(score::record_json(r, false).dump(),
-            "{\"id\":\"line 1\",\"verdict\":\"error\",\"counts\":null,\"initial_states\":null,"
-            "\"reasons\":null,\"findings\":[],\"error\":\"" +
-                error +
-                "\",\"expected\":null,\"match\":false,\"mismatch\":\"the row cannot be read: " +
-                error + "\",\"source\":null,\"domain\":null,\"task\":null,\"meta\":{}}");
+  EXPECT_EQ(
+      score::record_json(r, false).dump(),
+      "{\"id\":\"line 1\",\"verdict\":\"error\",\"counts\":null,\"initial_states\":null,"
+      "\"reasons\":null,\"findings\":[],\"error\":\"" +
+          error +
+          "\",\"expected\":null,\"match\":false,\"mismatch\":\"the row cannot be read: " + error +
+          "\",\"source\":null,\"domain\":null,\"task\":null,\"meta\":{},"
+          "\"input_hash\":null}");
 }
 
 TEST(ScoreRows, ResultsComeInInputOrderWhateverTheJobs) {

@@ -3,15 +3,15 @@
 // row (it becomes an `error` record); only a file that is not a dataset at all throws.
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <limits>
 #include <map>
 
 #include <fmt/format.h>
 
+#include "btcheck/diagnostics/files.hpp"
 #include "btcheck/score/score.hpp"
 #include "json/located_json.hpp"
+#include "score/input_hash.hpp"
 
 namespace btcheck::score {
 namespace {
@@ -19,9 +19,6 @@ namespace {
 namespace fs = std::filesystem;
 using json::Node;
 using json::Walker;
-
-// Datasets may hold inline trees for many rows; this bounds what is read into memory.
-constexpr std::uintmax_t kMaxDatasetBytes = std::uintmax_t{1} << 30;
 
 constexpr int kMaxTicks = 100000000;  // as `btcheck simulate --max-ticks`
 
@@ -259,6 +256,62 @@ void mark_duplicate_ids(Dataset& dataset) {
   }
 }
 
+// One past the `}` closing the object that opens at text[begin], or npos when it does not close.
+// Braces inside strings do not count; escapes inside strings are skipped.
+std::size_t object_end(std::string_view text, std::size_t begin) {
+  int depth = 0;
+  bool in_string = false;
+  for (std::size_t i = begin; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      if (c == '\\') {
+        ++i;
+      } else if (c == '"') {
+        in_string = false;
+      }
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '{') {
+      ++depth;
+    } else if (c == '}' && --depth == 0) {
+      return i + 1;
+    }
+  }
+  return std::string_view::npos;
+}
+
+// JSONL whose objects are each spread over several lines (`jq .` output, an editor's
+// formatting) would give an error for every line of every object; it gets one message instead.
+// Only when the first line is not JSON by itself and the whole text is a sequence of objects.
+void refuse_pretty_printed(std::string_view text, const std::string& file) {
+  const std::size_t first = text.find_first_not_of(" \t\r\n");
+  const std::size_t first_line_end = std::min(text.find('\n', first), text.size());
+  if (json::Json::accept(text.substr(first, first_line_end - first))) return;
+  std::size_t objects = 0;
+  std::size_t first_end = 0;
+  for (std::size_t at = first; at != std::string_view::npos;
+       at = text.find_first_not_of(" \t\r\n", at)) {
+    if (text[at] != '{') return;
+    const std::size_t end = object_end(text, at);
+    if (end == std::string_view::npos || !json::Json::accept(text.substr(at, end - at))) return;
+    if (objects++ == 0) first_end = end;
+    at = end;
+  }
+  if (first_end <= first_line_end) return;  // the first object is on one line: another error
+  const SourceLocation start = location_of_offset(text, first, file);
+  const int last_line = location_of_offset(text, first_end - 1, file).line;
+  const std::string what =
+      objects == 1
+          ? "one JSON object spread over"
+          : fmt::format("{} JSON objects spread over several lines each, the first over", objects);
+  throw InputError(start,
+                   fmt::format("`{}` holds {} lines {} to {}, not JSON Lines (one row object "
+                               "per line)",
+                               file, what, start.line, last_line),
+                   "write each row on one line (`jq -c . FILE` does), or make the file a "
+                   "manifest: a JSON array of rows");
+}
+
 void parse_manifest(const std::string& text, Dataset& dataset, const fs::path& base) {
   Walker walker(text, dataset.file, json::parse_located_json(text, dataset.file));
   const Node root = walker.root();
@@ -269,10 +322,17 @@ void parse_manifest(const std::string& text, Dataset& dataset, const fs::path& b
     ++index;
     DatasetRow& entry = dataset.rows.emplace_back();
     read_row(walker, element, reader, fmt::format("row {}", index), true, entry);
+    // The row's JSON rather than its bytes: a manifest row has no text of its own, and the
+    // dump is as exact (key order kept; strings were checked as UTF-8 by the parser).
+    entry.text_hash =
+        InputHash()
+            .add(element.value->dump(-1, ' ', false, json::Json::error_handler_t::replace))
+            .value();
   });
 }
 
 void parse_jsonl(const std::string& text, Dataset& dataset, const fs::path& base) {
+  refuse_pretty_printed(text, dataset.file);
   std::size_t begin = 0;
   int line_number = 0;
   while (begin < text.size()) {
@@ -284,6 +344,7 @@ void parse_jsonl(const std::string& text, Dataset& dataset, const fs::path& base
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.find_first_not_of(" \t") == std::string::npos) continue;
     DatasetRow& entry = dataset.rows.emplace_back();
+    entry.text_hash = InputHash().add(line).value();
     const std::string default_id = fmt::format("line {}", line_number);
     try {
       Walker walker(line, dataset.file, json::parse_located_json(line, dataset.file));
@@ -330,18 +391,10 @@ Dataset parse_dataset(const std::string& text, const std::string& file) {
 }
 
 Dataset load_dataset(const std::string& path) {
-  std::error_code ec;
-  if (!fs::exists(path, ec))
-    throw InputError({path, 0, 0}, fmt::format("cannot open `{}`: no such file", path));
-  if (fs::is_directory(path, ec))
-    throw InputError({path, 0, 0}, fmt::format("`{}` is a directory, not a dataset", path));
-  const auto size = fs::file_size(path, ec);
-  if (!ec && size > kMaxDatasetBytes)
-    throw InputError({path, 0, 0}, fmt::format("`{}` is {} bytes; the limit is {} bytes", path,
-                                               size, kMaxDatasetBytes));
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError({path, 0, 0}, fmt::format("cannot read `{}`", path));
-  return parse_dataset(std::string(std::istreambuf_iterator<char>(in), {}), path);
+  InputFileOptions options;
+  options.what = "a dataset";
+  options.max_bytes = kMaxDatasetBytes;
+  return parse_dataset(read_input_file(path, options), path);
 }
 
 }  // namespace btcheck::score

@@ -1,13 +1,11 @@
 // Scoring rows: load (cached) domain and task, read or lint-and-convert the tree, simulate it,
-// compare with the expectation; the worker pool that keeps the output in input order; the
-// output record; and reading an earlier output back for --resume.
+// compare with the expectation; the worker pool that keeps the output in input order; and the
+// output record.
 #include <atomic>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <map>
 #include <mutex>
 #include <new>
@@ -23,7 +21,6 @@
 #include "btcheck/sim/problem.hpp"
 #include "btcheck/tree/tree.hpp"
 #include "btcheck/verify/verify.hpp"
-#include "json/located_json.hpp"
 
 namespace btcheck::score {
 namespace {
@@ -291,6 +288,7 @@ RowResult Scorer::score(const DatasetRow& entry) const {
   const Row& row = entry.row;
   RowResult result;
   result.id = row.id;
+  result.input_hash = entry.input_hash;
   if (entry.error) {
     // Its expectation is unknown, so it cannot count as met: a broken row never passes.
     result.error = *entry.error;
@@ -417,49 +415,9 @@ Json record_json(const RowResult& result, bool with_time) {
   record["domain"] = result.domain.empty() ? Json(nullptr) : Json(result.domain);
   record["task"] = result.task.empty() ? Json(nullptr) : Json(result.task);
   record["meta"] = result.meta;
+  record["input_hash"] = result.input_hash.empty() ? Json(nullptr) : Json(result.input_hash);
   if (with_time) record["time_ms"] = std::round(result.time_ms * 1000.0) / 1000.0;
   return record;
-}
-
-PriorOutput read_prior_output(const std::string& path) {
-  PriorOutput prior;
-  std::error_code ec;
-  if (!fs::exists(path, ec)) return prior;
-  if (fs::is_directory(path, ec))
-    throw InputError({path, 0, 0}, fmt::format("`{}` is a directory, not an output file", path));
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError({path, 0, 0}, fmt::format("cannot read `{}`", path));
-  const std::string text(std::istreambuf_iterator<char>(in), {});
-  std::size_t begin = 0;
-  int line_number = 0;
-  for (std::size_t end = text.find('\n'); end != std::string::npos;
-       begin = end + 1, end = text.find('\n', begin)) {
-    ++line_number;
-    const std::string line = text.substr(begin, end - begin);
-    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    json::ParsedJson parsed;
-    try {
-      parsed = json::parse_located_json(line, path);
-    } catch (const InputError& e) {  // the line is parsed alone: its errors are on its line 1
-      throw InputError({path, line_number, e.where().column},
-                       e.message() + "; refusing to resume into this file", e.help());
-    }
-    const Json& record = parsed.root;
-    const auto is_record =
-        record.is_object() && record.contains("id") && record["id"].is_string() &&
-        record.contains("verdict") && record["verdict"].is_string() &&
-        row_verdict_from_string(record["verdict"].get<std::string>()) &&
-        (!record.contains("meta") || record["meta"].is_object()) &&
-        (!record.contains("match") || record["match"].is_null() || record["match"].is_boolean());
-    if (!is_record)
-      throw InputError({path, line_number, 1},
-                       "not a `btcheck score` record (an object with `id` and `verdict`); "
-                       "refusing to resume into this file",
-                       "give --output a new file, or leave out --resume to overwrite it");
-    prior.records.push_back(std::move(parsed.root));
-  }
-  prior.complete_bytes = begin;
-  return prior;
 }
 
 }  // namespace btcheck::score

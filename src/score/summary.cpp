@@ -3,6 +3,7 @@
 // CSV and Markdown renderers, so the three always agree.
 #include <algorithm>
 #include <map>
+#include <set>
 
 #include <fmt/format.h>
 
@@ -197,6 +198,17 @@ Json counts_json(const VerdictCounts& counts) {
   return Json{{"rows", counts.rows}, {"counts", by_verdict}, {"pass_rate", counts.pass_rate()}};
 }
 
+// The meta fields the rows have, for a group-by field none has; a few, not thousands.
+std::string meta_fields_help(const std::vector<std::string>& fields) {
+  if (fields.empty()) return "the rows have no `meta`";
+  constexpr std::size_t kShown = 12;
+  std::string help = "the rows' meta fields: ";
+  for (std::size_t i = 0; i < std::min(fields.size(), kShown); ++i)
+    help += (i == 0 ? "" : ", ") + fields[i];
+  if (fields.size() > kShown) help += fmt::format(" and {} more", fields.size() - kShown);
+  return help;
+}
+
 void add(VerdictCounts& counts, RowVerdict verdict) {
   ++counts.rows;
   ++counts.by_verdict[index_of(verdict)];
@@ -223,6 +235,23 @@ void check_group_by(const std::vector<std::string>& fields, const std::string& o
                      fmt::format("unknown group-by field `{}`{}", field, suggestion),
                      "group by `meta.NAME` (a field of the rows' `meta`), `expected`, `source`, "
                      "`domain` or `task`");
+  }
+}
+
+void check_group_by_rows(const std::vector<std::string>& fields, const Dataset& dataset,
+                         const std::string& option) {
+  std::set<std::string> keys;
+  for (const DatasetRow& entry : dataset.rows)
+    if (!entry.error)
+      for (auto it = entry.row.meta.begin(); it != entry.row.meta.end(); ++it)
+        keys.insert("meta." + it.key());
+  for (const std::string& field : fields) {
+    if (field.rfind("meta.", 0) != 0 || keys.contains(field)) continue;
+    const std::vector<std::string> candidates(keys.begin(), keys.end());
+    throw InputError({option, 0, 0},
+                     fmt::format("no row of `{}` has the group-by field `{}`{}", dataset.file,
+                                 field, did_you_mean(field, candidates)),
+                     meta_fields_help(candidates));
   }
 }
 

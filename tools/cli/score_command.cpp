@@ -3,17 +3,18 @@
 // work; this file maps options, files, the progress bar and exit codes onto it.
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
-#include <set>
+#include <optional>
 #include <thread>
 
 #include <fmt/format.h>
 
 #include "btcheck/diagnostics/diagnostics.hpp"
+#include "btcheck/diagnostics/files.hpp"
 #include "btcheck/score/score.hpp"
 #include "cli/cli.hpp"
 
@@ -76,40 +77,7 @@ std::string render_summary(const score::Summary& summary, const std::string& for
   return score::render_summary_text(summary);
 }
 
-// Where the records go: a file (truncated, or appended to after the complete lines of an
-// earlier run), stdout, or nowhere.
-class RecordSink {
- public:
-  RecordSink(const std::string& path, bool resume, std::uintmax_t keep_bytes) : path_(path) {
-    if (path.empty() || path == "-") return;
-    std::error_code ec;
-    if (resume && fs::exists(path, ec)) {
-      fs::resize_file(path, keep_bytes, ec);  // drop a torn last line
-      if (ec)
-        throw InputError({path, 0, 0}, fmt::format("cannot truncate `{}`: {}", path, ec.message()));
-      file_.open(path, std::ios::binary | std::ios::app);
-    } else {
-      file_.open(path, std::ios::binary | std::ios::trunc);
-    }
-    if (!file_) throw InputError({path, 0, 0}, fmt::format("cannot write `{}`", path));
-  }
-
-  void write(const std::string& line) {
-    if (path_.empty()) return;
-    std::ostream& out = path_ == "-" ? std::cout : file_;
-    // One write and a flush per record: an interrupted run leaves whole lines (and at most
-    // one torn last line, which --resume drops).
-    out << line << '\n' << std::flush;
-    if (!out) throw InputError({path_, 0, 0}, fmt::format("cannot write `{}`", path_));
-  }
-
- private:
-  std::string path_;
-  std::ofstream file_;
-};
-
-int run_score(const ScoreArgs& args) {
-  score::check_group_by(args.group_by, "--group-by");
+void check_option_combinations(const ScoreArgs& args) {
   if (args.resume && (args.output.empty() || args.output == "-"))
     throw InputError({"--resume", 0, 0}, "--resume needs the output file: give -o FILE",
                      "the records already in FILE are kept and their rows skipped");
@@ -117,52 +85,175 @@ int run_score(const ScoreArgs& args) {
     throw InputError({"--output", 0, 0},
                      "the records (-o -) and the summary would both go to stdout",
                      "give --summary-out FILE, or --summary none");
+}
 
-  const score::Dataset dataset = score::load_dataset(args.dataset);
-  score::PriorOutput prior;
-  if (args.resume) prior = score::read_prior_output(args.output);
-  std::set<std::string> done_ids;
-  for (const auto& record : prior.records)
-    done_ids.insert(record["id"].get<std::string>());
-  std::vector<const score::DatasetRow*> todo;
-  for (const score::DatasetRow& row : dataset.rows)
-    if (!done_ids.contains(row.row.id)) todo.push_back(&row);
-
-  RecordSink sink(args.output, args.resume, prior.complete_bytes);
-  std::vector<nlohmann::ordered_json> records = std::move(prior.records);
+score::ScoreOptions score_options(const ScoreArgs& args) {
   score::ScoreOptions options;
   options.max_ticks = args.max_ticks;
   options.max_states = args.max_states;
   options.memo_bytes = args.memo_mb << 20;
   options.lint_trees = !args.no_lint;
+  return options;
+}
+
+// Whether two output paths name one file: by identity when both exist, else by their absolute
+// spelling with symbolic links resolved (an output that is not written yet).
+bool same_output(const std::string& a, const std::string& b) {
+  const auto first = identity_of(a), second = identity_of(b);
+  if (first && second) {
+    std::error_code ec;
+    return *first == *second && fs::is_regular_file(a, ec);  // two writes to /dev/null harm none
+  }
+  std::error_code ec_a, ec_b;
+  const fs::path path_a = fs::weakly_canonical(fs::absolute(a), ec_a);
+  const fs::path path_b = fs::weakly_canonical(fs::absolute(b), ec_b);
+  return !ec_a && !ec_b && path_a == path_b;
+}
+
+// refuse_output_over_input, worded for an output spelled as the input is: the shared layer's
+// message reads "it is (an input of this run)" then.
+void refuse_over_input(const std::string& file, const std::vector<std::string>& inputs,
+                       std::string_view option) {
+  std::error_code ec;
+  if (fs::is_regular_file(file, ec) && std::binary_search(inputs.begin(), inputs.end(), file))
+    throw InputError({file, 0, 0},
+                     fmt::format("{} `{}` would overwrite an input of this run", option, file),
+                     "write the output to a new file");
+  refuse_output_over_input(file, inputs, option);
+}
+
+// No output may replace an input (the dataset, a file a row reads) or the other output.
+// `inputs` is sorted.
+void refuse_overwrites(const ScoreArgs& args, const score::RecordOutput& records,
+                       const std::vector<std::string>& inputs) {
+  for (const std::string& file : records.written_files())
+    refuse_over_input(file, inputs, "--output");
+  if (args.summary_out.empty() || args.summary == "none") return;
+  refuse_over_input(args.summary_out, inputs, "--summary-out");
+  for (const std::string& file : records.written_files())
+    if (same_output(args.summary_out, file))
+      throw InputError({args.summary_out, 0, 0},
+                       fmt::format("--summary-out `{}` is the same file as `{}`, which --output "
+                                   "writes: one would overwrite the other",
+                                   args.summary_out, file),
+                       "give the summary and the records different files");
+}
+
+// "`a`, `b` and 3 more": the ids a note names, a few of them.
+std::string some_ids(const std::vector<std::string>& ids) {
+  constexpr std::size_t kShown = 10;
+  std::string text;
+  for (std::size_t i = 0; i < std::min(ids.size(), kShown); ++i)
+    text += fmt::format("{}`{}`", i == 0 ? "" : ", ", ids[i]);
+  if (ids.size() > kShown) text += fmt::format(" and {} more", ids.size() - kShown);
+  return text;
+}
+
+void note_resume(const score::ResumePlan& plan, const std::string& source) {
+  if (!plan.dropped.empty())
+    std::cerr << fmt::format(
+        "note: `{}`: {} {} of rows no longer in the dataset left out of the output and the "
+        "summary: {}\n",
+        source, plan.dropped.size(), plan.dropped.size() == 1 ? "record" : "records",
+        some_ids(plan.dropped));
+  if (!plan.changed.empty())
+    std::cerr << fmt::format(
+        "note: `{}`: {} {} changed since {} scored (the row, a file it reads, or an option), "
+        "scored again: {}\n",
+        source, plan.changed.size(), plan.changed.size() == 1 ? "row" : "rows",
+        plan.changed.size() == 1 ? "it was" : "they were", some_ids(plan.changed));
+}
+
+// The records of an earlier run that still hold, one slot per dataset row (empty: score it).
+std::vector<std::optional<nlohmann::ordered_json>> resumed_records(
+    const score::Dataset& dataset, const score::RecordOutput& output, const ScoreArgs& args) {
+  if (!output.resumable())
+    throw InputError(
+        {args.output, 0, 0},
+        fmt::format("--resume needs a regular file to resume into; `{}` is not one", args.output));
+  const std::string source = output.resume_source();
+  if (source != args.output)
+    std::cerr << fmt::format("note: resuming from `{}`, left by an interrupted run\n", source);
+  score::ResumePlan plan = score::plan_resume(dataset, score::read_prior_output(source).records);
+  note_resume(plan, source);
+  for (auto& record : plan.kept)
+    if (record && args.no_time) record->erase("time_ms");
+  return std::move(plan.kept);
+}
+
+// A run without --resume starts afresh, but its user may have meant to continue the last one.
+void note_stale_partial(const score::RecordOutput& output, const std::string& path) {
+  std::error_code ec;
+  const std::string partial = score::RecordOutput::partial_path_of(path);
+  if (output.resumable() && fs::exists(partial, ec))
+    std::cerr << fmt::format(
+        "note: replacing `{}`, left by an interrupted run (--resume would continue it)\n", partial);
+}
+
+void write_summary(const ScoreArgs& args, const score::Summary& summary,
+                   const std::vector<std::string>& inputs) {
+  if (args.summary == "none") return;
+  const std::string text = render_summary(summary, args.summary);
+  if (args.summary_out.empty()) {
+    write_stdout(text);
+    finish_stdout();
+  } else {
+    write_output_file(args.summary_out, text, inputs, "--summary-out");
+  }
+}
+
+int run_score(const ScoreArgs& args) {
+  score::check_group_by(args.group_by, "--group-by");
+  check_option_combinations(args);
+  score::Dataset dataset = score::load_dataset(args.dataset);
+  score::check_group_by_rows(args.group_by, dataset, "--group-by");
+  const score::ScoreOptions options = score_options(args);
+  const std::vector<std::string> inputs = score::hash_inputs(dataset, options);
+  score::RecordOutput output(args.output);
+  refuse_overwrites(args, output, inputs);
+
+  if (!args.resume) note_stale_partial(output, args.output);
+  std::vector<std::optional<nlohmann::ordered_json>> records =
+      args.resume ? resumed_records(dataset, output, args)
+                  : std::vector<std::optional<nlohmann::ordered_json>>(dataset.rows.size());
+  std::vector<std::string> lines(dataset.rows.size());  // the records as written, in row order
+  std::vector<std::string> kept;
+  std::vector<const score::DatasetRow*> todo;
+  std::vector<std::size_t> todo_index;  // the dataset row of each entry of `todo`
+  for (std::size_t i = 0; i < dataset.rows.size(); ++i) {
+    if (records[i]) {
+      lines[i] = records[i]->dump();
+      kept.push_back(lines[i]);
+    } else {
+      todo.push_back(&dataset.rows[i]);
+      todo_index.push_back(i);
+    }
+  }
+  output.start(kept);
+
   const score::Scorer scorer(options);
   const int jobs = args.jobs > 0
                        ? args.jobs
                        : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   ProgressBar bar(!args.quiet && ::isatty(STDERR_FILENO) == 1);
+  std::size_t emitted = 0;
   score::score_rows(
       scorer, todo, jobs,
       [&](const score::RowResult& result) {
-        nlohmann::ordered_json record = score::record_json(result, !args.no_time);
-        sink.write(record.dump());
-        records.push_back(std::move(record));
+        const std::size_t row = todo_index[emitted++];
+        records[row] = score::record_json(result, !args.no_time);
+        lines[row] = records[row]->dump();
+        output.append(lines[row]);
       },
       [&](std::size_t done, std::size_t total) { bar.update(done, total); });
   bar.clear();
 
-  const score::Summary summary = score::summarize(records, args.group_by);
-  if (args.summary != "none") {
-    const std::string text = render_summary(summary, args.summary);
-    if (args.summary_out.empty()) {
-      std::cout << text << std::flush;
-    } else {
-      std::ofstream out(args.summary_out, std::ios::binary | std::ios::trunc);
-      out << text;
-      if (!out)
-        throw InputError({args.summary_out, 0, 0},
-                         fmt::format("cannot write `{}`", args.summary_out));
-    }
-  }
+  output.finish(lines);
+  std::vector<nlohmann::ordered_json> in_order;
+  for (auto& record : records)
+    in_order.push_back(std::move(*record));
+  const score::Summary summary = score::summarize(in_order, args.group_by);
+  write_summary(args, summary, inputs);
   return score::summary_exit_code(summary) == 0 ? kExitGood : kExitNotGood;
 }
 

@@ -27,6 +27,10 @@
 #include "btcheck/sim/node_kind.hpp"
 #include "btcheck/sim/simulate.hpp"
 
+namespace btcheck {
+class AtomicOutputFile;  // btcheck/diagnostics/files.hpp
+}  // namespace btcheck
+
 namespace btcheck::score {
 
 // The outcome of one row: the simulator's four verdicts, `lint_error` for Code-BT input whose
@@ -82,6 +86,10 @@ std::string error_text(const InputError& error);
 struct DatasetRow {
   Row row;
   std::optional<std::string> error;
+  // A hash of the row as written (its JSONL line; a manifest row's JSON): part of input_hash.
+  std::uint64_t text_hash = 0;
+  // What the row's record depends on (see hash_inputs); empty until hash_inputs has run.
+  std::string input_hash;
 };
 
 struct Dataset {
@@ -93,8 +101,11 @@ struct Dataset {
 
 // A file whose first non-blank character is `[` is a manifest (one JSON array of rows), `{` a
 // JSONL file (one row per line; blank lines are skipped). Anything else, a missing or empty
-// file, a manifest that is not valid JSON, or no rows at all is an InputError. A bad row is
-// not: it becomes a DatasetRow with an error. Duplicate ids: the later rows are errors.
+// file (or one over kMaxDatasetBytes), a manifest that is not valid JSON, JSONL whose objects
+// are each spread over several lines (pretty-printed), or no rows at all is an InputError. A
+// bad row is not: it becomes a DatasetRow with an error. Duplicate ids: the later rows are
+// errors.
+inline constexpr std::size_t kMaxDatasetBytes = std::size_t{1} << 30;
 Dataset load_dataset(const std::string& path);
 Dataset parse_dataset(const std::string& text, const std::string& file);
 
@@ -120,8 +131,19 @@ struct RowResult {
   std::optional<SourceKind> source_kind;
   std::string domain, task;
   nlohmann::ordered_json meta = nlohmann::ordered_json::object();
+  std::string input_hash;  // the row's (DatasetRow::input_hash)
   double time_ms = 0;
 };
+
+// Sets every row's input_hash, the key --resume matches earlier records by (with the id): a
+// hash of the row as written, where it is (its records' messages name its line), the options
+// that change records (max_ticks, max_states, lint_trees; not memo_bytes, which changes only
+// the speed), and the path and content of every file the row reads: its tree, code or
+// response file, its session and the rounds that lists, its domain (or the session's), its
+// task and the BDDL activity a task overlay names. A file that cannot be read counts by its
+// error, so that its appearing later changes the hash. Returns the dataset file and every such
+// file, each once, sorted: the run's inputs, which no output may overwrite.
+std::vector<std::string> hash_inputs(Dataset& dataset, const ScoreOptions& options);
 
 class TaskCache;  // defined in src/score/scorer.cpp
 
@@ -151,8 +173,8 @@ void score_rows(const Scorer& scorer, const std::vector<const DatasetRow*>& rows
                 const std::function<void(std::size_t, std::size_t)>& progress = {});
 
 // The output record of a row (one JSON line): id, verdict, counts, initial_states, reasons,
-// findings, error, expected, match, mismatch, source, domain, task, meta and (with_time)
-// time_ms. Every key is always present (null when it does not apply).
+// findings, error, expected, match, mismatch, source, domain, task, meta, input_hash and
+// (with_time) time_ms. Every key is always present (null when it does not apply).
 nlohmann::ordered_json record_json(const RowResult& result, bool with_time);
 
 // An earlier run's output, for --resume: its records and the byte length of the complete
@@ -163,6 +185,53 @@ struct PriorOutput {
   std::uintmax_t complete_bytes = 0;
 };
 PriorOutput read_prior_output(const std::string& path);
+
+// What a resumed run keeps of an earlier output: a record is kept when a row of the dataset has
+// its id and its input_hash (the row and every file it reads are as they were), and that row is
+// not scored again. Every other row is scored; every other record is dropped.
+struct ResumePlan {
+  std::vector<std::optional<nlohmann::ordered_json>> kept;  // one per dataset row
+  std::vector<std::string> changed;  // rows with a record of their id that is out of date
+  std::vector<std::string> dropped;  // records whose id no row of the dataset has
+};
+ResumePlan plan_resume(const Dataset& dataset, std::vector<nlohmann::ordered_json> records);
+
+// Where a run's records go: nowhere (""), stdout ("-"), straight into a device or pipe, or a
+// file. A file is never written in place: the records stream into `FILE.partial` beside it,
+// each written through (flushed) as it comes, and when the run completes FILE is replaced
+// atomically by all records in dataset order and the partial file removed. A killed run
+// leaves FILE as it was and the partial file with every record finished so far, which
+// --resume continues from. Write errors are InputErrors naming the file.
+class RecordOutput {
+ public:
+  explicit RecordOutput(std::string path);
+  ~RecordOutput();
+  RecordOutput(const RecordOutput&) = delete;
+  RecordOutput& operator=(const RecordOutput&) = delete;
+
+  static std::string partial_path_of(const std::string& path);
+  bool resumable() const { return kind_ == Kind::file; }
+  // The files a run writes (the output and its partial file), for refusing one that is an input.
+  std::vector<std::string> written_files() const;
+  // What --resume reads: the partial file of an interrupted run when there is one, else FILE.
+  std::string resume_source() const;
+
+  // Starts the stream with `kept` (lines of an earlier run): the partial file is replaced
+  // atomically by them, so that an interruption never loses a kept record.
+  void start(const std::vector<std::string>& kept);
+  void append(const std::string& line);
+  // `lines`: every record of the run in dataset order (what a file is replaced with).
+  void finish(const std::vector<std::string>& lines);
+
+ private:
+  enum class Kind : uint8_t { none, standard_output, stream, file };
+  void write_partial(std::string_view bytes);
+
+  std::string path_;
+  Kind kind_ = Kind::none;
+  int partial_fd_ = -1;
+  std::unique_ptr<AtomicOutputFile> stream_;  // Kind::stream
+};
 
 // Summary over records (as record_json writes them, also those of an earlier run).
 struct VerdictCounts {
@@ -196,6 +265,10 @@ struct Summary {
 // The group-by fields: `meta.NAME`, `expected`, `source`, `domain`, `task`. Anything else is an
 // InputError at `option` with a did-you-mean.
 void check_group_by(const std::vector<std::string>& fields, const std::string& option);
+// Refuses a `meta.NAME` field that no readable row of `dataset` has, with a did-you-mean over
+// the rows' own meta keys: a misspelt field would put every row in `(none)` without a word.
+void check_group_by_rows(const std::vector<std::string>& fields, const Dataset& dataset,
+                         const std::string& option);
 Summary summarize(const std::vector<nlohmann::ordered_json>& records,
                   const std::vector<std::string>& group_by);
 
