@@ -2,8 +2,11 @@
 // records (byte-identical for any --jobs with --no-time), --resume after an interrupted run,
 // and the exit codes (0 all expectations met, 1 some not, 2 unusable input or options).
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -269,6 +272,280 @@ TEST(CliScore, SummaryOutWritesTheFile) {
   EXPECT_EQ(slurp(out).rfind("4 rows · pass rate 50.0% (2 good)\n\n| group | rows |", 0), 0u)
       << slurp(out);
   fs::remove(out);
+}
+
+// ------------------------------------------------------------------------------------------
+// Resume, output files, write errors (issue 13)
+
+// A scratch folder with a dataset of door rows (absolute paths, so the dataset can live here),
+// removed when the test ends.
+class ScoreScratch {
+ public:
+  explicit ScoreScratch(const std::string& name) : dir_(temp_file(name)) {
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  ~ScoreScratch() {
+    std::error_code ec;
+    fs::remove_all(dir_, ec);
+  }
+  ScoreScratch(const ScoreScratch&) = delete;
+  ScoreScratch& operator=(const ScoreScratch&) = delete;
+
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  void write(const std::string& name, const std::string& text) const {
+    std::ofstream(dir_ / name, std::ios::binary) << text;
+  }
+
+ private:
+  fs::path dir_;
+};
+
+const std::string kDoorDir = std::string(BTCHECK_SOURCE_DIR) + "/fixtures/sim/door/";
+
+// A JSONL row of the door domain; `dir` holds domain.json and task.json.
+std::string door_row(const std::string& id, const std::string& tree,
+                     const std::string& expected = "good", const std::string& dir = kDoorDir) {
+  return "{\"id\": \"" + id + "\", \"tree\": \"" + tree + "\", \"domain\": \"" + dir +
+         "domain.json\", \"task\": \"" + dir + "task.json\", \"expected\": \"" + expected + "\"}\n";
+}
+
+std::string five_rows() {
+  std::string text;
+  for (int i = 1; i <= 5; ++i)
+    text += door_row("r" + std::to_string(i), kDoorDir + "jam_handled.xml");
+  return text;
+}
+
+std::size_t line_count(const std::string& text) {
+  return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+}
+
+// The records a fresh run writes for the dataset, to compare a resumed output with.
+std::string fresh_records(const ScoreScratch& scratch, const std::string& dataset) {
+  const std::string out = scratch.path("fresh.jsonl");
+  run_cli({"score", dataset, "-o", out, "--no-time", "--summary", "none"});
+  const std::string records = slurp(out);
+  fs::remove(out);
+  return records;
+}
+
+const std::string kFiveGood =
+    "5 rows · pass rate 100.0% (5 good)\n"
+    "\n"
+    "group  rows  good  bad_logic  unreachable  stuck  lint_error  error  pass rate\n"
+    "all       5     5          0            0      0           0      0     100.0%\n"
+    "\n"
+    "expected × actual (5 rows with an expected verdict):\n"
+    "expected \\ actual  good  bad_logic  unreachable  stuck  lint_error  error  rows  matched\n"
+    "good                  5          0            0      0           0      0     5   100.0%\n"
+    "verdict accuracy 5/5 (100.0%) · full match (verdict, counts, reason) 5/5 (100.0%)\n";
+
+TEST(CliScore, ResumeDropsTheRecordsOfRowsThatLeftTheDataset) {
+  const ScoreScratch scratch("left");
+  const std::string dataset = scratch.path("d.jsonl"), out = scratch.path("out.jsonl");
+  scratch.write("d.jsonl", five_rows() + "{broken\n");
+  CliRun run = run_cli({"score", dataset, "-o", out, "--no-time", "--summary", "none"});
+  EXPECT_EQ(run.exit_code, 1) << run.err;  // the unreadable line never passes
+  EXPECT_EQ(line_count(slurp(out)), 6u);
+  scratch.write("d.jsonl", five_rows());  // the broken line is gone
+  run = run_cli({"score", dataset, "-o", out, "--no-time", "--resume"});
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_EQ(run.out, kFiveGood);
+  EXPECT_EQ(run.err, "note: `" + out +
+                         "`: 1 record of rows no longer in the dataset left out of the output "
+                         "and the summary: `line 6`\n");
+  EXPECT_EQ(slurp(out), fresh_records(scratch, dataset));
+  EXPECT_EQ(line_count(slurp(out)), 5u);
+  EXPECT_FALSE(fs::exists(out + ".partial"));
+}
+
+TEST(CliScore, ResumeScoresAgainTheRowsWhoseContentOrFilesChanged) {
+  const ScoreScratch scratch("changed");
+  const std::string dataset = scratch.path("d.jsonl"), out = scratch.path("out.jsonl");
+  const std::string tree = scratch.path("t.xml");
+  fs::copy_file(kDoorDir + "jam_handled.xml", tree);
+  const auto rows = [&](const std::string& second_expected) {
+    return door_row("r1", kDoorDir + "jam_handled.xml") +
+           door_row("r2", kDoorDir + "jam_handled.xml", second_expected) + door_row("r3", tree);
+  };
+  scratch.write("d.jsonl", rows("good"));
+  ASSERT_EQ(run_cli({"score", dataset, "-o", out, "--no-time", "-q"}).exit_code, 0);
+  // r2's row changes (its expectation), r3's tree changes on disk: both are scored again.
+  scratch.write("d.jsonl", rows("bad_logic"));
+  fs::copy_file(kDoorDir + "jam_unhandled.xml", tree, fs::copy_options::overwrite_existing);
+  const CliRun run =
+      run_cli({"score", dataset, "-o", out, "--no-time", "--resume", "--summary", "none"});
+  EXPECT_EQ(run.exit_code, 1) << run.err;
+  EXPECT_EQ(run.err, "note: `" + out +
+                         "`: 2 rows changed since they were scored (the row, a file it reads, or "
+                         "an option), scored again: `r2`, `r3`\n");
+  const std::string records = slurp(out);
+  EXPECT_EQ(records, fresh_records(scratch, dataset));
+  std::istringstream in(records);
+  std::vector<nlohmann::json> lines;
+  for (std::string line; std::getline(in, line);)
+    lines.push_back(nlohmann::json::parse(line));
+  ASSERT_EQ(lines.size(), 3u);
+  EXPECT_EQ(lines[1]["expected"]["verdict"], "bad_logic");
+  EXPECT_EQ(lines[1]["mismatch"], "expected bad_logic, got good");
+  EXPECT_EQ(lines[2]["verdict"], "bad_logic");
+  // An option that changes records (here the tick bound) is part of the key too.
+  const CliRun ticks = run_cli({"score", dataset, "-o", out, "--no-time", "--resume", "--max-ticks",
+                                "50", "--summary", "none"});
+  EXPECT_EQ(ticks.err, "note: `" + out +
+                           "`: 3 rows changed since they were scored (the row, a file it reads, "
+                           "or an option), scored again: `r1`, `r2`, `r3`\n");
+}
+
+TEST(CliScore, ResumeContinuesFromThePartialFileOfAKilledRun) {
+  const ScoreScratch scratch("killed");
+  const std::string dataset = scratch.path("d.jsonl"), out = scratch.path("out.jsonl");
+  scratch.write("d.jsonl", five_rows());
+  const std::string records = fresh_records(scratch, dataset);
+  // A killed run: the output as an earlier run left it, and two records and a half in the
+  // partial file.
+  scratch.write("out.jsonl", "{\"id\":\"old\",\"verdict\":\"good\"}\n");
+  std::size_t cut = records.find('\n', records.find('\n') + 1) + 1;
+  scratch.write("out.jsonl.partial", records.substr(0, cut + 40));
+  const CliRun run = run_cli({"score", dataset, "-o", out, "--no-time", "--resume"});
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_EQ(run.out, kFiveGood);
+  EXPECT_EQ(run.err, "note: resuming from `" + out + ".partial`, left by an interrupted run\n");
+  EXPECT_EQ(slurp(out), records);
+  EXPECT_FALSE(fs::exists(out + ".partial"));
+  // Without --resume a partial file is replaced, and said so.
+  scratch.write("out.jsonl.partial", records.substr(0, cut));
+  const CliRun fresh = run_cli({"score", dataset, "-o", out, "--no-time", "--summary", "none"});
+  EXPECT_EQ(fresh.exit_code, 0);
+  EXPECT_EQ(fresh.err, "note: replacing `" + out +
+                           ".partial`, left by an interrupted run (--resume would continue it)\n");
+  EXPECT_EQ(slurp(out), records);
+  EXPECT_FALSE(fs::exists(out + ".partial"));
+}
+
+TEST(CliScore, AFailedRunLeavesTheOutputAsItWas) {
+  const ScoreScratch scratch("failed");
+  const std::string dataset = scratch.path("d.jsonl"), out = scratch.path("out.jsonl");
+  scratch.write("d.jsonl", five_rows());
+  scratch.write("out.jsonl", "earlier\n");
+  // The partial file on a full disk: the first record cannot be written.
+  fs::create_symlink("/dev/full", out + ".partial");
+  const CliRun run = run_cli({"score", dataset, "-o", out, "--summary", "none"});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_EQ(run.err, "note: replacing `" + out +
+                         ".partial`, left by an interrupted run (--resume would continue it)\n" +
+                         out + ".partial: error: cannot write `" + out +
+                         ".partial`: No space left on device\n");
+  EXPECT_EQ(slurp(out), "earlier\n");
+}
+
+TEST(CliScore, WriteErrorsExitTwo) {
+  CliRun run = run_cli({"score", kClean, "-o", "/dev/full", "--summary", "none"});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_EQ(run.err, "/dev/full: error: cannot write `/dev/full`: No space left on device\n");
+  run = run_cli({"score", kClean, "--summary-out", "/dev/full"});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_EQ(run.err, "/dev/full: error: cannot write `/dev/full`: No space left on device\n");
+  // stdout on a full disk: the summary, and the records of -o -.
+  for (const std::string options : {"", " -o - --summary none"}) {
+    const std::string err = temp_file("full.err").string();
+    const std::string command = "cd " + btcheck::testing::shell_quote(BTCHECK_SOURCE_DIR) + " && " +
+                                btcheck::testing::shell_quote(BTCHECK_BINARY) + " score " + kClean +
+                                options + " >/dev/full 2>" + err;
+    const int status = std::system(command.c_str());
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 2) << options;
+    EXPECT_EQ(slurp(err), "<stdout>: error: cannot write the output: No space left on device\n");
+    fs::remove(err);
+  }
+  // --resume into a device is refused: there is nothing to read back, nothing to replace.
+  run = run_cli({"score", kClean, "-o", "/dev/null", "--resume"});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_EQ(run.err,
+            "/dev/null: error: --resume needs a regular file to resume into; `/dev/null` is not "
+            "one\n");
+}
+
+TEST(CliScore, OutputsThatAreInputsAreRefused) {
+  const ScoreScratch scratch("inputs");
+  const std::string dataset = scratch.path("d.jsonl");
+  const std::string tree = scratch.path("t.xml");
+  // Copies: were a refusal to fail, the test must not destroy the fixtures.
+  fs::copy_file(kDoorDir + "jam_handled.xml", tree);
+  fs::copy_file(kDoorDir + "domain.json", scratch.path("domain.json"));
+  fs::copy_file(kDoorDir + "task.json", scratch.path("task.json"));
+  const std::string rows = door_row("r1", tree, "good", scratch.path(""));
+  scratch.write("d.jsonl", rows);
+  fs::create_symlink("d.jsonl", scratch.path("link.jsonl"));
+  fs::create_hard_link(tree, scratch.path("hard.xml"));
+  const auto refused = [&](std::vector<std::string> args, const std::string& message) {
+    args.insert(args.begin(), {"score", dataset});
+    const CliRun run = run_cli(args);
+    EXPECT_EQ(run.exit_code, 2) << message;
+    EXPECT_EQ(run.err, message + "\n  help: write the output to a new file\n");
+    EXPECT_EQ(slurp(dataset), rows);
+  };
+  const std::string same = " would overwrite an input: it is the same file as `";
+  refused({"-o", dataset},
+          dataset + ": error: --output `" + dataset + "` would overwrite an input of this run");
+  const std::string other_spelling = scratch.path("./d.jsonl");
+  refused({"-o", other_spelling}, other_spelling + ": error: --output `" + other_spelling + "`" +
+                                      same + dataset + "` (an input of this run)");
+  const std::string link = scratch.path("link.jsonl");
+  refused({"-o", link},
+          link + ": error: --output `" + link + "`" + same + dataset + "` (an input of this run)");
+  const std::string hard = scratch.path("hard.xml");
+  refused({"-o", hard},
+          hard + ": error: --output `" + hard + "`" + same + tree + "` (an input of this run)");
+  const std::string task = scratch.path("task.json"), domain = scratch.path("domain.json");
+  refused({"-o", task},
+          task + ": error: --output `" + task + "` would overwrite an input of this run");
+  refused({"--summary-out", domain},
+          domain + ": error: --summary-out `" + domain + "` would overwrite an input of this run");
+  EXPECT_EQ(slurp(task), slurp(kDoorDir + "task.json"));
+  EXPECT_EQ(slurp(domain), slurp(kDoorDir + "domain.json"));
+  // The partial file beside the output is written too.
+  scratch.write("out.jsonl.partial", rows);
+  const std::string partial_dataset = scratch.path("out.jsonl.partial");
+  CliRun run = run_cli({"score", partial_dataset, "-o", scratch.path("out.jsonl")});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_EQ(run.err.substr(0, run.err.find('\n')), partial_dataset + ": error: --output `" +
+                                                       partial_dataset +
+                                                       "` would overwrite an input of this run");
+  EXPECT_EQ(slurp(partial_dataset), rows);
+  // The two outputs are not one file, also before either exists.
+  const std::string out = scratch.path("out.jsonl");
+  run = run_cli({"score", dataset, "-o", out, "--summary-out", scratch.path("./out.jsonl")});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_EQ(run.err, scratch.path("./out.jsonl") + ": error: --summary-out `" +
+                         scratch.path("./out.jsonl") + "` is the same file as `" + out +
+                         "`, which --output writes: one would overwrite the other\n"
+                         "  help: give the summary and the records different files\n");
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(CliScore, AGroupByFieldNoRowHasIsAnError) {
+  const CliRun run = run_cli({"score", kDataset, "--group-by", "meta.modle"});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_EQ(run.out, "");
+  EXPECT_EQ(run.err,
+            "--group-by: error: no row of `fixtures/score/dataset.jsonl` has the group-by field "
+            "`meta.modle`; did you mean `meta.model`?\n"
+            "  help: the rows' meta fields: meta.method, meta.model\n");
+}
+
+TEST(CliScore, PrettyPrintedJsonlGetsOneMessage) {
+  const ScoreScratch scratch("pretty");
+  scratch.write("p.jsonl", "{\n  \"id\": \"a\",\n  \"tree\": \"t.xml\"\n}\n");
+  const std::string dataset = scratch.path("p.jsonl");
+  const CliRun run = run_cli({"score", dataset});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_EQ(run.err, dataset + ":1:1: error: `" + dataset +
+                         "` holds one JSON object spread over lines 1 to 4, not JSON Lines (one "
+                         "row object per line)\n"
+                         "  help: write each row on one line (`jq -c . FILE` does), or make the "
+                         "file a manifest: a JSON array of rows\n");
 }
 
 }  // namespace

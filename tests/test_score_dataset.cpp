@@ -204,6 +204,44 @@ TEST(ScoreDataset, ABomIsSkipped) {
   EXPECT_FALSE(dataset.rows[0].error);
 }
 
+TEST(ScoreDataset, PrettyPrintedJsonlIsOneError) {
+  const std::string help_free =
+      "data/x.jsonl:2:1: `data/x.jsonl` holds one JSON object spread over lines 2 to 5, not "
+      "JSON Lines (one row object per line)";
+  EXPECT_EQ(dataset_error("\n{\n  \"id\": \"a\",\n  \"why\": \"{ \\\" }\"\n}\n"), help_free);
+  EXPECT_EQ(dataset_error("{\n  \"id\": \"a\"\n}\n{\"id\": \"b\"}\n{\n\"id\": \"c\"}"),
+            "data/x.jsonl:1:1: `data/x.jsonl` holds 3 JSON objects spread over several lines "
+            "each, the first over lines 1 to 3, not JSON Lines (one row object per line)");
+  try {
+    score::parse_dataset("{\n}\n", "p.jsonl");
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.help(),
+              "write each row on one line (`jq -c . FILE` does), or make the file a manifest: a "
+              "JSON array of rows");
+  }
+  // Not pretty-printed: a first line that is JSON, or text that is not a run of objects, keeps
+  // its per-row errors.
+  EXPECT_EQ(score::parse_dataset("{\"id\": 1}\n{\n}\n", "x.jsonl").rows.size(), 3u);
+  EXPECT_EQ(score::parse_dataset("{\n  \"id\": \"a\"\n} junk\n", "x.jsonl").rows.size(), 3u);
+  EXPECT_EQ(score::parse_dataset("{\"a\": 1} {\n}\n", "x.jsonl").rows.size(), 2u);
+}
+
+TEST(ScoreDataset, LoadReadsThroughTheCappedReader) {
+  try {
+    score::load_dataset(kDir);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.message(), "`" + kDir + "` is a directory, not a dataset");
+  }
+  try {
+    score::load_dataset("/dev/null");  // a device: read until it ends, as a file
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.message(), "`/dev/null` is empty: a dataset has at least one row");
+  }
+}
+
 // ------------------------------------------------------------------------------------------
 // Scoring
 
@@ -415,6 +453,35 @@ TEST(ScoreSummary, CheckGroupByNamesTheField) {
   EXPECT_THROW(score::check_group_by({"meta."}, "g"), InputError);
 }
 
+TEST(ScoreSummary, AGroupByFieldNoRowHasIsRefused) {
+  const score::Dataset dataset = score::parse_dataset(
+      "{\"tree\": \"t.xml\", " + kDoor + ", \"meta\": {\"model\": \"m\", \"method\": \"x\"}}\n" +
+          "{\"tree\": \"t.xml\", " + kDoor +
+          ", \"meta\": {\"seed\": 3}}\n{\"meta\": {\"modle\": 1}}\n",
+      "d.jsonl");
+  EXPECT_NO_THROW(score::check_group_by_rows({"meta.model", "meta.seed", "expected", "task"},
+                                             dataset, "--group-by"));
+  try {
+    // The unreadable third row's meta does not count: it is not read.
+    score::check_group_by_rows({"meta.seed", "meta.modle"}, dataset, "--group-by");
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(to_string(e.where()), "--group-by");
+    EXPECT_EQ(e.message(),
+              "no row of `d.jsonl` has the group-by field `meta.modle`; did you mean "
+              "`meta.model`?");
+    EXPECT_EQ(e.help(), "the rows' meta fields: meta.method, meta.model, meta.seed");
+  }
+  const score::Dataset bare = score::parse_dataset("{\"tree\": \"t.xml\", " + kDoor + "}\n", "b");
+  try {
+    score::check_group_by_rows({"meta.model"}, bare, "--group-by");
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.message(), "no row of `b` has the group-by field `meta.model`");
+    EXPECT_EQ(e.help(), "the rows have no `meta`");
+  }
+}
+
 // ------------------------------------------------------------------------------------------
 // Reading an earlier output
 
@@ -444,6 +511,140 @@ TEST(ScorePriorOutput, DropsATornLastLineAndRefusesAForeignFile) {
   EXPECT_THROW(score::read_prior_output(path.string()), InputError);
   fs::remove(path);
   EXPECT_TRUE(score::read_prior_output(path.string()).records.empty());
+}
+
+// ------------------------------------------------------------------------------------------
+// The input hash and resuming
+
+// A scratch copy of the door domain, task and a tree, removed when the test ends.
+class DoorCopy {
+ public:
+  DoorCopy() : dir_(fs::temp_directory_path() / ("btcheck_hash_" + std::to_string(::getpid()))) {
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    const fs::path door = std::string(BTCHECK_SOURCE_DIR) + "/fixtures/sim/door";
+    for (const char* name : {"domain.json", "task.json", "jam_handled.xml"})
+      fs::copy_file(door / name, dir_ / name);
+  }
+  ~DoorCopy() {
+    std::error_code ec;
+    fs::remove_all(dir_, ec);
+  }
+  DoorCopy(const DoorCopy&) = delete;
+  DoorCopy& operator=(const DoorCopy&) = delete;
+
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+
+  // The input_hash of each row of `text`, a JSONL dataset in the copy's folder.
+  std::vector<std::string> hashes(const std::string& text,
+                                  const score::ScoreOptions& options = {}) const {
+    score::Dataset dataset = score::parse_dataset(text, path("d.jsonl"));
+    score::hash_inputs(dataset, options);
+    std::vector<std::string> out;
+    for (const auto& entry : dataset.rows)
+      out.push_back(entry.input_hash);
+    return out;
+  }
+
+ private:
+  fs::path dir_;
+};
+
+const std::string kCopyRow =
+    R"({"id": "a", "tree": "jam_handled.xml", "domain": "domain.json", "task": "task.json"})";
+
+TEST(ScoreInputs, TheHashFollowsTheRowAndEveryFileItReads) {
+  const DoorCopy copy;
+  const std::string other = R"({"id": "b", "tree": "other.xml", "domain": "domain.json", )"
+                            R"("task": "task.json"})";
+  const std::string text = kCopyRow + "\n" + other + "\n";
+  const std::vector<std::string> before = copy.hashes(text);
+  ASSERT_EQ(before.size(), 2u);
+  EXPECT_EQ(before[0].size(), 16u);
+  EXPECT_NE(before[0], before[1]);
+  EXPECT_EQ(copy.hashes(text), before);  // deterministic
+  // A tree changes on disk: only its row's hash changes. A missing file that appears counts.
+  std::ofstream(copy.path("jam_handled.xml"), std::ios::app) << "<!-- edited -->\n";
+  std::vector<std::string> after = copy.hashes(text);
+  EXPECT_NE(after[0], before[0]);
+  EXPECT_EQ(after[1], before[1]);
+  std::ofstream(copy.path("other.xml")) << "<root/>\n";
+  EXPECT_NE(copy.hashes(text)[1], before[1]);
+  // The domain and the task are read by both rows.
+  const std::vector<std::string> base = copy.hashes(text);
+  std::ofstream(copy.path("task.json"), std::ios::app) << "\n";
+  after = copy.hashes(text);
+  EXPECT_NE(after[0], base[0]);
+  EXPECT_NE(after[1], base[1]);
+  // The row's text, and its place (its records' messages name its line).
+  const std::vector<std::string> now = copy.hashes(text);
+  EXPECT_NE(copy.hashes(kCopyRow.substr(0, kCopyRow.size() - 1) + R"(, "why": "w"})" + "\n")[0],
+            now[0]);
+  EXPECT_NE(copy.hashes("\n" + text)[0], now[0]);
+  // Options that change records count; the memo budget, which changes only the speed, not.
+  score::ScoreOptions options;
+  options.max_ticks = 7;
+  EXPECT_NE(copy.hashes(text, options)[0], now[0]);
+  options = {};
+  options.lint_trees = false;
+  EXPECT_NE(copy.hashes(text, options)[0], now[0]);
+  options = {};
+  options.memo_bytes = 1;
+  EXPECT_EQ(copy.hashes(text, options)[0], now[0]);
+}
+
+TEST(ScoreInputs, TheInputsAreEveryFileRowsReadTransitively) {
+  // A Code-BT row with a session (its rounds) and a task overlay naming a BDDL activity.
+  const std::string dir = std::string(BTCHECK_SOURCE_DIR) + "/domains/household";
+  score::Dataset dataset = score::parse_dataset(
+      R"({"code": "activities/store_a_quilt/round2.py", )"
+      R"("session": "activities/store_a_quilt/session.json", "domain": "domain.json", )"
+      R"("task": "activities/store_a_quilt/task.json"})"
+      "\n{\"broken\n",
+      dir + "/d.jsonl");
+  const std::vector<std::string> files = score::hash_inputs(dataset, {});
+  const std::string activity =
+      fs::path(dir +
+               "/activities/store_a_quilt/../../../../../shared/fixtures/external/bddl/bddl/"
+               "activity_definitions/store_a_quilt/problem0.bddl")
+          .lexically_normal()
+          .string();
+  std::vector<std::string> expected{dir + "/d.jsonl",
+                                    dir + "/activities/store_a_quilt/round2.py",
+                                    dir + "/activities/store_a_quilt/session.json",
+                                    dir + "/activities/store_a_quilt/round1.py",
+                                    dir + "/domain.json",
+                                    dir + "/activities/store_a_quilt/task.json",
+                                    activity};
+  std::sort(expected.begin(), expected.end());
+  EXPECT_EQ(files, expected);
+  EXPECT_EQ(dataset.rows[1].input_hash.size(), 16u);  // unreadable rows are keyed too
+}
+
+TEST(ScoreResume, APlanKeepsOnlyTheRecordsThatStillHold) {
+  const DoorCopy copy;
+  score::Dataset dataset = score::parse_dataset(
+      kCopyRow + "\n" + R"({"id": "b", "tree_xml": "<root/>", "domain": "domain.json", )" +
+          R"("task": "task.json"})" +
+          "\n{\"id\": \"c\", \"tree_xml\": \"<x/>\", \"task\": \"t\"}\n",
+      copy.path("d.jsonl"));
+  score::hash_inputs(dataset, {});
+  const auto record = [](const std::string& id, const std::string& hash) {
+    nlohmann::ordered_json r{{"id", id}, {"verdict", "good"}};
+    if (!hash.empty()) r["input_hash"] = hash;
+    return r;
+  };
+  const score::ResumePlan plan =
+      score::plan_resume(dataset, {record("gone", "1"), record("b", dataset.rows[1].input_hash),
+                                   record("a", "0000000000000000"), record("c", ""),
+                                   record("gone", "2"), record("b", dataset.rows[1].input_hash)});
+  ASSERT_EQ(plan.kept.size(), 3u);
+  EXPECT_FALSE(plan.kept[0]);  // its key is out of date
+  ASSERT_TRUE(plan.kept[1]);
+  EXPECT_EQ((*plan.kept[1])["id"], "b");
+  EXPECT_FALSE(plan.kept[2]);  // written without a key (an older btcheck)
+  EXPECT_EQ(plan.changed, (std::vector<std::string>{"a", "c"}));  // in dataset order
+  EXPECT_EQ(plan.dropped, (std::vector<std::string>{"gone", "gone"}));
 }
 
 }  // namespace

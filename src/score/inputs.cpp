@@ -48,7 +48,7 @@ void add_overlay_names(const std::string& text, const std::string& path, FileFac
   if (first == std::string::npos || text[first] != '{') return;  // not a JSON task
   try {
     if (const auto overlay = domain::parse_bddl_overlay_json(text, path))
-      facts.names.push_back(overlay->bddl_path);
+      facts.names.push_back(fs::path(overlay->bddl_path).lexically_normal().string());
   } catch (const InputError&) {
     // As for a session: the task's digest covers what its error says.
   }
