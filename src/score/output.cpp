@@ -90,6 +90,7 @@ ResumePlan plan_resume(const Dataset& dataset, std::vector<Json> records) {
   }
   std::set<std::string> stale;  // ids of the dataset whose earlier record no longer holds
   for (Json& record : records) {
+    if (!is_record(record)) continue;  // read_prior_output lets none through; others may
     const std::string id = record["id"].get<std::string>();
     const std::string hash = input_hash_of(record);
     const auto row = hash.empty() ? row_of.end() : row_of.find({id, hash});
