@@ -238,8 +238,8 @@ TEST(CliScore, UnusableInputExitsTwo) {
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_EQ(run.out, "");
   EXPECT_EQ(run.err,
-            "fixtures/score/no_such.jsonl: error: cannot open `fixtures/score/no_such.jsonl`: no "
-            "such file\n");
+            "fixtures/score/no_such.jsonl: error: cannot open `fixtures/score/no_such.jsonl`: No "
+            "such file or directory\n");
   run = run_cli({"score", "fixtures/score/enter.py"});
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_EQ(run.err,
@@ -487,22 +487,22 @@ TEST(CliScore, OutputsThatAreInputsAreRefused) {
     EXPECT_EQ(slurp(dataset), rows);
   };
   const std::string same = " would overwrite an input: it is the same file as `";
-  refused({"-o", dataset},
-          dataset + ": error: --output `" + dataset + "` would overwrite an input of this run");
+  refused({"-o", dataset}, dataset + ": error: --output `" + dataset +
+                               "` would overwrite an input: it is an input of this run");
   const std::string other_spelling = scratch.path("./d.jsonl");
   refused({"-o", other_spelling}, other_spelling + ": error: --output `" + other_spelling + "`" +
-                                      same + dataset + "` (an input of this run)");
+                                      same + dataset + "`, an input of this run");
   const std::string link = scratch.path("link.jsonl");
   refused({"-o", link},
-          link + ": error: --output `" + link + "`" + same + dataset + "` (an input of this run)");
+          link + ": error: --output `" + link + "`" + same + dataset + "`, an input of this run");
   const std::string hard = scratch.path("hard.xml");
   refused({"-o", hard},
-          hard + ": error: --output `" + hard + "`" + same + tree + "` (an input of this run)");
+          hard + ": error: --output `" + hard + "`" + same + tree + "`, an input of this run");
   const std::string task = scratch.path("task.json"), domain = scratch.path("domain.json");
-  refused({"-o", task},
-          task + ": error: --output `" + task + "` would overwrite an input of this run");
-  refused({"--summary-out", domain},
-          domain + ": error: --summary-out `" + domain + "` would overwrite an input of this run");
+  refused({"-o", task}, task + ": error: --output `" + task +
+                            "` would overwrite an input: it is an input of this run");
+  refused({"--summary-out", domain}, domain + ": error: --summary-out `" + domain +
+                                         "` would overwrite an input: it is an input of this run");
   EXPECT_EQ(slurp(task), slurp(kDoorDir + "task.json"));
   EXPECT_EQ(slurp(domain), slurp(kDoorDir + "domain.json"));
   // The partial file beside the output is written too.
@@ -510,9 +510,9 @@ TEST(CliScore, OutputsThatAreInputsAreRefused) {
   const std::string partial_dataset = scratch.path("out.jsonl.partial");
   CliRun run = run_cli({"score", partial_dataset, "-o", scratch.path("out.jsonl")});
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_EQ(run.err.substr(0, run.err.find('\n')), partial_dataset + ": error: --output `" +
-                                                       partial_dataset +
-                                                       "` would overwrite an input of this run");
+  EXPECT_EQ(run.err.substr(0, run.err.find('\n')),
+            partial_dataset + ": error: --output `" + partial_dataset +
+                "` would overwrite an input: it is an input of this run");
   EXPECT_EQ(slurp(partial_dataset), rows);
   // The two outputs are not one file, also before either exists.
   const std::string out = scratch.path("out.jsonl");

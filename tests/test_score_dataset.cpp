@@ -193,7 +193,7 @@ TEST(ScoreDataset, AFileThatIsNoDatasetIsAnInputError) {
     score::load_dataset("fixtures/score/no_such.jsonl");
     ADD_FAILURE() << "no error";
   } catch (const InputError& e) {
-    EXPECT_EQ(e.message(), "cannot open `fixtures/score/no_such.jsonl`: no such file");
+    EXPECT_EQ(e.message(), "cannot open `fixtures/score/no_such.jsonl`: No such file or directory");
   }
 }
 

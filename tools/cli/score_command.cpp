@@ -110,26 +110,14 @@ bool same_output(const std::string& a, const std::string& b) {
   return !ec_a && !ec_b && path_a == path_b;
 }
 
-// refuse_output_over_input, worded for an output spelled as the input is: the shared layer's
-// message reads "it is (an input of this run)" then.
-void refuse_over_input(const std::string& file, const std::vector<std::string>& inputs,
-                       std::string_view option) {
-  std::error_code ec;
-  if (fs::is_regular_file(file, ec) && std::binary_search(inputs.begin(), inputs.end(), file))
-    throw InputError({file, 0, 0},
-                     fmt::format("{} `{}` would overwrite an input of this run", option, file),
-                     "write the output to a new file");
-  refuse_output_over_input(file, inputs, option);
-}
-
 // No output may replace an input (the dataset, a file a row reads) or the other output.
 // `inputs` is sorted.
 void refuse_overwrites(const ScoreArgs& args, const score::RecordOutput& records,
                        const std::vector<std::string>& inputs) {
   for (const std::string& file : records.written_files())
-    refuse_over_input(file, inputs, "--output");
+    refuse_output_over_input(file, inputs, "--output");
   if (args.summary_out.empty() || args.summary == "none") return;
-  refuse_over_input(args.summary_out, inputs, "--summary-out");
+  refuse_output_over_input(args.summary_out, inputs, "--summary-out");
   for (const std::string& file : records.written_files())
     if (same_output(args.summary_out, file))
       throw InputError({args.summary_out, 0, 0},
