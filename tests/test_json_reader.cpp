@@ -290,6 +290,29 @@ TEST(JsonErrors, DuplicateKeyNamesBothPlaces) {
                "duplicate key `name` (first at 4:6)");
 }
 
+TEST(JsonErrors, DuplicatesAreReportedInDocumentOrderInNestedObjectsToo) {
+  // `b` repeats before `a` does: the first duplicate written is reported, at its key.
+  expect_error([] { parse_domain_json("{\"domain\": \"d\", \"x\": {\"a\": 1, \"b\": 2,\n"
+                                      "\"b\": 3, \"a\": 4}}", "d.json"); },
+               "d.json:2:1", "duplicate key `b` (first at 1:31)");
+  expect_error([] { parse_domain_json("{\"domain\": \"d\", \"domain\": \"e\"}", "d.json"); },
+               "d.json:1:17", "duplicate key `domain` (first at 1:2)");
+}
+
+TEST(JsonErrors, AValueCountOverTheLimitIsRefusedBeforeMemoryGrows) {
+  // 2^22 values: the array itself and 2^22 - 1 zeros read; one more is refused at its place.
+  const std::size_t limit = std::size_t{1} << 22;
+  std::string text = "[0";
+  text.reserve(2 * limit + 4);
+  for (std::size_t i = 2; i < limit; ++i)
+    text += ",0";
+  expect_error([&] { parse_domain_json(text + "]", "big.json"); }, "big.json:1:1",
+               "a domain file must be a JSON object, got array");
+  expect_error([&] { parse_domain_json(text + ",0]", "big.json"); },
+               "big.json:1:" + std::to_string(2 * limit),
+               "the document has more than 4194304 values, the JSON size limit (docs/limits.md)");
+}
+
 TEST(JsonErrors, UnknownKeySuggestsTheClosestKey) {
   const std::string file = fixture("broken_unknown_key.domain.json");
   expect_error([&] { load_domain_json(file); }, file + ":6:6",

@@ -3,7 +3,8 @@
 #include "json/located_json.hpp"
 
 #include <iterator>
-#include <unordered_map>
+#include <algorithm>
+#include <optional>
 
 namespace btcheck::json {
 namespace {
@@ -105,6 +106,7 @@ struct SaxProblem {
   std::size_t offset = 0;
   std::string message;
   std::string help;
+  SourceLocation where;  // when known directly (a duplicate key), instead of `offset`
 };
 
 // Builds the DOM and the location index from SAX events, stopping (returning false) at the
@@ -138,15 +140,8 @@ class IndexingSax {
   bool key(string_t& k) {
     const std::size_t start = token_start();
     Frame& frame = frames_.back();
-    const TextPos pos = lines_.at(start);
-    if (const auto [it, fresh] = frame.seen.try_emplace(k, pos); !fresh) {
-      return fail(start,
-                  "duplicate key `" + k + "` (first at " + std::to_string(it->second.line) + ':' +
-                      std::to_string(it->second.column) + ')',
-                  "JSON parsers disagree on which value wins; keep exactly one");
-    }
     frame.key = std::move(k);
-    frame.key_pos = pos;
+    frame.key_pos = lines_.at(start);
     last_end_ = consumed_;
     return true;
   }
@@ -175,7 +170,6 @@ class IndexingSax {
     std::size_t ordinal;  // of the container in the index
     std::string key;      // objects: the member being read and where its key is
     TextPos key_pos;
-    std::unordered_map<std::string, TextPos> seen;  // objects: key -> where first written
   };
 
   // Where the token just lexed begins. Between the end of the previous token and this one valid
@@ -228,6 +222,11 @@ class IndexingSax {
 
   // Records the value's location and stores it in its parent; returns the stored value.
   Json* place(Json&& value) {
+    if (out_.index.size() >= kMaxValues) {
+      fail(token_start(), "the document has more than " + std::to_string(kMaxValues) +
+                              " values, the JSON size limit (docs/limits.md)");
+      return nullptr;
+    }
     const TextPos pos = lines_.at(token_start());
     IndexEntry entry;
     entry.offset = static_cast<std::uint32_t>(pos.offset);
@@ -255,10 +254,7 @@ class IndexingSax {
     return &f.node->back();
   }
 
-  bool scalar(Json&& value) {
-    place(std::move(value));
-    return true;
-  }
+  bool scalar(Json&& value) { return place(std::move(value)) != nullptr; }
 
   bool open(Json&& container) {
     if (frames_.size() >= kMaxDepth) {
@@ -267,20 +263,69 @@ class IndexingSax {
     }
     const std::size_t ordinal = out_.index.size();
     Json* node = place(std::move(container));
-    frames_.push_back(Frame{node, ordinal, {}, {}, {}});
+    if (node == nullptr) return false;
+    frames_.push_back(Frame{node, ordinal, {}, {}});
     return true;
   }
 
   bool close() {
-    const std::size_t ordinal = frames_.back().ordinal;
+    const Frame& frame = frames_.back();
+    const std::size_t ordinal = frame.ordinal;
     out_.index[ordinal].size = static_cast<std::uint32_t>(out_.index.size() - ordinal);
+    // Growth leaves up to half of a container unused; a finished one gives it back, so that
+    // memory stays proportional to the values read (docs/limits.md gives the factor).
+    if (frame.node->is_object()) {
+      if (!unique_keys(frame)) return false;
+      frame.node->get_ptr<Json::object_t*>()->shrink_to_fit();
+    } else {
+      frame.node->get_ptr<Json::array_t*>()->shrink_to_fit();
+    }
     frames_.pop_back();
     last_end_ = consumed_;
     return true;
   }
 
+  // Duplicate keys are found when their object is complete, by sorting its keys: a map of the
+  // keys seen so far would cost more memory than the object itself.
+  bool unique_keys(const Frame& frame) {
+    // ordered_map is a vector of members underneath; index it as one.
+    const Json::object_t::Container& members = *frame.node->get_ptr<const Json::object_t*>();
+    if (members.size() < 2) return true;
+    std::vector<std::uint32_t> order(members.size());
+    for (std::uint32_t i = 0; i < order.size(); ++i)
+      order[i] = i;
+    std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+      return members[a].first < members[b].first;
+    });
+    // The duplicate reported is the one written first: the smallest second occurrence.
+    std::optional<std::pair<std::uint32_t, std::uint32_t>> first_duplicate;  // (first, again)
+    for (std::size_t i = 1; i < order.size(); ++i)
+      if (members[order[i]].first == members[order[i - 1]].first &&
+          (!first_duplicate || order[i] < first_duplicate->second))
+        first_duplicate = std::pair{order[i - 1], order[i]};
+    if (!first_duplicate) return true;
+    const IndexEntry& first = member_entry(frame, first_duplicate->first);
+    const IndexEntry& again = member_entry(frame, first_duplicate->second);
+    problem_ = SaxProblem{0,
+                          "duplicate key `" + members[first_duplicate->second].first +
+                              "` (first at " + std::to_string(first.key_line) + ':' +
+                              std::to_string(first.key_column) + ')',
+                          "JSON parsers disagree on which value wins; keep exactly one",
+                          SourceLocation{{}, again.key_line, again.key_column}};
+    return false;
+  }
+
+  // The index entry of the object's `member`-th value: children follow their parent in
+  // document order, each subtree `size` entries long.
+  const IndexEntry& member_entry(const Frame& frame, std::uint32_t member) const {
+    std::size_t at = frame.ordinal + 1;
+    for (std::uint32_t i = 0; i < member; ++i)
+      at += out_.index[at].size;
+    return out_.index[at];
+  }
+
   bool fail(std::size_t offset, std::string message, std::string help = {}) {
-    if (!problem_) problem_ = SaxProblem{offset, std::move(message), std::move(help)};
+    if (!problem_) problem_ = SaxProblem{offset, std::move(message), std::move(help), {}};
     return false;
   }
 
@@ -321,8 +366,11 @@ ParsedJson parse_located_json(const std::string& text, const std::string& file) 
   }
   if (!ok || sax.problem()) {
     const SaxProblem problem =
-        sax.problem().value_or(SaxProblem{consumed, "JSON syntax error", {}});
-    throw InputError(location_of_offset(text, problem.offset, file), problem.message, problem.help);
+        sax.problem().value_or(SaxProblem{consumed, "JSON syntax error", {}, {}});
+    const SourceLocation where = problem.where.known()
+                                     ? SourceLocation{file, problem.where.line, problem.where.column}
+                                     : location_of_offset(text, problem.offset, file);
+    throw InputError(where, problem.message, problem.help);
   }
   return out;
 }

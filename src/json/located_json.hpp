@@ -38,6 +38,10 @@ inline constexpr std::size_t kMaxFileBytes = std::size_t{64} << 20;
 // Far deeper than the format needs (5 levels) and far below where nlohmann's recursive
 // copy/compare/dump overflow the stack (about 100,000 levels).
 inline constexpr std::size_t kMaxDepth = 64;
+// Values (scalars, arrays, objects) in one document. Parsing costs at most about 100 bytes per
+// value (the DOM, its index and a string's own heap block), so this bounds memory at about
+// 400 MiB whatever the shape; real files hold a few thousand (docs/limits.md).
+inline constexpr std::size_t kMaxValues = std::size_t{1} << 22;
 
 // One JSON value in document order. Offsets fit 32 bits because files are capped at 64 MiB.
 struct IndexEntry {
