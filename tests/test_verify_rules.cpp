@@ -100,7 +100,7 @@ INSTANTIATE_TEST_SUITE_P(
         RuleCase{"BT025", 3, "", Severity::error}, RuleCase{"BT026", 3, "", Severity::error},
         RuleCase{"BT027", 5, "", Severity::warning}, RuleCase{"BT028", 4, "", Severity::warning},
         RuleCase{"BT029", 4, "", Severity::warning}, RuleCase{"BT030", 4, "", Severity::warning},
-        RuleCase{"BT031", 1, "", Severity::warning}),
+        RuleCase{"BT031", 1, "", Severity::warning}, RuleCase{"BT032", 2, "", Severity::error}),
     [](const ::testing::TestParamInfo<RuleCase>& info) { return info.param.rule; });
 
 TEST(VerifyRules, MessagesNameTheFaultAndTheFix) {
@@ -116,6 +116,23 @@ TEST(VerifyRules, MessagesNameTheFaultAndTheFix) {
   EXPECT_EQ(cycle[0].message,
             "recursion among subtrees: `Main` -> `Loop` (SubTree at line 3) -> `Main` (SubTree at "
             "line 8)");
+}
+
+TEST(VerifyRules, AnExponentialSubTreeExpansionIsReportedQuickly) {
+  // 2^40 leaves: counted once per tree, not copy by copy (simulate refuses it as fast). Tree
+  // Ti has 3 + 2 * |Ti+1| nodes (its Sequence, two SubTree nodes and two copies): 4 * 2^40 - 3.
+  std::string xml = "<root BTCPP_format=\"4\" main_tree_to_execute=\"T0\">\n";
+  for (int i = 0; i < 40; ++i)
+    xml += "<BehaviorTree ID=\"T" + std::to_string(i) + "\"><Sequence><SubTree ID=\"T" +
+           std::to_string(i + 1) + "\"/><SubTree ID=\"T" + std::to_string(i + 1) +
+           "\"/></Sequence></BehaviorTree>\n";
+  xml += "<BehaviorTree ID=\"T40\"><AlwaysSuccess/></BehaviorTree></root>\n";
+  const auto found = of_rule(verify::lint_tree_text(xml, "d.xml").findings, "BT032");
+  ASSERT_EQ(found.size(), 1u);
+  EXPECT_EQ(found[0].message,
+            "main tree `T0` has 4398046511101 nodes once its SubTrees are expanded, more than the "
+            "1048576 btcheck simulates (BehaviorTree.CPP would build every copy)");
+  EXPECT_EQ(to_string(found[0].begin), "d.xml:2:1");
 }
 
 TEST(VerifyRules, GoodFixturesOfTheStaticRulesAreClean) {

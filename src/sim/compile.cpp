@@ -89,6 +89,7 @@ class Compiler {
 
   CompiledTree run() {
     const tree::BehaviorTree* main = main_tree();
+    refuse_oversized_expansion(*main);
     Scope root_scope{main->id, nullptr, false, {}};
     scopes_.push_back(&root_scope);
     for (const auto& [key, value] : problem_.task().blackboard) {
@@ -149,6 +150,23 @@ class Compiler {
                        fmt::format("main_tree_to_execute names `{}`, which is not a tree{}",
                                    document_.main_tree, did_you_mean(document_.main_tree, ids)));
     return main;
+  }
+
+  // Counted before anything is built (the same count lint's BT032 makes), so that a SubTree
+  // chain whose expansion is exponential is refused at once, not after a million nodes.
+  void refuse_oversized_expansion(const tree::BehaviorTree& main) const {
+    const tree::ExpandedSize size = tree::expanded_size(document_, main);
+    const auto count = [](std::uint64_t n) {
+      return n >= tree::ExpandedSize::kSaturated ? std::string("over 2^62") : std::to_string(n);
+    };
+    if (size.nodes > options_.max_nodes)
+      throw InputError(main.where, fmt::format("the tree has more than {} nodes once its "
+                                               "SubTrees are expanded ({})",
+                                               options_.max_nodes, count(size.nodes)));
+    if (size.depth > static_cast<std::uint64_t>(options_.max_depth))
+      throw InputError(main.where, fmt::format("the tree is deeper than {} levels once its "
+                                               "SubTrees are expanded ({})",
+                                               options_.max_depth, count(size.depth)));
   }
 
   int32_t new_node(const NodeKind* kind, int32_t parent, NodeInfo info) {

@@ -2,6 +2,7 @@
 // BT006 and BT017 (ports), BT007 (Parallel thresholds), BT008 (category tag), BT019 (Reactive
 // controls), BT020 (dead children), BT022 (depth), BT024-BT026 (domain APIs and objects).
 #include <algorithm>
+#include <map>
 #include <optional>
 #include <set>
 
@@ -486,7 +487,14 @@ class NodeChecks {
     if (follow > kMaxSubtreeFollow || has_script_conditions(node)) return Outcome::varies;
     if (node.category == CategoryTag::subtree) {
       const tree::BehaviorTree* target = c_.document().find_tree(node.subtree_id);
-      return target ? outcome(target->root, follow + 1) : Outcome::varies;
+      if (!target) return Outcome::varies;
+      // Once per tree: following every SubTree node anew is exponential in a diamond chain.
+      if (const auto it = tree_outcomes_.find(target); it != tree_outcomes_.end())
+        return it->second;
+      tree_outcomes_[target] = Outcome::varies;  // what recursion (BT013) sees
+      const Outcome o = outcome(target->root, follow + 1);
+      tree_outcomes_[target] = o;
+      return o;
     }
     const ResolvedNode r = c_.resolve(node);
     if (!r.builtin) return Outcome::varies;
@@ -553,6 +561,7 @@ class NodeChecks {
   }
 
   Checker& c_;
+  mutable std::map<const tree::BehaviorTree*, Outcome> tree_outcomes_;
   bool depth_reported_ = false;
 };
 

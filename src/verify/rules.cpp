@@ -131,6 +131,13 @@ const std::vector<RuleInfo>& tree_rules() {
        "With --task: the simulator's verdict over every initial state (a note when good, a "
        "warning otherwise), next to which BT027-BT029 are reported.",
        "Run `btcheck simulate` for the counterexample trace.", Severity::note},
+      {"BT032", "Tree too large once SubTrees are expanded",
+       "The main tree has more nodes (1,048,576) or levels (1,024) than btcheck simulates once "
+       "every <SubTree> is copied in, as BehaviorTree.CPP copies it: a chain of trees that each "
+       "use the next twice doubles at every level. `simulate` refuses such a tree.",
+       "Repeat work with <Repeat> or <RetryUntilSuccessful> instead of copies, or flatten the "
+       "SubTree chain.",
+       Severity::error},
   };
   return rules;
 }

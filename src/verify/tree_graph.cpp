@@ -1,7 +1,8 @@
 // Checks over the document as a whole: BT009-BT011 (main tree, duplicate IDs), BT012-BT014
 // (SubTree references, recursion, unused trees; Boost.Graph over trees), BT016 (include cycles;
-// Boost.Graph over files), BT021 (BTCPP_format).
+// Boost.Graph over files), BT021 (BTCPP_format), BT032 (the expanded tree's size).
 #include <algorithm>
+#include <cstdint>
 #include <map>
 #include <optional>
 
@@ -9,6 +10,7 @@
 #include <boost/graph/adjacency_list.hpp>
 #include <boost/graph/strong_components.hpp>
 
+#include "btcheck/sim/compiled_tree.hpp"
 #include "verify/checker.hpp"
 
 namespace btcheck::verify::detail {
@@ -111,6 +113,33 @@ void check_duplicates(Checker& c) {
   }
 }
 
+std::string count_text(std::uint64_t n) {
+  return n >= tree::ExpandedSize::kSaturated ? "more than 2^62" : std::to_string(n);
+}
+
+// BT032: the simulator's limits on the expanded tree (sim::CompileOptions), so that lint says
+// what simulate would refuse, and says it as fast.
+void check_expansion(Checker& c, const tree::BehaviorTree& main) {
+  const tree::ExpandedSize size = tree::expanded_size(c.document(), main);
+  const sim::CompileOptions limits;
+  const std::string help =
+      "every <SubTree> is a copy of its tree, so a tree used twice by a tree used twice ... "
+      "doubles at every level; repeat work with <Repeat> or <RetryUntilSuccessful>, or flatten "
+      "the SubTree chain";
+  if (size.nodes > limits.max_nodes)
+    c.add("BT032", Severity::error, main.where,
+          fmt::format("main tree {} has {} nodes once its SubTrees are expanded, more than the "
+                      "{} btcheck simulates (BehaviorTree.CPP would build every copy)",
+                      ticked(main.id), count_text(size.nodes), limits.max_nodes),
+          help);
+  else if (size.depth > static_cast<std::uint64_t>(limits.max_depth))
+    c.add("BT032", Severity::error, main.where,
+          fmt::format("main tree {} is {} levels deep once its SubTrees are expanded, more than "
+                      "the {} btcheck simulates",
+                      ticked(main.id), count_text(size.depth), limits.max_depth),
+          help);
+}
+
 void check_subtree_graph(Checker& c) {
   const tree::TreeDocument& doc = c.document();
   std::vector<std::string> ids;
@@ -144,8 +173,10 @@ void check_subtree_graph(Checker& c) {
     c.add("BT013", Severity::error, g[cycle.front()].where, "recursion among subtrees: " + path,
           "a tree cannot contain itself; repeat with <Repeat> or <RetryUntilSuccessful> instead");
   }
-  // Unused: trees of the linted file that the main tree does not reach.
   const auto main = vertex_of.find(doc.main_tree);
+  if (main != vertex_of.end() && cycles_of(g).empty())
+    check_expansion(c, *doc.find_tree(doc.main_tree));
+  // Unused: trees of the linted file that the main tree does not reach.
   if (main == vertex_of.end() || doc.files.empty()) return;
   std::vector<bool> reached(ids.size(), false);
   std::vector<Vertex> stack{main->second};

@@ -3,6 +3,7 @@
 // fill it; the simulator compiles it.
 #pragma once
 
+#include <cstdint>
 #include <map>
 #include <string>
 #include <vector>
@@ -108,6 +109,17 @@ struct TreeDocument {
 
   const BehaviorTree* find_tree(const std::string& id) const;
 };
+
+// A tree once every SubTree is copied into it, as BehaviorTree.CPP builds it (and the
+// simulator compiles it): its nodes (a SubTree node counts, and so does each copy) and levels.
+// Each tree is counted once, so an exponential expansion costs linear time; counts saturate at
+// kSaturated. A SubTree cycle (reported elsewhere) counts as nothing.
+struct ExpandedSize {
+  static constexpr std::uint64_t kSaturated = std::uint64_t{1} << 62;
+  std::uint64_t nodes = 0;
+  std::uint64_t depth = 0;
+};
+ExpandedSize expanded_size(const TreeDocument& document, const BehaviorTree& tree);
 
 struct ReadOptions {
   // Element nesting, <root> and <BehaviorTree> included: the most tinyxml2 9 (Debian 12) parses.
