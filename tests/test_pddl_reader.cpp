@@ -245,10 +245,18 @@ TEST(PddlReader, UntypedNamesAreObjects) {
   EXPECT_EQ(d.actions[0].params[0].type, "object");
 }
 
-TEST(PddlReader, PredicateAndActionMayShareAName) {
-  const Domain d = parse_domain_pddl(
-      "(define (domain doors) (:predicates (open))\n (:action open :effect (open)))", "d.pddl");
-  EXPECT_EQ(d.api_names(), (std::vector<std::string>{"open"}));
+TEST(PddlReader, AnActionNamedLikeAPredicateIsAnErrorWithBothPlaces) {
+  // A predicate is a condition too (PDDL's binding rule): a leaf <open/> would mean either.
+  try {
+    parse_domain_pddl(
+        "(define (domain doors) (:predicates (open))\n (:action open :effect (open)))", "d.pddl");
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "d.pddl:2:11: `open` is both an action and a predicate (declared at d.pddl:1:38); "
+              "with predicates usable as conditions, a leaf `<open/>` could mean either");
+    EXPECT_EQ(e.help(), "rename the action or the predicate, e.g. the action to `do-open`");
+  }
 }
 
 TEST(PddlReader, EmptyPreconditionAndEffect) {

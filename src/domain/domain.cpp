@@ -187,9 +187,10 @@ class Checker {
   };
   using Scope = std::vector<Bound>;
 
-  [[noreturn]] void fail(SourceLocation where, const std::string& message) const {
+  [[noreturn]] void fail(SourceLocation where, const std::string& message,
+                         std::string help = {}) const {
     if (where.file.empty()) where.file = file_;
-    throw InputError(std::move(where), message);
+    throw InputError(std::move(where), message, std::move(help));
   }
 
   static const SourceLocation& at(const SourceLocation& primary, const SourceLocation& fallback) {
@@ -641,14 +642,21 @@ void Checker::domain() {
   }
 
   // With the PDDL binding rule a predicate is a condition too, so it must not clash with a
-  // declared condition. A predicate and an action may share a name (PDDL's `open` action and
-  // `(open ?d)` predicate): a tree says which one it calls by the node's category.
+  // declared condition, nor with an action: a compact leaf `<open/>` (or a Code-BT call
+  // `open()`) would silently mean one of them.
   if (d_.predicates_are_conditions) {
     for (const auto& p : d_.predicates) {
       if (conditions.count(p.name) != 0) {
         fail(p.where, quoted(p.name) +
                           " is both a predicate and a condition; with predicates "
                           "usable as conditions, their names must differ");
+      }
+      if (const auto action = actions.find(p.name); action != actions.end()) {
+        fail(action->second,
+             quoted(p.name) + " is both an action and a predicate (declared at " +
+                 to_string(p.where) + "); with predicates usable as conditions, a leaf " +
+                 quoted("<" + p.name + "/>") + " could mean either",
+             "rename the action or the predicate, e.g. the action to `do-" + p.name + "`");
       }
     }
   }

@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <charconv>
 #include <functional>
+#include <map>
 #include <set>
 #include <unordered_map>
 
@@ -585,8 +586,45 @@ class Compiler {
 
 }  // namespace
 
+namespace {
+
+std::string lowered(std::string_view name) {
+  std::string out(name);
+  for (char& c : out)
+    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+  return out;
+}
+
+}  // namespace
+
+void check_api_names_against_node_kinds(const domain::Domain& domain,
+                                        const NodeKindRegistry& registry) {
+  std::map<std::string, std::string> kind_of_lowered;
+  for (const std::string& name : registry.names())
+    kind_of_lowered.emplace(lowered(name), name);
+  const auto check = [&](const std::string& name, const char* what, const SourceLocation& where) {
+    const auto kind = kind_of_lowered.find(lowered(name));
+    if (kind == kind_of_lowered.end()) return;
+    throw InputError(
+        where,
+        fmt::format("{} `{}` is named like the node type `{}`{}: a leaf <{}/> "
+                    "would be that node, not the {}",
+                    what, name, kind->second,
+                    name == kind->second ? "" : " (names are compared ignoring case)", name, what),
+        fmt::format("rename the {}, e.g. to `{}_api`", what, name));
+  };
+  for (const auto& c : domain.conditions)
+    check(c.name, "condition", c.where);
+  for (const auto& a : domain.actions)
+    check(a.name, "action", a.where);
+  if (domain.predicates_are_conditions)
+    for (const auto& p : domain.predicates)
+      check(p.name, "predicate", p.where);
+}
+
 CompiledTree compile_tree(const tree::TreeDocument& document, GroundProblem& problem,
                           const NodeKindRegistry& registry, const CompileOptions& options) {
+  check_api_names_against_node_kinds(problem.domain(), registry);
   Compiler compiler(document, problem, registry, options);
   return compiler.run();
 }

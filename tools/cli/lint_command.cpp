@@ -19,6 +19,7 @@
 #include "btcheck/diagnostics/diagnostics.hpp"
 #include "btcheck/domain/domain.hpp"
 #include "btcheck/report/diagnostics_report.hpp"
+#include "btcheck/sim/compiled_tree.hpp"
 #include "btcheck/verify/verify.hpp"
 #include "cli/cli.hpp"
 #include "cli/code_input.hpp"
@@ -172,7 +173,10 @@ LintContext load_context(const LintArgs& args) {
   } else if (!domain_path.empty()) {
     context.domain = domain::load_domain(domain_path);
   }
-  if (context.domain) context.tree_options.domain = &*context.domain;
+  if (context.domain) {
+    sim::check_api_names_against_node_kinds(*context.domain, sim::NodeKindRegistry::builtin());
+    context.tree_options.domain = &*context.domain;
+  }
   if (!args.model.empty()) context.tree_options.models = verify::load_node_models(args.model);
   context.tree_options.max_depth = args.max_depth;
   context.tree_options.include_roots = args.include_roots;

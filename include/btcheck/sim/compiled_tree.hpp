@@ -83,6 +83,13 @@ struct CompiledTree {
 CompiledTree compile_tree(const tree::TreeDocument& document, GroundProblem& problem,
                           const NodeKindRegistry& registry, const CompileOptions& options = {});
 
+// Throws InputError at the declaration when a condition, action or (with predicates usable as
+// conditions) predicate of `domain` is named like a node kind of `registry`, ignoring case
+// (PDDL names are case-insensitive): a leaf <Sequence/> or <sequence/> would silently mean
+// one of the two. compile_tree checks it; lint and convert call it for domains alone.
+void check_api_names_against_node_kinds(const domain::Domain& domain,
+                                        const NodeKindRegistry& registry);
+
 // What a node kind's configure() sees while its node is compiled.
 class ConfigureContext {
  public:
