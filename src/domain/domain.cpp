@@ -261,6 +261,7 @@ class Checker {
   void atom(const std::string& predicate, const std::vector<Term>& args,
             const SourceLocation& where, const Scope& scope) const;
   void formula(const Formula& f, Scope& scope, const SourceLocation& fallback) const;
+  void counting(const Formula& f, Scope& scope, const SourceLocation& where) const;
   void effects(const std::vector<Effect>& effects, Scope& scope,
                const SourceLocation& fallback) const;
   // Fails when `predicate` is a type trait, which `consequence` may not touch.
@@ -539,15 +540,13 @@ void Checker::formula(const Formula& f, Scope& scope, const SourceLocation& fall
       for (const auto& c : f.children)
         formula(c, scope, where);
       return;
-    case Formula::Kind::forall:
-    case Formula::Kind::exists:
     case Formula::Kind::at_most:
-    case Formula::Kind::at_least: {
+    case Formula::Kind::at_least:
+      counting(f, scope, where);
+      return;
+    case Formula::Kind::forall:
+    case Formula::Kind::exists: {
       children(1);
-      if ((f.kind == Formula::Kind::at_most || f.kind == Formula::Kind::at_least) && f.bound < 0) {
-        fail(where,
-             "negative bound " + std::to_string(f.bound) + " in `" + kind_name(f.kind) + "`");
-      }
       const std::size_t depth = scope.size();
       bind(scope, f.variables, where);
       formula(f.children[0], scope, where);
@@ -555,6 +554,39 @@ void Checker::formula(const Formula& f, Scope& scope, const SourceLocation& fall
       return;
     }
   }
+}
+
+// `(at-most K (?x - t) f)` counts the bindings that satisfy one formula; without variables,
+// `(at-most K f1 f2 ...)` counts the formulas that hold. Over a list the count ranges over
+// 0..n, so a bound that decides it without looking (at-most n or more, at-least 0 or more
+// than n) is refused as a mistake.
+void Checker::counting(const Formula& f, Scope& scope, const SourceLocation& where) const {
+  const std::string head =
+      std::string("`") + kind_name(f.kind) + " " + std::to_string(f.bound) + "`";
+  if (f.bound < 0)
+    fail(where, "negative bound " + std::to_string(f.bound) + " in `" + kind_name(f.kind) + "`");
+  const std::size_t n = f.children.size();
+  if (!f.variables.empty() && n != 1) {
+    fail(where, std::string("`") + kind_name(f.kind) + "` over variables takes exactly one " +
+                    "formula, but " + std::to_string(n) + " are given");
+  }
+  if (f.variables.empty()) {
+    if (n == 0) fail(where, head + " needs formulas to count");
+    const bool at_most = f.kind == Formula::Kind::at_most;
+    if (at_most ? static_cast<std::size_t>(f.bound) >= n
+                : f.bound == 0 || static_cast<std::size_t>(f.bound) > n) {
+      fail(where, head + " over " + std::to_string(n) + (n == 1 ? " formula" : " formulas") +
+                      (at_most || f.bound == 0 ? " always holds" : " never holds") +
+                      "; the bound must be " +
+                      (at_most ? "less than the number of formulas"
+                               : "between 1 and the number of formulas"));
+    }
+  }
+  const std::size_t depth = scope.size();
+  bind(scope, f.variables, where);
+  for (const auto& c : f.children)
+    formula(c, scope, where);
+  scope.resize(depth);
 }
 
 void Checker::not_a_trait(const std::string& predicate, const SourceLocation& where,

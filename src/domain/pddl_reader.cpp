@@ -1,6 +1,7 @@
 // A PDDL reader for the STRIPS/ADL subset btcheck simulates (typing, negative preconditions,
 // equality, disjunction, quantifiers, conditional effects) plus the counting extension
-// `(at-most K (?x - t) f)` / `(at-least K ...)`, and the conformant-planning `:init` forms
+// `(at-most K (?x - t) f)` / `(at-least K ...)` (also over a list of formulas,
+// `(at-most K f1 f2 ...)`), and the conformant-planning `:init` forms
 // `(unknown atom)` and `(oneof atom ...)`.
 //
 // Case: PDDL is case-insensitive, but the project rule is "IDs and names compare exactly as
@@ -98,6 +99,8 @@ class Parser : public SexprParser {
   void action(Domain& d);
   Term term();
   int bound(const Token& head);
+  Formula formula_after(const Token& open);
+  void counted(Formula& f, const std::string& kw);
   void effect(EffectScope& scope, std::vector<Effect>& groups);
   AtomTemplate atom_template(const Token& open, const Token& head);
   GroundAtom ground_atom(std::string_view context);
@@ -276,6 +279,36 @@ int Parser::bound(const Token& head) {
 Formula Parser::formula() {
   const Token open = lex_.next();
   if (!open.is(Token::Kind::lparen)) unexpected(open, "`(` to start a formula");
+  return formula_after(open);
+}
+
+// What `at-most K` / `at-least K` count, after the bound: `(?x - t ...) f`, the bindings of the
+// variables that satisfy f, or `f1 f2 ...`, the formulas that hold (docs/domain-format.md).
+// A variable list starts with a variable or is empty; anything else after `(` is a formula.
+void Parser::counted(Formula& f, const std::string& kw) {
+  const Token open =
+      expect_lparen("`(` to start the variable list or the first formula of `" + kw + "`");
+  const Token& first = lex_.peek();
+  if (first.is(Token::Kind::rparen) || (first.is(Token::Kind::symbol) && first.text[0] == '?')) {
+    f.variables = parameters("the variables of `" + kw + "`");
+    f.children.push_back(formula());
+    close("`" + kw + "` takes a variable list and exactly one formula");
+    return;
+  }
+  f.children.push_back(formula_after(open));
+  // `(x - t)` is an atom here: say what was probably meant.
+  for (const Term& t : f.children.front().args)
+    if (t.kind == Term::Kind::constant && t.name == "-")
+      throw InputError(t.where,
+                       "`-` cannot be an object name; to count over variables, write "
+                       "them with `?`: `(" +
+                           kw + " K (?x - type) formula)`");
+  while (!at_rparen())
+    f.children.push_back(formula());
+  lex_.next();
+}
+
+Formula Parser::formula_after(const Token& open) {
   Formula f;
   f.where = lex_.location(open);
   const Token head = lex_.next();
@@ -307,17 +340,16 @@ Formula Parser::formula() {
       fail(head, "`=` takes exactly two terms, but " + std::to_string(f.args.size()) +
                      (f.args.size() == 1 ? " is" : " are") + " given");
     }
-  } else if (kw == "forall" || kw == "exists" || kw == "at-most" || kw == "at-least") {
-    f.kind = kw == "forall"    ? Formula::Kind::forall
-             : kw == "exists"  ? Formula::Kind::exists
-             : kw == "at-most" ? Formula::Kind::at_most
-                               : Formula::Kind::at_least;
-    if (f.kind == Formula::Kind::at_most || f.kind == Formula::Kind::at_least)
-      f.bound = bound(head);
+  } else if (kw == "forall" || kw == "exists") {
+    f.kind = kw == "forall" ? Formula::Kind::forall : Formula::Kind::exists;
     expect_lparen("`(` to start the variable list of `" + kw + "`");
     f.variables = parameters("the variables of `" + kw + "`");
     f.children.push_back(formula());
     close("`" + kw + "` takes a variable list and exactly one formula");
+  } else if (kw == "at-most" || kw == "at-least") {
+    f.kind = kw == "at-most" ? Formula::Kind::at_most : Formula::Kind::at_least;
+    f.bound = bound(head);
+    counted(f, kw);
   } else if (kw == "<" || kw == ">" || kw == "<=" || kw == ">=") {
     fail(head, "numeric comparisons (" + show(head) + ") are not supported");
   } else if (kw == "when") {

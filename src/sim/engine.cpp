@@ -327,8 +327,11 @@ struct Evaluator {
         std::string list;
         for (const auto& h : holding)
           list += fmt::format("{}`{}`", list.empty() ? "" : ", ", h);
-        return fmt::format("`{}` is {}: {} of its cases hold{}{}", text(i),
-                           wanted_false ? "false" : "true", holding.size(),
+        // The count against the bound, then which cases make it (the ones to change).
+        return fmt::format("`{}` is {}: {} of its {} cases hold ({} {} {}){}{}", text(i),
+                           wanted_false ? "false" : "true", holding.size(), n.children,
+                           n.op == FormulaNode::Op::at_most ? "at most" : "at least", n.arg,
+                           n.op == FormulaNode::Op::at_most ? "may" : "must",
                            holding.empty() ? "" : ": ", list);
       }
     }

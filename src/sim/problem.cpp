@@ -281,7 +281,9 @@ void GroundProblem::emit_formula(const Formula& formula, Binding& binding) {
     case K::exists:
     case K::at_most:
     case K::at_least: {
-      // One child per binding of the quantified variables.
+      // One child per binding of the quantified variables and formula: a quantifier and the
+      // object form of counting have one formula; the list form of counting has no variables
+      // (one empty binding) and counts each of its formulas.
       std::vector<std::vector<int>> choices;
       for (const auto& v : formula.variables)
         choices.push_back(objects_of_type(v.type));
@@ -290,9 +292,11 @@ void GroundProblem::emit_formula(const Formula& formula, Binding& binding) {
         const std::size_t mark = binding.size();
         for (std::size_t i = 0; i < values.size(); ++i)
           binding.emplace_back(formula.variables[i].name, values[i]);
-        emit_formula(formula.children.at(0), binding);
+        for (const Formula& child : formula.children) {
+          emit_formula(child, binding);
+          ++count;
+        }
         binding.resize(mark);
-        ++count;
       });
       switch (formula.kind) {
         case K::forall:
