@@ -65,5 +65,27 @@ TEST(FailureHints, AReasonLeavesOutConstants) {
             "table)` is false (`put_on_table`, `drop_anywhere` can make it true)");
 }
 
+// An unreachable goal names every conjunct still to do, not only the first (nested
+// conjunctions and quantifiers too), each with what can make it true.
+TEST(FailureHints, AnUnreachableGoalNamesEveryUnmetAtom) {
+  const domain::Domain d = domain::parse_domain_pddl(kDomain, "hints.pddl");
+  const domain::Task t = domain::parse_task_pddl(
+      "(define (problem p) (:domain hints) (:objects crate - box football - ball)\n"
+      "  (:init (at crate table)) (:goal (and (at crate table)\n"
+      "  (forall (?o - box) (kicked ?o)) (kicked football) (at football shelf))))",
+      "p.pddl", d);
+  const tree::TreeDocument doc = tree::parse_tree_string(
+      "<root BTCPP_format=\"4\"><BehaviorTree ID=\"M\"><AlwaysSuccess/></BehaviorTree></root>",
+      "m.xml");
+  GroundProblem problem(d, t);
+  const SimulationResult result =
+      simulate(compile_tree(doc, problem, NodeKindRegistry::builtin()), {});
+  ASSERT_EQ(result.verdict, Verdict::unreachable);
+  EXPECT_EQ(result.counterexamples.at(0).reason,
+            "the root returned SUCCESS but the goal does not hold: `(kicked crate)` is false "
+            "(`kick` can make it true) and `(kicked football)` is false (`kick` can make it "
+            "true) and `(at football shelf)` is false (`drop_anywhere` can make it true)");
+}
+
 }  // namespace
 }  // namespace btcheck::sim

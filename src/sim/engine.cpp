@@ -168,6 +168,7 @@ namespace {
 struct Evaluator {
   const FormulaNode* nodes;
   const Engine& engine;
+  bool every_reason = false;  // explain(): every false conjunct, not only the first
 
   Truth eval(int32_t i, AtomId* unknown) const {
     const FormulaNode& n = nodes[i];
@@ -302,7 +303,15 @@ struct Evaluator {
       case FormulaNode::Op::conjunction:
       case FormulaNode::Op::disjunction: {
         const bool conj = n.op == FormulaNode::Op::conjunction;
-        // A false conjunction (true disjunction) has one child that decides it.
+        // A false conjunction (true disjunction) has one child that decides it; with
+        // every_reason a false conjunction lists each false child.
+        if (conj == wanted_false && every_reason && conj) {
+          std::string out;
+          for (int32_t c : children(i))
+            if (value_of(c) == Truth::false_)
+              out += (out.empty() ? "" : " and ") + explain(c, true);
+          if (!out.empty()) return out;
+        }
         if (conj == wanted_false) {
           for (int32_t c : children(i))
             if (value_of(c) == (wanted_false ? Truth::false_ : Truth::true_))
@@ -378,19 +387,25 @@ Truth Engine::evaluate(FormulaId formula, AtomId* first_unknown) const {
       break;
   }
 general:
-  Evaluator evaluator{problem().formula_nodes().data(), *this};
+  Evaluator evaluator{problem().formula_nodes().data(), *this, false};
   return evaluator.eval(formula, first_unknown);
 }
 
 std::string Engine::explain_false(FormulaId formula) const {
   if (formula == kNoFormula) return "the formula is true";
-  Evaluator evaluator{problem().formula_nodes().data(), *this};
+  Evaluator evaluator{problem().formula_nodes().data(), *this, false};
+  return evaluator.explain(formula, true);
+}
+
+std::string Engine::explain_every_false(FormulaId formula) const {
+  if (formula == kNoFormula) return "the formula is true";
+  Evaluator evaluator{problem().formula_nodes().data(), *this, true};
   return evaluator.explain(formula, true);
 }
 
 std::string formula_text(const Engine& engine, FormulaId formula) {
   if (formula == kNoFormula) return "(and)";
-  Evaluator evaluator{engine.problem().formula_nodes().data(), engine};
+  Evaluator evaluator{engine.problem().formula_nodes().data(), engine, false};
   return evaluator.text(formula);
 }
 

@@ -503,8 +503,9 @@ Counterexample witness(Explorer& explorer, const CompiledTree& tree, DecisionDia
                 ? fmt::format("`{}` at {} returned FAILURE", info.label, to_string(info.where))
                 : fmt::format("`{}` at {} failed: {}", info.label, to_string(info.where), why);
       } else if (stop.verdict == Verdict::unreachable) {
-        out.reason = fmt::format("the root returned {} but the goal does not hold: {}",
-                                 to_string(stop.root_status), engine.explain_false(problem.goal()));
+        out.reason =
+            fmt::format("the root returned {} but the goal does not hold: {}",
+                        to_string(stop.root_status), engine.explain_every_false(problem.goal()));
       } else if (stop.verdict == Verdict::stuck) {
         out.reason = stop.budget ? fmt::format("no result after {} ticks (--max-ticks)", ticks)
                      : stop.cycle_from_tick == stop.cycle_to_tick

@@ -114,6 +114,9 @@ class Engine {
   Truth evaluate(FormulaId formula, AtomId* first_unknown) const;
   // Why `formula` is false in the current state, e.g. "`(hand-empty)` is false".
   std::string explain_false(FormulaId formula) const;
+  // The same, but a false conjunction names every false conjunct rather than the first that
+  // decides it: for the goal, where each one is still to be done.
+  std::string explain_every_false(FormulaId formula) const;
   // Evaluates effect conditions; false when one is unknown (then *unknown is set).
   bool effects_decidable(const std::vector<GroundEffect>& effects, AtomId* unknown) const;
   void apply_effects(int32_t node, const std::vector<GroundEffect>& effects);
