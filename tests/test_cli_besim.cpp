@@ -32,14 +32,15 @@ TEST(CliBesim, LintFindsAnUnknownNodeWithADidYouMean) {
       run_cli({"lint", kWater + "bad_unknown_node.xml", "--domain", kWater + "besim_task.json"});
   EXPECT_EQ(run.exit_code, 1) << run.err;
   EXPECT_EQ(run.err, "");
-  EXPECT_EQ(run.out,
-            "fixtures/besim/water_plant/bad_unknown_node.xml:13:9: error[BT024]: unknown API "
-            "`can_is_full?`: neither a built-in node nor a condition or action of the domain; "
-            "did you mean `Can_is_full?`?\n"
-            "        <Condition instance_name=\"can_is_full?\"></Condition>\n"
-            "        ^\n"
-            "  help: a leaf must be a condition or action of the domain (--domain)\n"
-            "1 error, 0 warnings\n");
+  EXPECT_EQ(
+      run.out,
+      "fixtures/besim/water_plant/bad_unknown_node.xml:13:9: error[BT024]: unknown API "
+      "`can_is_full?`: neither a built-in node nor a condition or action of the domain; "
+      "did you mean `Can_is_full?`?\n"
+      "        <Condition class=\"can_is_full?\" instance_name=\"can_is_full?\"></Condition>\n"
+      "        ^\n"
+      "  help: a leaf must be a condition or action of the domain (--domain)\n"
+      "1 error, 0 warnings\n");
   const CliRun good =
       run_cli({"lint", kWater + "good.xml", "--domain", kWater + "besim_task.json"});
   EXPECT_EQ(good.exit_code, 0) << good.out << good.err;

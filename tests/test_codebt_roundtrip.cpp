@@ -341,7 +341,8 @@ TEST(CodeBtRoundTrip, RealTreesMadeOfSequencesAndFallbacks) {
   const int expressible = round_trip_documents(sources);
   // BehaviorTree.CPP and Nav2 trees use decorators and `{key}` ports; these are the project's own
   // fixtures and the external trees made only of Sequence, Fallback, leaves and SubTrees.
-  EXPECT_EQ(expressible, 20);
+  // (fixtures/trees/besim_plain.xml is one since its condition's ignored `class` is no port.)
+  EXPECT_EQ(expressible, 21);
 }
 
 TEST(CodeBtRoundTrip, BtGenBotTreesMadeOfSequencesAndFallbacks) {

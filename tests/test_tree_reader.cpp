@@ -437,8 +437,9 @@ TEST(TreeReader, BeSimulatorPlain) {
   EXPECT_EQ(cond.type, "cup_in_hand");
   EXPECT_EQ(cond.category, CategoryTag::condition);
   EXPECT_EQ(cond.name, "cup_in_hand");
-  ASSERT_EQ(cond.ports.size(), 1u);  // a condition's class is not its name: kept as a port
-  EXPECT_EQ(cond.ports[0].name, "class");
+  // BeSimulator looks a condition up by its instance_name and ignores its class: no port.
+  EXPECT_TRUE(cond.ports.empty());
+  EXPECT_TRUE(doc.problems.empty());  // recorded only for the verifier (lenient reading)
   const Node& pick = root.children[1].children[0];
   EXPECT_EQ(pick.type, "Pick");
   EXPECT_EQ(pick.category, CategoryTag::action);
@@ -460,6 +461,56 @@ TEST(TreeReader, BeSimulatorWrapper) {
   EXPECT_EQ(doc.trees[0].root.children[1].type, "Enter");
   expect_string_error("<Sequence>\n  <Action instance_name=\"x\"/>\n</Sequence>",
                       "BeSimulator <Action> needs a `class` attribute", 2, 3);
+}
+
+// BeSimulator's published trees (BTSIMBENCH) put `class` on every node; its loader chooses a
+// control by its tag and a condition by its instance_name, so those classes are no ports.
+TEST(TreeReader, BeSimulatorPublishedStyleClassIsNoPort) {
+  const std::string xml =
+      "<Sequence class=\"SequenceNode\" instance_name=\"main\">\n"
+      "  <Fallback class=\"SequenceNode\" instance_name=\"f\">\n"
+      "    <Condition class=\"IsNear?\" instance_name=\"IsNear?\"></Condition>\n"
+      "    <Condition class=\"Other?\" instance_name=\"Held?\"></Condition>\n"
+      "    <Action class=\"move\" instance_name=\"go\"></Action>\n"
+      "  </Fallback>\n"
+      "</Sequence>\n";
+  for (const bool lenient : {false, true}) {
+    ReadOptions options;
+    options.lenient = lenient;
+    const TreeDocument doc = parse_tree_string(xml, "pub.xml", options);
+    const Node& root = doc.trees.at(0).root;
+    EXPECT_EQ(root.type, "Sequence");
+    EXPECT_TRUE(root.ports.empty());
+    const Node& fallback = root.children.at(0);
+    EXPECT_EQ(fallback.type, "Fallback");  // the tag, whatever the class says
+    EXPECT_TRUE(fallback.ports.empty());
+    EXPECT_EQ(fallback.children.at(0).type, "IsNear?");
+    EXPECT_TRUE(fallback.children.at(0).ports.empty());
+    EXPECT_EQ(fallback.children.at(1).type, "Held?");  // by instance_name, as BeSimulator
+    EXPECT_TRUE(fallback.children.at(1).ports.empty());
+    EXPECT_EQ(fallback.children.at(2).type, "move");
+    EXPECT_EQ(fallback.children.at(2).name, "go");
+    if (!lenient) {
+      EXPECT_TRUE(doc.problems.empty());
+      continue;
+    }
+    // The lenient reading (the verifier's) records each disagreeing class at the attribute.
+    ASSERT_EQ(doc.problems.size(), 2u);
+    EXPECT_EQ(doc.problems[0].kind, ReadProblem::Kind::besim_class);
+    EXPECT_EQ(to_string(doc.problems[0].where), "pub.xml:2:13");
+    EXPECT_EQ(doc.problems[0].message,
+              "BeSimulator `class` `SequenceNode` disagrees with the tag `<Fallback>`: "
+              "BeSimulator chooses a control by its tag, so this node is a `Fallback`; the "
+              "class is ignored");
+    EXPECT_EQ(doc.problems[0].help,
+              "write the class BeSimulator would: class=\"FallbackNode\", or leave it out");
+    EXPECT_EQ(to_string(doc.problems[1].where), "pub.xml:4:16");
+    EXPECT_EQ(doc.problems[1].message,
+              "BeSimulator `class` `Other?` differs from `instance_name` `Held?`: BeSimulator "
+              "looks a condition up by its instance_name, so this node is the condition "
+              "`Held?`; the class is ignored");
+    EXPECT_EQ(doc.problems[1].help, "write the class BeSimulator would: class=\"Held?\"");
+  }
 }
 
 // ------------------------------------------------------------------------------------------------

@@ -911,29 +911,33 @@ class Loader {
     doc_.trees.push_back(std::move(tree));
   }
 
-  // BeSimulator names actions by `class` and conditions by `instance_name`; `instance_name` is
-  // also the node's name. Attributes that name the node are not ports; the rest are.
+  // Read as BeSimulator's loader (creat_bt.py) reads it: a control by its tag, an action by
+  // `class`, a condition by `instance_name` (by `class` only when it has no instance_name, the
+  // form write_tree_xml uses for a condition named apart from its type). `instance_name` is
+  // also the node's name. Its published trees put `class` on every node
+  // (`<Sequence class="SequenceNode">`, `<Condition class="X?" instance_name="X?">`); where that
+  // class is not what names the node it is ignored, so it is no port either. Attributes that
+  // name the node are not ports; the rest are.
   Node read_besimulator_node(const ParsedFile& file, const XMLElement* e) {
     Node node;
     node.tag = e->Name();
     node.where = file.where(e);
     const std::string cls = attribute_or_empty(e, "class");
     const std::string instance = attribute_or_empty(e, "instance_name");
-    std::vector<std::string_view> consumed{"instance_name"};
+    std::vector<std::string_view> consumed{"instance_name", "class"};
     if (node.tag == "Action") {
       if (cls.empty()) fail(node.where, "BeSimulator <Action> needs a `class` attribute");
       node.type = cls;
       node.category = CategoryTag::action;
-      consumed.push_back("class");
     } else if (node.tag == "Condition") {
       if (instance.empty() && cls.empty())
         fail(node.where, "BeSimulator <Condition> needs an `instance_name` attribute");
       node.type = instance.empty() ? cls : instance;
       node.category = CategoryTag::condition;
-      if (instance.empty()) consumed.push_back("class");
     } else {
       node.type = node.tag;
     }
+    if (!cls.empty() && options_.lenient) check_ignored_class(file, e, node.tag, cls, instance);
     node.name = instance;
     if (instance.empty() && e->Attribute("name") != nullptr) {
       node.name = e->Attribute("name");
@@ -950,6 +954,47 @@ class Loader {
     for (const XMLElement* c = e->FirstChildElement(); c != nullptr; c = c->NextSiblingElement())
       node.children.push_back(read_besimulator_node(file, c));
     return node;
+  }
+
+  static std::string with_article(std::string_view noun) {
+    const bool vowel = !noun.empty() &&
+                       std::string_view("AEIOUaeiou").find(noun.front()) != std::string_view::npos;
+    return (vowel ? "an " : "a ") + ticked(noun);
+  }
+
+  // A `class` that is not what names the node changes nothing, so it is only recorded, for the
+  // verifier's warning (BT032), when the reading is lenient.
+  void check_ignored_class(const ParsedFile& file, const XMLElement* e, const std::string& tag,
+                           const std::string& cls, const std::string& instance) {
+    if (tag == "Action") return;  // its class is its API
+    if (tag == "Condition") {
+      if (!instance.empty() && cls != instance)
+        ignored_class(file, e,
+                      ticked(cls) + " differs from `instance_name` " + ticked(instance) +
+                          ": BeSimulator looks a condition up by its instance_name, so "
+                          "this node is the condition " +
+                          ticked(instance));
+      return;
+    }
+    // BeSimulator's own spelling is the tag with "Node" appended (SequenceNode).
+    if (cls != tag && cls != tag + "Node")
+      ignored_class(file, e,
+                    ticked(cls) + " disagrees with the tag " + ticked("<" + tag + ">") +
+                        ": BeSimulator chooses a control by its tag, so this node is " +
+                        with_article(tag));
+  }
+
+  void ignored_class(const ParsedFile& file, const XMLElement* e, const std::string& why) {
+    doc_.problems.push_back(ReadProblem{ReadProblem::Kind::besim_class,
+                                        file.where(e, attribute_index(e, "class")),
+                                        "BeSimulator `class` " + why + "; the class is ignored",
+                                        "write the class BeSimulator would: " + expected_class(e)});
+  }
+
+  static std::string expected_class(const XMLElement* e) {
+    const std::string_view tag = e->Name();
+    if (tag == "Condition") return "class=\"" + attribute_or_empty(e, "instance_name") + "\"";
+    return "class=\"" + std::string(tag) + "Node\", or leave it out";
   }
 
   // A recoverable problem: thrown, or recorded when the reading is lenient.

@@ -131,6 +131,14 @@ const std::vector<RuleInfo>& tree_rules() {
        "With --task: the simulator's verdict over every initial state (a note when good, a "
        "warning otherwise), next to which BT027-BT029 are reported.",
        "Run `btcheck simulate` for the counterexample trace.", Severity::note},
+      {"BT032", "BeSimulator class ignored",
+       "In BeSimulator's dialect (a file without <root>): a control's `class` that is not its "
+       "tag's (`<Sequence class=\"FallbackNode\">`), or a condition's `class` that differs from "
+       "its `instance_name`. BeSimulator chooses a control by its tag and a condition by its "
+       "instance_name, and so does btcheck: the class is ignored.",
+       "Write the class that matches (SequenceNode, the condition's instance_name), or leave it "
+       "out.",
+       Severity::warning},
   };
   return rules;
 }

@@ -86,6 +86,8 @@ std::string rule_of(tree::ReadProblem::Kind kind) {
       return "BT015";
     case tree::ReadProblem::Kind::structure:
       return "BT023";
+    case tree::ReadProblem::Kind::besim_class:
+      return "BT032";
   }
   return "BT023";
 }
@@ -123,7 +125,9 @@ TreeLint lint_document(const tree::TreeDocument& document, const VerifyOptions& 
   for (const tree::ReadProblem& problem : document.problems) {
     Diagnostic d;
     d.rule_id = rule_of(problem.kind);
-    d.severity = Severity::error;
+    // An ignored BeSimulator class changes nothing; every other problem is one BT.CPP refuses.
+    d.severity =
+        problem.kind == tree::ReadProblem::Kind::besim_class ? Severity::warning : Severity::error;
     d.begin = problem.where;
     d.message = problem.message;
     d.help = problem.help;

@@ -73,6 +73,10 @@ struct ReadProblem {
     malformed_include,  // an included file is not well-formed XML (or not a tree file)
     missing_include,    // an included file cannot be read
     structure,          // an element or attribute BT.CPP refuses; the reader skipped or guessed
+    // Not a fault: a BeSimulator `class` that disagrees with what names the node (a control's
+    // tag, a condition's instance_name). It is ignored, as BeSimulator ignores it; the
+    // verifier warns (docs/tree-dialects.md).
+    besim_class,
   };
   Kind kind = Kind::structure;
   SourceLocation where;
