@@ -143,14 +143,41 @@ TEST(BesimImport, PreconditionSpellingsOfNone) {
 // ------------------------------------------------------------------------------------------
 // Reader errors: exact message and position
 
-TEST(BesimImport, UnknownKeysGetADidYouMean) {
-  EXPECT_EQ(task_error(task_with(R"j(, "bt_xml": "a.xml")j")),
-            "t.json:1:121: unknown key `bt_xml` in a BeSimulator task; did you mean "
-            "`bt_xml_path`?");
-  EXPECT_EQ(task_error(R"j({"name": "T", "bt_task": "", "condition_node": {},)j"
-                       R"j( "action_node": {"go": {"description": "Go.", "precondtion": null}}})j"),
-            "t.json:1:97: unknown key `precondtion` in action `go`; did you mean "
-            "`precondition`?");
+// The notices of a domain read from text, one line each: "rule severity line:col message".
+std::string notices_of(const Domain& d) {
+  std::string out;
+  for (const auto& n : d.notices)
+    out += n.rule_id + " " + std::string(btcheck::to_string(n.severity)) + " " + where(n.begin) +
+           " " + n.message + "\n";
+  return out;
+}
+
+// BeSimulator reads the keys it needs and ignores the rest (some published tasks have an
+// action key `precondition_name`), so an unknown key is a warning, not an error.
+TEST(BesimImport, UnknownKeysAreWarningsWithADidYouMean) {
+  const Domain d =
+      btcheck::domain::parse_domain_json(task_with(R"j(, "bt_xml": "a.xml")j"), "t.json");
+  EXPECT_EQ(notices_of(d),
+            "BT033 warning 1:121 unknown key `bt_xml` in a BeSimulator task; did you mean "
+            "`bt_xml_path`?\n");
+  ASSERT_EQ(d.notices.size(), 1u);
+  EXPECT_EQ(d.notices[0].begin.file, "t.json");
+  EXPECT_EQ(d.notices[0].help,
+            "BeSimulator reads only the keys it knows and btcheck ignores this one too; allowed "
+            "keys: id, name, bt_task, bt_xml_path, action_node, condition_node");
+  const Domain a = btcheck::domain::parse_domain_json(
+      R"j({"name": "T", "bt_task": "", "condition_node": {},)j"
+      "\n"
+      R"j( "action_node": {"go": {"description": "Go.", "precondtion": null,)j"
+      R"j( "precondition_name": "near?"}}})j",
+      "t.json");
+  EXPECT_EQ(notices_of(a),
+            "BT033 warning 2:47 unknown key `precondtion` in action `go`; did you mean "
+            "`precondition`?\n"
+            "BT033 warning 2:68 unknown key `precondition_name` in action `go`; did you mean "
+            "`precondition`?\n");
+  ASSERT_EQ(action_names(a), std::vector<std::string>{"go"});
+  EXPECT_EQ(a.actions[0].description, "Go.");  // the ignored keys add nothing
 }
 
 TEST(BesimImport, MissingAndMistypedValues) {
@@ -286,12 +313,6 @@ TEST(BesimImport, AnnotationErrors) {
   const std::string task = kWater + "besim_task.json";
   EXPECT_EQ(annotation_error(R"j({"annotates": "besim_task.json", "predicates": [{"name": "f"}],)j"
                              "\n"
-                             R"j( "conditions": [{"name": "Can_is_ful?", "formula": "(f)"}]})j",
-                             file),
-            file + ":2:26: `Can_is_ful?` is not a condition of BeSimulator task `" + task +
-                "`; did you mean `Can_is_full?`?");
-  EXPECT_EQ(annotation_error(R"j({"annotates": "besim_task.json", "predicates": [{"name": "f"}],)j"
-                             "\n"
                              R"j( "conditions": [{"name": "fill_can", "formula": "(f)"}]})j",
                              file),
             file + ":2:26: `fill_can` is an action of BeSimulator task `" + task +
@@ -325,6 +346,126 @@ TEST(BesimImport, AnnotationErrors) {
                              R"j( "conditions": [{"name": "IsNearCan?", "formula": "(near)"}]})j",
                              file),
             file + ":2:52: unknown predicate `near`");
+}
+
+// The variants of one task (its good / badlogic / unreachable des files) list different names;
+// one annotation serves them all, and annotates what a variant lacks with a note, not an error.
+TEST(BesimImport, AnAnnotationMayCoverNamesTheTaskLacks) {
+  const std::string file = kWater + "inline.json";
+  const std::string task = kWater + "besim_task.json";
+  const Domain d = btcheck::domain::parse_domain_json(
+      R"j({"annotates": "besim_task.json", "predicates": [{"name": "f"}],)j"
+      "\n"
+      R"j( "conditions": [{"name": "Can_is_ful?", "formula": "(f)"}],)j"
+      "\n"
+      R"j( "actions": [{"name": "rinse_can"}, {"name": "fill_can", "effect": "(f)"}]})j",
+      file);
+  EXPECT_EQ(notices_of(d),
+            "BT034 note 2:26 the annotation of `Can_is_ful?` is not used: it is not a condition "
+            "of BeSimulator task `" +
+                task +
+                "`; did you mean `Can_is_full?`?\n"
+                "BT034 note 3:23 the annotation of `rinse_can` is not used: it is not an action "
+                "of BeSimulator task `" +
+                task + "`\n");
+  EXPECT_EQ(d.notices[0].begin.file, file);
+  EXPECT_EQ(d.notices[1].help,
+            "one annotation may serve every variant of a task, so it may annotate names this one "
+            "lacks; its actions: move_to_can, pick_up_can, move_to_sink, fill_can, "
+            "move_to_plant, water_plant");
+  // The task's names only, annotated where the annotation says so.
+  EXPECT_EQ(condition_names(d),
+            (std::vector<std::string>{"Can_in_gripper?", "IsNearCan?", "Can_is_full?",
+                                      "IsNearSink?", "IsNearPlant?", "Plant_is_watered?"}));
+  for (const auto& c : d.conditions)
+    EXPECT_FALSE(c.annotated) << c.name;
+  EXPECT_EQ(action_names(d),
+            (std::vector<std::string>{"move_to_can", "pick_up_can", "move_to_sink", "fill_can",
+                                      "move_to_plant", "water_plant"}));
+  EXPECT_TRUE(d.actions[3].annotated);
+  // An unused annotation must still be right: another variant uses it.
+  EXPECT_EQ(annotation_error(R"j({"annotates": "besim_task.json",)j"
+                             "\n"
+                             R"j( "conditions": [{"name": "Can_is_ful?", "formula": "(ful)"}]})j",
+                             file),
+            file + ":2:53: unknown predicate `ful`");
+  // Annotated twice stays an error, used or not.
+  EXPECT_EQ(annotation_error(R"j({"annotates": "besim_task.json",)j"
+                             "\n"
+                             R"j( "actions": [{"name": "rinse"}, {"name": "rinse"}]})j",
+                             file),
+            file + ":2:42: `rinse` is annotated twice; first at " + file + ":2:23");
+}
+
+const std::string kPool = kSource + "/fixtures/besim/clean_pool/";
+
+// One annotation (fixtures/besim/clean_pool/annotation.json, which names good/des.json) applied
+// to each variant's des file with DomainOptions::annotates (the CLI's --annotates).
+Domain pool_variant(const std::string& variant) {
+  btcheck::domain::DomainOptions options;
+  options.annotates = kPool + variant + "/des.json";
+  return btcheck::domain::load_domain(kPool + "annotation.json", options);
+}
+
+TEST(BesimImport, OneAnnotationServesEveryVariantOfATask) {
+  const Domain good = pool_variant("good");
+  EXPECT_EQ(notices_of(good), "");
+  EXPECT_EQ(good.actions.size(), 9u);
+  const Domain bad = pool_variant("badlogic");
+  EXPECT_EQ(action_names(bad), (std::vector<std::string>{
+                                   "pick_up_brush", "pick_up_detergent", "move_to_pool",
+                                   "ApplyDetergent", "ScrubPoolWithBrush",
+                                   "Place_brush_detergent_to_floor", "TurnOnFaucetandRinsePool"}));
+  for (const auto& a : bad.actions)
+    EXPECT_TRUE(a.annotated) << a.name;
+  // The variant's own warning (its `precondition_name`), then the notes.
+  EXPECT_EQ(notices_of(bad),
+            "BT033 warning 7:98 unknown key `precondition_name` in action `pick_up_brush`; did "
+            "you mean `precondition`?\n"
+            "BT034 note 24:14 the annotation of `IsNearBrush?` is not used: it is not a condition "
+            "of BeSimulator task `" +
+                kPool +
+                "badlogic/des.json`\n"
+                "BT034 note 25:14 the annotation of `IsNearDetergent?` is not used: it is not a "
+                "condition of BeSimulator task `" +
+                kPool +
+                "badlogic/des.json`\n"
+                "BT034 note 30:14 the annotation of `move_to_brush` is not used: it is not an "
+                "action of BeSimulator task `" +
+                kPool +
+                "badlogic/des.json`\n"
+                "BT034 note 35:14 the annotation of `move_to_detergent` is not used: it is not an "
+                "action of BeSimulator task `" +
+                kPool + "badlogic/des.json`\n");
+  EXPECT_EQ(bad.notices[0].begin.file, kPool + "badlogic/des.json");
+  EXPECT_EQ(bad.notices[1].begin.file, kPool + "annotation.json");
+  const Domain unreachable = pool_variant("unreachable");
+  EXPECT_EQ(unreachable.actions.size(), 7u);
+  EXPECT_EQ(unreachable.notices.size(), 3u);
+}
+
+TEST(BesimImport, AnnotatesOptionErrors) {
+  auto error = [](const std::string& domain, const std::string& annotates) {
+    btcheck::domain::DomainOptions options;
+    options.annotates = annotates;
+    return input_error_text([&] { btcheck::domain::load_domain(domain, options); });
+  };
+  EXPECT_EQ(error(kPool + "annotation.json", kPool + "missing.json"),
+            "--annotates: `--annotates` names `" + kPool + "missing.json`, which does not exist");
+  EXPECT_EQ(error(kPool + "annotation.json", kPool + "task.json"),
+            "--annotates: `--annotates` names `" + kPool +
+                "task.json`, which is not a BeSimulator task (a JSON object with `bt_task`, "
+                "`action_node` and `condition_node`)");
+  EXPECT_EQ(error(kPool + "good/des.json", kPool + "badlogic/des.json"),
+            "--annotates: `--annotates` applies to an annotation file, and `" + kPool +
+                "good/des.json` is none: it is a BeSimulator task itself");
+  EXPECT_EQ(error(kSource + "/fixtures/json/kitchen.domain.json", kPool + "good/des.json"),
+            "--annotates: `--annotates` applies to an annotation file, and `" + kSource +
+                "/fixtures/json/kitchen.domain.json` is none: it is a domain file without "
+                "`annotates`");
+  EXPECT_EQ(error(kSource + "/fixtures/verify/rooms.pddl", kPool + "good/des.json"),
+            "--annotates: `--annotates` applies to an annotation file, and `" + kSource +
+                "/fixtures/verify/rooms.pddl` is none: it is a PDDL domain");
 }
 
 // ------------------------------------------------------------------------------------------
@@ -417,6 +558,45 @@ TEST(BesimImport, WaterPlantVerdicts) {
             kWater +
                 "bad_unknown_node.xml:13:9: unknown node type `can_is_full?`: neither a "
                 "built-in node nor an API of the domain; did you mean `Can_is_full?`?");
+}
+
+btcheck::sim::SimulationResult simulate_pool(const std::string& variant) {
+  btcheck::domain::DomainOptions options;
+  options.annotates = kPool + variant + "/des.json";
+  auto [d, t] = btcheck::domain::load_domain_and_task(kPool + "annotation.json",
+                                                      kPool + "task.json", options);
+  btcheck::sim::GroundProblem problem(d, t);
+  const auto document = btcheck::tree::load_tree_file(kPool + variant + "/tree.xml");
+  const auto registry = btcheck::sim::NodeKindRegistry::builtin();
+  const auto compiled = btcheck::sim::compile_tree(document, problem, registry);
+  btcheck::sim::SimulationOptions sim_options;
+  sim_options.threads = 1;
+  return btcheck::sim::simulate(compiled, sim_options);
+}
+
+// The published attribute style (`class` on every node), one annotation for three variants.
+TEST(BesimImport, CleanPoolVariantsVerdicts) {
+  using btcheck::sim::Verdict;
+  const auto good = simulate_pool("good");
+  EXPECT_EQ(good.verdict, Verdict::good);
+  EXPECT_EQ(good.counts[static_cast<int>(Verdict::good)], 3u);
+  // Never walks to the brush or the detergent (its des file has no move_to_* at all).
+  const auto bad = simulate_pool("badlogic");
+  EXPECT_EQ(bad.verdict, Verdict::bad_logic);
+  EXPECT_EQ(bad.counts[static_cast<int>(Verdict::bad_logic)], 3u);
+  ASSERT_FALSE(bad.counterexamples.empty());
+  EXPECT_EQ(bad.counterexamples[0].reason,
+            "`pick_up_detergent()` at " + kPool +
+                "badlogic/tree.xml:8:9 failed: precondition does not hold: `(robot-at "
+                "detergent_spot)` is false");
+  // Succeeds holding both things, the pool never rinsed: every unmet goal atom is named.
+  const auto unreachable = simulate_pool("unreachable");
+  EXPECT_EQ(unreachable.verdict, Verdict::unreachable);
+  EXPECT_EQ(unreachable.counts[static_cast<int>(Verdict::unreachable)], 3u);
+  ASSERT_FALSE(unreachable.counterexamples.empty());
+  EXPECT_EQ(unreachable.counterexamples[0].reason,
+            "the root returned SUCCESS but the goal does not hold: `(pool-clean)` is false and "
+            "`(holding-brush)` is true and `(holding-detergent)` is true");
 }
 
 TEST(BesimImport, DeliverMailVerdicts) {

@@ -115,4 +115,111 @@ TEST(CliBesim, SimulateWithAnnotations) {
             "`Can_is_full?`?\n");
 }
 
+// --- BeSimulator's published format: one annotation across a task's three variants --------
+
+const std::string kPool = "fixtures/besim/clean_pool/";
+
+CliRun simulate_variant(const std::string& variant) {
+  return run_cli({"simulate", kPool + variant + "/tree.xml", "--domain", kPool + "annotation.json",
+                  "--annotates", kPool + variant + "/des.json", "--task", kPool + "task.json",
+                  "--no-coverage"});
+}
+
+TEST(CliBesim, OneAnnotationSimulatesEveryVariant) {
+  const CliRun good = simulate_variant("good");
+  EXPECT_EQ(good.exit_code, 0) << good.err;
+  EXPECT_EQ(good.err, "");
+  EXPECT_EQ(good.out.rfind("fixtures/besim/clean_pool/good/tree.xml: good in all 3 initial "
+                           "states\n",
+                           0),
+            0u)
+      << good.out;
+  // The variant's des file has an unknown key: a warning on stderr, and the verdict as usual.
+  const CliRun bad = simulate_variant("badlogic");
+  EXPECT_EQ(bad.exit_code, 1) << bad.err;
+  EXPECT_EQ(bad.err,
+            "fixtures/besim/clean_pool/badlogic/des.json:7:98: warning[BT033]: unknown key "
+            "`precondition_name` in action `pick_up_brush`; did you mean `precondition`?\n"
+            "  help: BeSimulator reads only the keys it knows and btcheck ignores this one too; "
+            "allowed keys: description, precondition\n");
+  EXPECT_EQ(bad.out.rfind("fixtures/besim/clean_pool/badlogic/tree.xml: bad_logic in 3 of 3 "
+                          "initial states\n",
+                          0),
+            0u)
+      << bad.out;
+  const CliRun unreachable = simulate_variant("unreachable");
+  EXPECT_EQ(unreachable.exit_code, 1) << unreachable.err;
+  EXPECT_EQ(unreachable.err, "");  // the notes on unused annotations are for lint
+  EXPECT_NE(unreachable.out.find(
+                "  reason: the root returned SUCCESS but the goal does not hold: `(pool-clean)` "
+                "is false and `(holding-brush)` is true and `(holding-detergent)` is true\n"),
+            std::string::npos)
+      << unreachable.out;
+}
+
+TEST(CliBesim, LintReportsTheTaskFileWarningsAndUnusedAnnotations) {
+  const CliRun run =
+      run_cli({"lint", kPool + "unreachable/tree.xml", "--domain", kPool + "annotation.json",
+               "--annotates", kPool + "unreachable/des.json"});
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_EQ(run.err, "");
+  const std::string help =
+      "  help: one annotation may serve every variant of a task, so it may annotate names this "
+      "one lacks; its ";
+  EXPECT_EQ(run.out,
+            "fixtures/besim/clean_pool/annotation.json:27:14: note[BT034]: the annotation of "
+            "`IsfaucetOpen?` is not used: it is not a condition of BeSimulator task "
+            "`fixtures/besim/clean_pool/unreachable/des.json`\n"
+            "    {\"name\": \"IsfaucetOpen?\", \"formula\": \"(faucet-open)\"}\n"
+            "             ^\n" +
+                help +
+                "conditions: Brush_in_gripper?, Detergent_in_gripper?, IsNearBrush?, "
+                "IsNearDetergent?, IsNearPool?\n"
+                "fixtures/besim/clean_pool/annotation.json:47:14: note[BT034]: the annotation of "
+                "`Place_brush_detergent_to_floor` is not used: it is not an action of "
+                "BeSimulator task `fixtures/besim/clean_pool/unreachable/des.json`\n"
+                "    {\"name\": \"Place_brush_detergent_to_floor\",\n"
+                "             ^\n" +
+                help +
+                "actions: move_to_brush, pick_up_brush, move_to_detergent, pick_up_detergent, "
+                "move_to_pool, ApplyDetergent, ScrubPoolWithBrush\n"
+                "fixtures/besim/clean_pool/annotation.json:50:14: note[BT034]: the annotation of "
+                "`TurnOnFaucetandRinsePool` is not used: it is not an action of BeSimulator task "
+                "`fixtures/besim/clean_pool/unreachable/des.json`\n"
+                "    {\"name\": \"TurnOnFaucetandRinsePool\",\n"
+                "             ^\n" +
+                help +
+                "actions: move_to_brush, pick_up_brush, move_to_detergent, pick_up_detergent, "
+                "move_to_pool, ApplyDetergent, ScrubPoolWithBrush\n"
+                "0 errors, 0 warnings, 3 notes\n");
+  // The published attribute style lints clean against the task file alone.
+  const CliRun good =
+      run_cli({"lint", kPool + "good/tree.xml", "--domain", kPool + "good/des.json"});
+  EXPECT_EQ(good.exit_code, 0) << good.out << good.err;
+  EXPECT_EQ(good.out, "0 errors, 0 warnings\n");
+}
+
+TEST(CliBesim, ApiPrintsTheStubsAndWarnsOnStderr) {
+  const CliRun run = run_cli({"api", kPool + "badlogic/des.json"});
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("def pick_up_brush() -> bool:"), std::string::npos) << run.out;
+  EXPECT_EQ(run.out.find("precondition_name"), std::string::npos) << run.out;
+  EXPECT_EQ(run.err.rfind("fixtures/besim/clean_pool/badlogic/des.json:7:98: warning[BT033]: ", 0),
+            0u)
+      << run.err;
+}
+
+TEST(CliBesim, AnnotatesNeedsAnAnnotationFile) {
+  const CliRun run =
+      run_cli({"simulate", kPool + "good/tree.xml", "--domain", kPool + "good/des.json",
+               "--annotates", kPool + "good/des.json", "--task", kPool + "task.json"});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_EQ(run.out, "");
+  EXPECT_EQ(run.err,
+            "--annotates: error: `--annotates` applies to an annotation file, and "
+            "`fixtures/besim/clean_pool/good/des.json` is none: it is a BeSimulator task itself\n"
+            "  help: an annotation file is a JSON domain whose \"annotates\" names a BeSimulator "
+            "task (docs/besim-import.md); pass it as --domain\n");
+}
+
 }  // namespace

@@ -2,10 +2,12 @@
 // semantics (docs/besim-import.md).
 //
 // The task is parsed by the located-JSON parser, as the JSON domain format is, so every error
-// has the value's file:line:col, duplicate keys are refused, and unknown keys get a
-// did-you-mean. Its nodes become conditions and actions without parameters, marked not
-// annotated; an annotation file (a JSON domain with `annotates`) supplies their formulas and
-// effects, and apply_besim_annotation() merges the two.
+// has the value's file:line:col and duplicate keys are refused. Unknown keys are warnings with
+// a did-you-mean (BeSimulator itself ignores them). Its nodes become conditions and actions
+// without parameters, marked not annotated; an annotation file (a JSON domain with
+// `annotates`) supplies their formulas and effects, and apply_besim_annotation() merges the
+// two. One annotation may serve several variants of a task, so it may annotate names that the
+// task it is applied to lacks.
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
@@ -46,15 +48,27 @@ bool states_a_precondition(std::string_view text) {
   return !trimmed.empty() && trimmed != "none" && trimmed != "null";
 }
 
+// A stray key as BT033 warning (docs/rules.md): BeSimulator reads the keys it needs and
+// ignores the rest, so a key btcheck does not know does not make the task unusable.
+Diagnostic stray_key(const SourceLocation& where, std::string message, std::string help) {
+  Diagnostic d;
+  d.rule_id = "BT033";
+  d.severity = Severity::warning;
+  d.begin = where;
+  d.message = std::move(message);
+  d.help = "BeSimulator reads only the keys it knows and btcheck ignores this one too; " + help;
+  return d;
+}
+
 class BesimTaskReader {
  public:
   explicit BesimTaskReader(const Walker& w) : w_(w) {}
 
   Domain read() const {
-    const auto root =
-        w_.object(w_.root(), kWhat,
-                  {"id", "name", "bt_task", "bt_xml_path", "action_node", "condition_node"});
     Domain d;
+    const auto root = object(
+        w_.root(), kWhat, {"id", "name", "bt_task", "bt_xml_path", "action_node", "condition_node"},
+        d.notices);
     if (const auto id = root.get("id")) {
       // The dataset numbers its tasks; the number is not used, but it must be one.
       if (!id->value->is_number_integer() && !id->value->is_string()) {
@@ -70,7 +84,8 @@ class BesimTaskReader {
     // to the commands explicitly).
     w_.optional_string(root, "bt_xml_path");
     const Node actions = members(root, "action_node");
-    w_.for_each_child(actions, [&](const Node& entry) { d.actions.push_back(action(entry)); });
+    w_.for_each_child(actions,
+                      [&](const Node& entry) { d.actions.push_back(action(entry, d.notices)); });
     const Node conditions = members(root, "condition_node");
     w_.for_each_child(conditions,
                       [&](const Node& entry) { d.conditions.push_back(condition(entry)); });
@@ -79,6 +94,16 @@ class BesimTaskReader {
   }
 
  private:
+  // An object whose stray keys become warnings in `notices` instead of errors.
+  Walker::Object object(const Node& node, std::string_view what,
+                        std::initializer_list<std::string_view> allowed,
+                        std::vector<Diagnostic>& notices) const {
+    return w_.object(
+        node, what, allowed, [&](const Node& member, std::string message, std::string help) {
+          notices.push_back(stray_key(w_.key_of(member), std::move(message), std::move(help)));
+        });
+  }
+
   Node members(const Walker::Object& root, std::string_view key) const {
     const Node node = w_.require(root, key, kWhat);
     if (!node.value->is_object()) {
@@ -89,9 +114,9 @@ class BesimTaskReader {
     return node;
   }
 
-  Action action(const Node& entry) const {
+  Action action(const Node& entry, std::vector<Diagnostic>& notices) const {
     const auto obj =
-        w_.object(entry, "action `" + entry.label + "`", {"description", "precondition"});
+        object(entry, "action `" + entry.label + "`", {"description", "precondition"}, notices);
     Action a;
     a.name = entry.label;
     a.where = w_.key_of(entry);
@@ -138,47 +163,116 @@ std::string joined(const std::vector<std::string>& names) {
   return out;
 }
 
+// The BT034 note for an annotation of `name` that the task does not list under `key`.
+Diagnostic unused_annotation(const SourceLocation& where, const std::string& name,
+                             std::string_view kind, const std::vector<std::string>& task_names,
+                             std::string_view key, const std::string& task_file) {
+  Diagnostic d;
+  d.rule_id = "BT034";
+  d.severity = Severity::note;
+  d.begin = where;
+  d.message = "the annotation of `" + name + "` is not used: it is not " + std::string(kind) +
+              " of BeSimulator task `" + task_file + "`" + did_you_mean(name, task_names);
+  d.help =
+      "one annotation may serve every variant of a task, so it may annotate names this "
+      "one lacks; its " +
+      std::string(key) + ": " + joined(task_names);
+  return d;
+}
+
+// What the task's entries of one kind become, and the notes on annotations it does not use.
+template <typename Entry>
+struct Annotated {
+  std::vector<Entry> entries;
+  std::vector<Diagnostic> unused;
+};
+
 // Puts each annotation entry in place of the task's entry of that name. `kind` is "condition"
 // or "action"; `other` holds the task's entries of the other kind, for a clearer message when
-// an annotation files a name under the wrong key.
+// an annotation files a name under the wrong key. A name the task does not list is left out
+// with a note: the variants of one task list different names (docs/besim-import.md).
 template <typename Entry, typename Other>
-std::vector<Entry> annotate(std::vector<Entry> annotations, const std::vector<Entry>& task_entries,
-                            const std::vector<Other>& other, std::string_view kind,
-                            std::string_view key, std::string_view other_key,
-                            const std::string& task_file) {
-  std::vector<Entry> out = task_entries;
+Annotated<Entry> annotate(std::vector<Entry> annotations, const std::vector<Entry>& task_entries,
+                          const std::vector<Other>& other, std::string_view kind,
+                          std::string_view key, std::string_view other_key,
+                          const std::string& task_file) {
+  const std::string a_kind = kind == "condition" ? "a condition" : "an action";
+  const std::string other_kind = kind == "condition" ? "an action" : "a condition";
+  Annotated<Entry> out{task_entries, {}};
   std::unordered_map<std::string, SourceLocation> seen;
   for (auto& annotation : annotations) {
-    const auto slot = std::find_if(out.begin(), out.end(),
-                                   [&](const Entry& e) { return e.name == annotation.name; });
-    if (slot == out.end()) {
-      const bool other_kind = std::any_of(
-          other.begin(), other.end(), [&](const Other& o) { return o.name == annotation.name; });
-      if (other_kind) {
-        throw InputError(annotation.where, "`" + annotation.name + "` is " +
-                                               (kind == "condition" ? "an action" : "a condition") +
-                                               " of BeSimulator task `" + task_file + "`, not " +
-                                               (kind == "condition" ? "a condition" : "an action") +
-                                               ": annotate it under `" + std::string(other_key) +
-                                               "`");
-      }
-      throw InputError(annotation.where,
-                       "`" + annotation.name + "` is not " +
-                           (kind == "condition" ? "a condition" : "an action") +
-                           " of BeSimulator task `" + task_file + "`" +
-                           did_you_mean(annotation.name, names_of(task_entries)),
-                       "an annotation file gives semantics to the task's own names; its " +
-                           std::string(key) + ": " + joined(names_of(task_entries)));
-    }
     if (auto [first, fresh] = seen.emplace(annotation.name, annotation.where); !fresh) {
       throw InputError(annotation.where, "`" + annotation.name + "` is annotated twice; first at " +
                                              to_string(first->second));
     }
-    if (annotation.description.empty()) annotation.description = slot->description;
-    annotation.annotated = true;
-    *slot = std::move(annotation);
+    const auto slot = std::find_if(out.entries.begin(), out.entries.end(),
+                                   [&](const Entry& e) { return e.name == annotation.name; });
+    if (slot != out.entries.end()) {
+      if (annotation.description.empty()) annotation.description = slot->description;
+      annotation.annotated = true;
+      *slot = std::move(annotation);
+      continue;
+    }
+    if (std::any_of(other.begin(), other.end(),
+                    [&](const Other& o) { return o.name == annotation.name; })) {
+      throw InputError(annotation.where, "`" + annotation.name + "` is " + other_kind +
+                                             " of BeSimulator task `" + task_file + "`, not " +
+                                             a_kind + ": annotate it under `" +
+                                             std::string(other_key) + "`");
+    }
+    out.unused.push_back(unused_annotation(annotation.where, annotation.name, a_kind,
+                                           names_of(task_entries), key, task_file));
   }
   return out;
+}
+
+// The task file an annotation applies to: its `annotates` value, relative to the annotation
+// file's directory, or the --annotates path as given. `what` names the source in messages.
+struct TaskReference {
+  std::string path;
+  std::string what;
+  SourceLocation where;
+};
+
+TaskReference task_reference(const Domain& annotation, const std::string& annotates,
+                             const SourceLocation& annotates_at, const std::string& chosen) {
+  namespace fs = std::filesystem;
+  if (!chosen.empty()) {
+    return {fs::path(chosen).lexically_normal().generic_string(), "`--annotates`",
+            SourceLocation{"--annotates", 0, 0}};
+  }
+  if (annotates.empty()) {
+    throw InputError(annotates_at, "`annotates` must name the BeSimulator task file it annotates");
+  }
+  const fs::path base = fs::path(annotation.source_file).parent_path();
+  const std::string path =
+      (fs::path(annotates).is_absolute() ? fs::path(annotates) : base / annotates)
+          .lexically_normal()
+          .generic_string();
+  return {path, "`annotates`", annotates_at};
+}
+
+// The BeSimulator task at `ref`, read and validated; its errors are reported in it.
+Domain read_referenced_task(const TaskReference& ref) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::is_regular_file(ref.path, ec)) {
+    throw InputError(
+        ref.where,
+        ref.what + " names `" + ref.path + "`, which " +
+            (fs::exists(ref.path, ec) ? "is not a file" : "does not exist"),
+        ref.what == "`annotates`" ? "the path is relative to the annotation file's directory" : "");
+  }
+  const std::string text = read_domain_file(ref.path);
+  const Walker walker(text, ref.path, json::parse_located_json(text, ref.path));
+  if (!is_besim_task(*walker.root().value)) {
+    throw InputError(ref.where, ref.what + " names `" + ref.path +
+                                    "`, which is not a BeSimulator task (a JSON object with "
+                                    "`bt_task`, `action_node` and `condition_node`)");
+  }
+  Domain task = read_besim_task(walker);
+  validate(task);
+  return task;
 }
 
 }  // namespace
@@ -205,41 +299,32 @@ Domain load_besim_task(const std::string& path) {
 }
 
 Domain apply_besim_annotation(Domain annotation, const std::string& annotates,
-                              const SourceLocation& annotates_at) {
-  namespace fs = std::filesystem;
-  if (annotates.empty()) {
-    throw InputError(annotates_at, "`annotates` must name the BeSimulator task file it annotates");
-  }
-  const fs::path base = fs::path(annotation.source_file).parent_path();
-  const std::string task_path =
-      (fs::path(annotates).is_absolute() ? fs::path(annotates) : base / annotates)
-          .lexically_normal()
-          .generic_string();
-  std::error_code ec;
-  if (!fs::is_regular_file(task_path, ec)) {
-    throw InputError(annotates_at,
-                     "`annotates` names `" + task_path + "`, which " +
-                         (fs::exists(task_path, ec) ? "is not a file" : "does not exist"),
-                     "the path is relative to the annotation file's directory");
-  }
-  const std::string text = read_domain_file(task_path);
-  const Walker walker(text, task_path, json::parse_located_json(text, task_path));
-  if (!is_besim_task(*walker.root().value)) {
-    throw InputError(annotates_at, "`annotates` names `" + task_path +
-                                       "`, which is not a BeSimulator task (a JSON object with "
-                                       "`bt_task`, `action_node` and `condition_node`)");
-  }
-  Domain task = read_besim_task(walker);
-  validate(task);
-
+                              const SourceLocation& annotates_at, const std::string& chosen) {
+  const TaskReference ref = task_reference(annotation, annotates, annotates_at, chosen);
+  Domain task = read_referenced_task(ref);
+  auto conditions = annotate(annotation.conditions, task.conditions, task.actions, "condition",
+                             "conditions", "actions", ref.path);
+  auto actions = annotate(annotation.actions, task.actions, task.conditions, "action", "actions",
+                          "conditions", ref.path);
+  // An annotation this task does not use must still be right: another variant uses it.
+  validate(annotation);
   Domain merged = std::move(annotation);
   if (merged.name.empty()) merged.name = task.name;
   if (merged.description.empty()) merged.description = task.description;
-  merged.conditions = annotate(std::move(merged.conditions), task.conditions, task.actions,
-                               "condition", "conditions", "actions", task_path);
-  merged.actions = annotate(std::move(merged.actions), task.actions, task.conditions, "action",
-                            "actions", "conditions", task_path);
+  merged.conditions = std::move(conditions.entries);
+  merged.actions = std::move(actions.entries);
+  merged.notices = std::move(task.notices);
+  for (auto* unused : {&conditions.unused, &actions.unused})
+    merged.notices.insert(merged.notices.end(), unused->begin(), unused->end());
   return merged;
+}
+
+InputError not_an_annotation(const std::string& path, std::string_view why) {
+  return InputError(SourceLocation{"--annotates", 0, 0},
+                    "`--annotates` applies to an annotation file, and `" + path +
+                        "` is none: " + std::string(why),
+                    "an annotation file is a JSON domain whose \"annotates\" names a BeSimulator "
+                    "task (docs/besim-import.md); pass it as --domain");
 }
 
 std::string annotation_help(const std::string& library, std::size_t names) {

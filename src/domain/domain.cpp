@@ -14,6 +14,7 @@
 
 #include "btcheck/domain/bddl.hpp"
 #include "btcheck/domain/domain.hpp"
+#include "domain/besim_reader.hpp"
 
 namespace btcheck::domain {
 
@@ -866,8 +867,10 @@ void validate(const Task& task, const Domain& domain) {
 }
 
 // Both readers validate what they read, so the dispatchers only dispatch.
-Domain load_domain(const std::string& path) {
-  return format_of(path) == Format::pddl ? load_domain_pddl(path) : load_domain_json(path);
+Domain load_domain(const std::string& path, const DomainOptions& options) {
+  if (format_of(path) != Format::pddl) return load_domain_json(path, options);
+  if (!options.annotates.empty()) throw not_an_annotation(path, "it is a PDDL domain");
+  return load_domain_pddl(path);
 }
 
 bool is_bddl_file(const std::string& path) {
@@ -888,8 +891,9 @@ Task load_task(const std::string& path, const Domain& domain) {
 
 // A BDDL activity, or a JSON task naming one (an overlay), extends the domain; other tasks
 // are read against it as they are.
-DomainAndTask load_domain_and_task(const std::string& domain_path, const std::string& task_path) {
-  Domain domain = load_domain(domain_path);
+DomainAndTask load_domain_and_task(const std::string& domain_path, const std::string& task_path,
+                                   const DomainOptions& options) {
+  Domain domain = load_domain(domain_path, options);
   if (is_bddl_file(task_path)) return load_bddl_task(task_path, domain);
   if (format_of(task_path) == Format::json) {
     if (auto overlay = load_bddl_overlay_json(task_path)) {

@@ -109,7 +109,7 @@ auto parse_embedded(const EmbeddedText& text, Parse&& parse) {
 
 class DomainReader {
  public:
-  explicit DomainReader(const Walker& w) : w_(w) {}
+  DomainReader(const Walker& w, const DomainOptions& options) : w_(w), options_(options) {}
 
   Domain read() const {
     const auto root =
@@ -143,8 +143,12 @@ class DomainReader {
       d.queries.push_back(query(n));
     d.predicates_are_conditions = w_.optional_bool(root, "predicates_are_conditions", false);
     d.source_file = w_.file();
-    if (annotates)
-      return apply_besim_annotation(std::move(d), w_.string(*annotates), w_.at(*annotates));
+    if (annotates) {
+      return apply_besim_annotation(std::move(d), w_.string(*annotates), w_.at(*annotates),
+                                    options_.annotates);
+    }
+    if (!options_.annotates.empty())
+      throw not_an_annotation(w_.file(), "it is a domain file without `annotates`");
     return d;
   }
 
@@ -299,6 +303,7 @@ class DomainReader {
   }
 
   const Walker& w_;
+  const DomainOptions& options_;
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -447,16 +452,19 @@ std::string read_domain_file(const std::string& path) {
   return text;
 }
 
-Domain parse_domain_json(const std::string& text, const std::string& file_name) {
+Domain parse_domain_json(const std::string& text, const std::string& file_name,
+                         const DomainOptions& options) {
   const Walker walker(text, file_name, json::parse_located_json(text, file_name));
-  Domain domain =
-      is_besim_task(*walker.root().value) ? read_besim_task(walker) : DomainReader(walker).read();
+  const bool besim = is_besim_task(*walker.root().value);
+  if (besim && !options.annotates.empty())
+    throw not_an_annotation(file_name, "it is a BeSimulator task itself");
+  Domain domain = besim ? read_besim_task(walker) : DomainReader(walker, options).read();
   validate(domain);
   return domain;
 }
 
-Domain load_domain_json(const std::string& path) {
-  return parse_domain_json(read_domain_file(path), path);
+Domain load_domain_json(const std::string& path, const DomainOptions& options) {
+  return parse_domain_json(read_domain_file(path), path, options);
 }
 
 Task parse_task_json(const std::string& text, const std::string& file_name, const Domain& domain) {

@@ -226,6 +226,17 @@ class Walker {
 
   Object object(const Node& node, std::string_view what,
                 std::initializer_list<std::string_view> allowed) const {
+    return object(node, what, allowed,
+                  [&](const Node& member, std::string message, std::string help) {
+                    throw InputError(key_of(member), std::move(message), std::move(help));
+                  });
+  }
+
+  // As above, but a stray key goes to `stray(member, message, help)` and is left out, for
+  // formats whose own reader ignores keys it does not know (BeSimulator's tasks).
+  template <typename Stray>
+  Object object(const Node& node, std::string_view what,
+                std::initializer_list<std::string_view> allowed, Stray&& stray) const {
     if (!node.value->is_object()) {
       fail(node, std::string(what) + " must be a JSON object, got " +
                      std::string(type_name(*node.value)));
@@ -242,10 +253,11 @@ class Walker {
         for (const auto& n : names) {
           help += (&n == &names.front() ? "" : ", ") + n;
         }
-        throw InputError(key_of(member),
-                         "unknown key `" + member.label + "` in " + std::string(what) +
-                             did_you_mean(member.label, names),
-                         help);
+        stray(member,
+              "unknown key `" + member.label + "` in " + std::string(what) +
+                  did_you_mean(member.label, names),
+              std::move(help));
+        return;
       }
       out.members_.push_back(std::move(member));
     });

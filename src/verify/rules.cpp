@@ -139,6 +139,18 @@ const std::vector<RuleInfo>& tree_rules() {
        "Write the class that matches (SequenceNode, the condition's instance_name), or leave it "
        "out.",
        Severity::warning},
+      {"BT033", "Unknown key in a BeSimulator task",
+       "With --domain a BeSimulator task (or an annotation of one): a key its format does not "
+       "have, such as `precondition_name`. BeSimulator reads only the keys it knows; btcheck "
+       "ignores the others too.",
+       "Remove the key, or correct it as the did-you-mean suggests.", Severity::warning},
+      {"BT034", "Annotation unused by the task",
+       "With --domain an annotation file: a name it annotates that the BeSimulator task it is "
+       "applied to does not list (one variant of a task lacks names another uses), so that "
+       "annotation is not used.",
+       "Nothing when another variant uses the name; otherwise correct it (see the "
+       "did-you-mean).",
+       Severity::note},
   };
   return rules;
 }

@@ -12,6 +12,7 @@
 #include "btcheck/codebt/response.hpp"
 #include "btcheck/domain/domain.hpp"
 #include "cli/cli.hpp"
+#include "cli/domain_input.hpp"
 
 namespace btcheck::cli {
 namespace {
@@ -22,6 +23,7 @@ struct ApiArgs {
   std::string format = "python";
   std::vector<std::string> only;
   std::string selection;
+  domain::DomainOptions domain_options;
 };
 
 // The APIs a phase-1 answer selected, plus every query (the answer does not choose queries).
@@ -50,12 +52,14 @@ int run_api(const ApiArgs& args) {
   domain::Domain domain;
   std::optional<domain::Task> task;
   if (args.task.empty()) {
-    domain = domain::load_domain(args.domain);
+    domain = domain::load_domain(args.domain, args.domain_options);
   } else {
-    auto loaded = domain::load_domain_and_task(args.domain, args.task);
+    auto loaded = domain::load_domain_and_task(args.domain, args.task, args.domain_options);
     domain = std::move(loaded.domain);
     task = std::move(loaded.task);
   }
+  // The stubs are prompt material: what the reading noticed goes to stderr, not into them.
+  print_domain_warnings(domain, std::cerr);
   codebt::ApiRenderOptions options;
   options.only = args.only;
   if (!args.selection.empty()) {
@@ -96,6 +100,7 @@ Command add_api_command(CLI::App& app) {
   api->add_option("--selection", args->selection,
                   "a phase-1 answer ({\"conditions\": [...], \"actions\": [...]}): only its "
                   "APIs, and the queries");
+  add_domain_options(*api, args->domain_options);
   return {api, [args] { return run_api(*args); }};
 }
 

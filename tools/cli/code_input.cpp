@@ -27,11 +27,11 @@ bool is_code_input(const std::string& path) {
 }
 
 domain::Domain load_code_domain(const std::string& domain_path, const CodeInputArgs& args,
-                                const std::string& input) {
-  if (!domain_path.empty()) return domain::load_domain(domain_path);
+                                const std::string& input, const domain::DomainOptions& options) {
+  if (!domain_path.empty()) return domain::load_domain(domain_path, options);
   if (!args.session.empty()) {
     const codebt::Session session = codebt::load_session(args.session);
-    if (!session.domain.empty()) return domain::load_domain(session.domain);
+    if (!session.domain.empty()) return domain::load_domain(session.domain, options);
   }
   throw InputError({input, 0, 0}, "Code-BT code is checked against an API library: give --domain",
                    "e.g. --domain domain.json (a PDDL domain works too)");

@@ -27,7 +27,8 @@ bool is_code_input(const std::string& path);
 // The domain named by --domain, or by the session file when --domain is empty; a code input
 // without either is an InputError naming the option.
 domain::Domain load_code_domain(const std::string& domain_path, const CodeInputArgs& args,
-                                const std::string& input);
+                                const std::string& input,
+                                const domain::DomainOptions& options = {});
 
 // Lints `path` with the earlier rounds of `args` as context.
 codebt::CodeLintResult lint_code_input(const std::string& path, const domain::Domain& domain,

@@ -9,6 +9,7 @@
 #include "btcheck/tree/tree.hpp"
 #include "cli/cli.hpp"
 #include "cli/code_input.hpp"
+#include "cli/domain_input.hpp"
 
 namespace btcheck::cli {
 namespace {
@@ -20,6 +21,7 @@ struct ConvertArgs {
   std::string dialect = "v4";
   std::string to;  // "xml" or "python"; default by the input's kind
   CodeInputArgs code;
+  domain::DomainOptions domain_options;
 };
 
 void write_output(const std::string& text, const std::string& path) {
@@ -39,7 +41,9 @@ tree::Dialect dialect_named(const std::string& name) {
 }
 
 int convert_code_to_tree(const ConvertArgs& args) {
-  const domain::Domain domain = load_code_domain(args.domain, args.code, args.input);
+  const domain::Domain domain =
+      load_code_domain(args.domain, args.code, args.input, args.domain_options);
+  print_domain_warnings(domain, std::cerr);
   const codebt::CodeLintResult lint = lint_code_input(args.input, domain, args.code);
   if (!lint.tree) {
     // The code breaks rules: say which, as lint does, and write nothing.
@@ -58,7 +62,10 @@ int convert_code_to_tree(const ConvertArgs& args) {
 
 int convert_tree_to_code(const ConvertArgs& args) {
   std::optional<domain::Domain> domain;
-  if (!args.domain.empty()) domain = domain::load_domain(args.domain);
+  if (!args.domain.empty()) {
+    domain = domain::load_domain(args.domain, args.domain_options);
+    print_domain_warnings(*domain, std::cerr);
+  }
   const tree::TreeDocument document = tree::load_tree_file(args.input);
   codebt::CodeWriterOptions options;
   write_output(codebt::write_code(document, domain ? &*domain : nullptr, options), args.output);
@@ -92,6 +99,7 @@ Command add_convert_command(CLI::App& app) {
       ->check(CLI::IsMember({"v4", "v3", "besim"}));
   convert->add_option("--to", args->to, "what to write (default: the other kind of the input)")
       ->check(CLI::IsMember({"xml", "python"}));
+  add_domain_options(*convert, args->domain_options);
   add_code_input_options(*convert, args->code);
   return {convert, [args] { return run_convert(*args); }};
 }

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <memory>
 #include <optional>
 #include <set>
@@ -23,6 +24,7 @@
 #include "btcheck/verify/verify.hpp"
 #include "cli/cli.hpp"
 #include "cli/code_input.hpp"
+#include "cli/domain_input.hpp"
 
 namespace btcheck::cli {
 namespace {
@@ -41,6 +43,7 @@ struct LintArgs {
   std::string output;
   int max_depth = 32;
   CodeInputArgs code;  // Code-BT inputs: earlier rounds, --allow-and-or, --main
+  domain::DomainOptions domain_options;
 };
 
 // What every file of the run is checked against, loaded once.
@@ -164,17 +167,30 @@ LintContext load_context(const LintArgs& args) {
     throw InputError({args.task, 0, 0}, "--task needs --domain",
                      "the task's objects and goal are read in terms of a domain");
   if (!args.task.empty()) {
-    auto loaded = domain::load_domain_and_task(domain_path, args.task);
+    auto loaded = domain::load_domain_and_task(domain_path, args.task, args.domain_options);
     context.domain = std::move(loaded.domain);
     context.task = std::move(loaded.task);
     context.tree_options.task = &*context.task;
   } else if (!domain_path.empty()) {
-    context.domain = domain::load_domain(domain_path);
+    context.domain = domain::load_domain(domain_path, args.domain_options);
   }
   if (context.domain) context.tree_options.domain = &*context.domain;
   if (!args.model.empty()) context.tree_options.models = verify::load_node_models(args.model);
   context.tree_options.max_depth = args.max_depth;
   return context;
+}
+
+// What reading the --domain file noticed (docs/rules.md, BT033 and BT034) is reported with the
+// files' findings, with the lines it points into.
+void add_domain_notices(const domain::Domain& domain, std::vector<Diagnostic>& findings,
+                        report::SourceMap& sources) {
+  for (const Diagnostic& notice : domain.notices) {
+    findings.push_back(notice);
+    const std::string& file = notice.begin.file;
+    if (sources.count(file) != 0) continue;
+    std::ifstream in(file, std::ios::binary);  // read once already, as the domain
+    if (in) sources.emplace(file, std::string(std::istreambuf_iterator<char>(in), {}));
+  }
 }
 
 Severity severity_named(const std::string& name) {
@@ -235,6 +251,9 @@ int run_lint(const LintArgs& args) {
   const LintContext context = load_context(args);
   std::vector<Diagnostic> findings;
   report::SourceMap sources;
+  // Feedback is for the author of the trees, who cannot change the --domain file.
+  if (context.domain && args.format != "feedback")
+    add_domain_notices(*context.domain, findings, sources);
   for (const std::string& file : files) {
     LintedFile linted = lint_one_file(file, context);
     findings.insert(findings.end(), std::make_move_iterator(linted.findings.begin()),
@@ -274,6 +293,7 @@ Command add_lint_command(CLI::App& app) {
   lint->add_option("--output,-o", args->output, "write the report to this file, not stdout");
   lint->add_option("--max-depth", args->max_depth, "nesting depth over which BT022 is reported")
       ->check(CLI::Range(1, 1000));
+  add_domain_options(*lint, args->domain_options);
   add_code_input_options(*lint, args->code);
   return {lint, [args] { return run_lint(*args); }};
 }

@@ -12,6 +12,7 @@
 #include "btcheck/tree/tree.hpp"
 #include "cli/cli.hpp"
 #include "cli/code_input.hpp"
+#include "cli/domain_input.hpp"
 
 namespace btcheck::cli {
 namespace {
@@ -33,6 +34,7 @@ struct SimulateArgs {
   bool stats = false;
   bool no_coverage = false;
   CodeInputArgs code;
+  domain::DomainOptions domain_options;
 };
 
 // The answer format restated by the feedback format.
@@ -43,7 +45,8 @@ constexpr const char* kTreeAnswerFormat =
     "answer with the whole corrected tree as one BehaviorTree.CPP XML document.";
 
 int run_simulate(const SimulateArgs& args) {
-  auto [domain, task] = domain::load_domain_and_task(args.domain, args.task);
+  auto [domain, task] = domain::load_domain_and_task(args.domain, args.task, args.domain_options);
+  print_domain_warnings(domain, std::cerr);
   sim::GroundProblem problem(domain, task);
   for (const auto& atom : args.vary)
     problem.add_unknown(domain::parse_ground_atom(atom, {"--vary", 0, 0}));
@@ -132,6 +135,7 @@ Command add_simulate_command(CLI::App& app) {
   simulate->add_flag("--stats", args->stats, "exploration statistics");
   simulate->add_flag("--no-coverage", args->no_coverage, "leave node coverage out");
 
+  add_domain_options(*simulate, args->domain_options);
   add_code_input_options(*simulate, args->code);
   return {simulate, [args] { return run_simulate(*args); }};
 }

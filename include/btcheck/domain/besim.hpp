@@ -7,7 +7,9 @@
 // It reads as a Domain of names and descriptions whose conditions and actions are marked
 // `annotated = false`: enough for `btcheck api`, the linters and `btcheck convert`, refused by
 // the simulator. An annotation file, a JSON domain with `"annotates": "<task.json>"`, gives the
-// names formulas and effects; `load_domain` reads it as the merged, simulatable domain.
+// names formulas and effects; `load_domain` reads it as the merged, simulatable domain (with
+// DomainOptions::annotates, merged with another variant of the task). Keys the format does
+// not have and annotations the task does not use are Domain::notices, not errors.
 #pragma once
 
 #include <cstddef>

@@ -188,6 +188,11 @@ struct Domain {
   std::string source_file;
   // PDDL: every predicate is also usable as a condition testing that atom (the binding rule).
   bool predicates_are_conditions = false;
+  // What the reading found that leaves the domain usable, located in its files: keys of a
+  // BeSimulator task that its format does not have (BT033 warnings), annotations that the
+  // task does not use (BT034 notes). `btcheck lint` reports them as findings, the other
+  // commands print the warnings on stderr (docs/besim-import.md).
+  std::vector<Diagnostic> notices;
 
   const Predicate* find_predicate(const std::string& name) const;
   const Condition* find_condition(const std::string& name) const;
@@ -232,9 +237,18 @@ struct Task {
 void validate(const Domain& domain);
 void validate(const Task& task, const Domain& domain);
 
+// How a domain file is read. `annotates`: for an annotation of a BeSimulator task
+// (docs/besim-import.md), the task file to apply it to instead of the one its `annotates`
+// key names, e.g. another variant (good / badlogic / unreachable) of the same task; a path
+// as given on the command line (`--annotates`). Refused for a file that is no annotation.
+struct DomainOptions {
+  std::string annotates;
+};
+
 // Readers. All throw InputError (file:line:col) on unusable input, never crash or hang.
-Domain load_domain_json(const std::string& path);
-Domain parse_domain_json(const std::string& text, const std::string& file_name);
+Domain load_domain_json(const std::string& path, const DomainOptions& options = {});
+Domain parse_domain_json(const std::string& text, const std::string& file_name,
+                         const DomainOptions& options = {});
 Task load_task_json(const std::string& path, const Domain& domain);
 Task parse_task_json(const std::string& text, const std::string& file_name, const Domain& domain);
 
@@ -244,7 +258,7 @@ Task load_task_pddl(const std::string& path, const Domain& domain);
 Task parse_task_pddl(const std::string& text, const std::string& file_name, const Domain& domain);
 
 // Picks the reader from the file's extension (.json or .pddl) or, failing that, its content.
-Domain load_domain(const std::string& path);
+Domain load_domain(const std::string& path, const DomainOptions& options = {});
 Task load_task(const std::string& path, const Domain& domain);
 
 // A domain together with one task of it. Loading them together matters for tasks that extend
@@ -255,7 +269,8 @@ struct DomainAndTask {
   Domain domain;
   Task task;
 };
-DomainAndTask load_domain_and_task(const std::string& domain_path, const std::string& task_path);
+DomainAndTask load_domain_and_task(const std::string& domain_path, const std::string& task_path,
+                                   const DomainOptions& options = {});
 
 // PDDL-syntax fragments, shared by the PDDL and JSON readers; `start` is the location of
 // text[0] (the JSON reader passes the position of the string's first character).
