@@ -158,7 +158,7 @@ TEST(BesimImport, UnknownKeysAreWarningsWithADidYouMean) {
   const Domain d =
       btcheck::domain::parse_domain_json(task_with(R"j(, "bt_xml": "a.xml")j"), "t.json");
   EXPECT_EQ(notices_of(d),
-            "BT033 warning 1:121 unknown key `bt_xml` in a BeSimulator task; did you mean "
+            "BT034 warning 1:121 unknown key `bt_xml` in a BeSimulator task; did you mean "
             "`bt_xml_path`?\n");
   ASSERT_EQ(d.notices.size(), 1u);
   EXPECT_EQ(d.notices[0].begin.file, "t.json");
@@ -172,9 +172,9 @@ TEST(BesimImport, UnknownKeysAreWarningsWithADidYouMean) {
       R"j( "precondition_name": "near?"}}})j",
       "t.json");
   EXPECT_EQ(notices_of(a),
-            "BT033 warning 2:47 unknown key `precondtion` in action `go`; did you mean "
+            "BT034 warning 2:47 unknown key `precondtion` in action `go`; did you mean "
             "`precondition`?\n"
-            "BT033 warning 2:68 unknown key `precondition_name` in action `go`; did you mean "
+            "BT034 warning 2:68 unknown key `precondition_name` in action `go`; did you mean "
             "`precondition`?\n");
   ASSERT_EQ(action_names(a), std::vector<std::string>{"go"});
   EXPECT_EQ(a.actions[0].description, "Go.");  // the ignored keys add nothing
@@ -361,11 +361,11 @@ TEST(BesimImport, AnAnnotationMayCoverNamesTheTaskLacks) {
       R"j( "actions": [{"name": "rinse_can"}, {"name": "fill_can", "effect": "(f)"}]})j",
       file);
   EXPECT_EQ(notices_of(d),
-            "BT034 note 2:26 the annotation of `Can_is_ful?` is not used: it is not a condition "
+            "BT035 note 2:26 the annotation of `Can_is_ful?` is not used: it is not a condition "
             "of BeSimulator task `" +
                 task +
                 "`; did you mean `Can_is_full?`?\n"
-                "BT034 note 3:23 the annotation of `rinse_can` is not used: it is not an action "
+                "BT035 note 3:23 the annotation of `rinse_can` is not used: it is not an action "
                 "of BeSimulator task `" +
                 task + "`\n");
   EXPECT_EQ(d.notices[0].begin.file, file);
@@ -420,21 +420,21 @@ TEST(BesimImport, OneAnnotationServesEveryVariantOfATask) {
     EXPECT_TRUE(a.annotated) << a.name;
   // The variant's own warning (its `precondition_name`), then the notes.
   EXPECT_EQ(notices_of(bad),
-            "BT033 warning 7:98 unknown key `precondition_name` in action `pick_up_brush`; did "
+            "BT034 warning 7:98 unknown key `precondition_name` in action `pick_up_brush`; did "
             "you mean `precondition`?\n"
-            "BT034 note 24:14 the annotation of `IsNearBrush?` is not used: it is not a condition "
+            "BT035 note 24:14 the annotation of `IsNearBrush?` is not used: it is not a condition "
             "of BeSimulator task `" +
                 kPool +
                 "badlogic/des.json`\n"
-                "BT034 note 25:14 the annotation of `IsNearDetergent?` is not used: it is not a "
+                "BT035 note 25:14 the annotation of `IsNearDetergent?` is not used: it is not a "
                 "condition of BeSimulator task `" +
                 kPool +
                 "badlogic/des.json`\n"
-                "BT034 note 30:14 the annotation of `move_to_brush` is not used: it is not an "
+                "BT035 note 30:14 the annotation of `move_to_brush` is not used: it is not an "
                 "action of BeSimulator task `" +
                 kPool +
                 "badlogic/des.json`\n"
-                "BT034 note 35:14 the annotation of `move_to_detergent` is not used: it is not an "
+                "BT035 note 35:14 the annotation of `move_to_detergent` is not used: it is not an "
                 "action of BeSimulator task `" +
                 kPool + "badlogic/des.json`\n");
   EXPECT_EQ(bad.notices[0].begin.file, kPool + "badlogic/des.json");

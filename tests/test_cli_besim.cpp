@@ -138,7 +138,7 @@ TEST(CliBesim, OneAnnotationSimulatesEveryVariant) {
   const CliRun bad = simulate_variant("badlogic");
   EXPECT_EQ(bad.exit_code, 1) << bad.err;
   EXPECT_EQ(bad.err,
-            "fixtures/besim/clean_pool/badlogic/des.json:7:98: warning[BT033]: unknown key "
+            "fixtures/besim/clean_pool/badlogic/des.json:7:98: warning[BT034]: unknown key "
             "`precondition_name` in action `pick_up_brush`; did you mean `precondition`?\n"
             "  help: BeSimulator reads only the keys it knows and btcheck ignores this one too; "
             "allowed keys: description, precondition\n");
@@ -167,7 +167,7 @@ TEST(CliBesim, LintReportsTheTaskFileWarningsAndUnusedAnnotations) {
       "  help: one annotation may serve every variant of a task, so it may annotate names this "
       "one lacks; its ";
   EXPECT_EQ(run.out,
-            "fixtures/besim/clean_pool/annotation.json:27:14: note[BT034]: the annotation of "
+            "fixtures/besim/clean_pool/annotation.json:27:14: note[BT035]: the annotation of "
             "`IsfaucetOpen?` is not used: it is not a condition of BeSimulator task "
             "`fixtures/besim/clean_pool/unreachable/des.json`\n"
             "    {\"name\": \"IsfaucetOpen?\", \"formula\": \"(faucet-open)\"}\n"
@@ -175,7 +175,7 @@ TEST(CliBesim, LintReportsTheTaskFileWarningsAndUnusedAnnotations) {
                 help +
                 "conditions: Brush_in_gripper?, Detergent_in_gripper?, IsNearBrush?, "
                 "IsNearDetergent?, IsNearPool?\n"
-                "fixtures/besim/clean_pool/annotation.json:47:14: note[BT034]: the annotation of "
+                "fixtures/besim/clean_pool/annotation.json:47:14: note[BT035]: the annotation of "
                 "`Place_brush_detergent_to_floor` is not used: it is not an action of "
                 "BeSimulator task `fixtures/besim/clean_pool/unreachable/des.json`\n"
                 "    {\"name\": \"Place_brush_detergent_to_floor\",\n"
@@ -183,7 +183,7 @@ TEST(CliBesim, LintReportsTheTaskFileWarningsAndUnusedAnnotations) {
                 help +
                 "actions: move_to_brush, pick_up_brush, move_to_detergent, pick_up_detergent, "
                 "move_to_pool, ApplyDetergent, ScrubPoolWithBrush\n"
-                "fixtures/besim/clean_pool/annotation.json:50:14: note[BT034]: the annotation of "
+                "fixtures/besim/clean_pool/annotation.json:50:14: note[BT035]: the annotation of "
                 "`TurnOnFaucetandRinsePool` is not used: it is not an action of BeSimulator task "
                 "`fixtures/besim/clean_pool/unreachable/des.json`\n"
                 "    {\"name\": \"TurnOnFaucetandRinsePool\",\n"
@@ -204,7 +204,7 @@ TEST(CliBesim, ApiPrintsTheStubsAndWarnsOnStderr) {
   EXPECT_EQ(run.exit_code, 0) << run.err;
   EXPECT_NE(run.out.find("def pick_up_brush() -> bool:"), std::string::npos) << run.out;
   EXPECT_EQ(run.out.find("precondition_name"), std::string::npos) << run.out;
-  EXPECT_EQ(run.err.rfind("fixtures/besim/clean_pool/badlogic/des.json:7:98: warning[BT033]: ", 0),
+  EXPECT_EQ(run.err.rfind("fixtures/besim/clean_pool/badlogic/des.json:7:98: warning[BT034]: ", 0),
             0u)
       << run.err;
 }

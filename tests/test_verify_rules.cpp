@@ -100,7 +100,7 @@ INSTANTIATE_TEST_SUITE_P(
         RuleCase{"BT025", 3, "", Severity::error}, RuleCase{"BT026", 3, "", Severity::error},
         RuleCase{"BT027", 5, "", Severity::warning}, RuleCase{"BT028", 4, "", Severity::warning},
         RuleCase{"BT029", 4, "", Severity::warning}, RuleCase{"BT030", 4, "", Severity::warning},
-        RuleCase{"BT031", 1, "", Severity::warning}, RuleCase{"BT032", 2, "", Severity::warning}),
+        RuleCase{"BT031", 1, "", Severity::warning}, RuleCase{"BT033", 2, "", Severity::warning}),
     [](const ::testing::TestParamInfo<RuleCase>& info) { return info.param.rule; });
 
 TEST(VerifyRules, MessagesNameTheFaultAndTheFix) {

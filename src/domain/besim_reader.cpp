@@ -48,11 +48,11 @@ bool states_a_precondition(std::string_view text) {
   return !trimmed.empty() && trimmed != "none" && trimmed != "null";
 }
 
-// A stray key as BT033 warning (docs/rules.md): BeSimulator reads the keys it needs and
+// A stray key as BT034 warning (docs/rules.md): BeSimulator reads the keys it needs and
 // ignores the rest, so a key btcheck does not know does not make the task unusable.
 Diagnostic stray_key(const SourceLocation& where, std::string message, std::string help) {
   Diagnostic d;
-  d.rule_id = "BT033";
+  d.rule_id = "BT034";
   d.severity = Severity::warning;
   d.begin = where;
   d.message = std::move(message);
@@ -163,12 +163,12 @@ std::string joined(const std::vector<std::string>& names) {
   return out;
 }
 
-// The BT034 note for an annotation of `name` that the task does not list under `key`.
+// The BT035 note for an annotation of `name` that the task does not list under `key`.
 Diagnostic unused_annotation(const SourceLocation& where, const std::string& name,
                              std::string_view kind, const std::vector<std::string>& task_names,
                              std::string_view key, const std::string& task_file) {
   Diagnostic d;
-  d.rule_id = "BT034";
+  d.rule_id = "BT035";
   d.severity = Severity::note;
   d.begin = where;
   d.message = "the annotation of `" + name + "` is not used: it is not " + std::string(kind) +

@@ -23,7 +23,7 @@ Domain read_besim_task(const json::Walker& walker);
 // that its `annotates` value names (relative to the annotation file's directory), reported
 // at `annotates_at`, or into `chosen` when it is not empty (--annotates: another variant of
 // the task, a path as given). A name the annotation files under the wrong kind is an error; a
-// name the task does not list is a BT034 note in `Domain::notices`. The result has the task's
+// name the task does not list is a BT035 note in `Domain::notices`. The result has the task's
 // conditions and actions in the task's order, annotated where the annotation says so.
 Domain apply_besim_annotation(Domain annotation, const std::string& annotates,
                               const SourceLocation& annotates_at, const std::string& chosen);

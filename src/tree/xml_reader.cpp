@@ -963,7 +963,7 @@ class Loader {
   }
 
   // A `class` that is not what names the node changes nothing, so it is only recorded, for the
-  // verifier's warning (BT032), when the reading is lenient.
+  // verifier's warning (BT033), when the reading is lenient.
   void check_ignored_class(const ParsedFile& file, const XMLElement* e, const std::string& tag,
                            const std::string& cls, const std::string& instance) {
     if (tag == "Action") return;  // its class is its API

@@ -131,7 +131,7 @@ const std::vector<RuleInfo>& tree_rules() {
        "With --task: the simulator's verdict over every initial state (a note when good, a "
        "warning otherwise), next to which BT027-BT029 are reported.",
        "Run `btcheck simulate` for the counterexample trace.", Severity::note},
-      {"BT032", "BeSimulator class ignored",
+      {"BT033", "BeSimulator class ignored",
        "In BeSimulator's dialect (a file without <root>): a control's `class` that is not its "
        "tag's (`<Sequence class=\"FallbackNode\">`), or a condition's `class` that differs from "
        "its `instance_name`. BeSimulator chooses a control by its tag and a condition by its "
@@ -139,12 +139,12 @@ const std::vector<RuleInfo>& tree_rules() {
        "Write the class that matches (SequenceNode, the condition's instance_name), or leave it "
        "out.",
        Severity::warning},
-      {"BT033", "Unknown key in a BeSimulator task",
+      {"BT034", "Unknown key in a BeSimulator task",
        "With --domain a BeSimulator task (or an annotation of one): a key its format does not "
        "have, such as `precondition_name`. BeSimulator reads only the keys it knows; btcheck "
        "ignores the others too.",
        "Remove the key, or correct it as the did-you-mean suggests.", Severity::warning},
-      {"BT034", "Annotation unused by the task",
+      {"BT035", "Annotation unused by the task",
        "With --domain an annotation file: a name it annotates that the BeSimulator task it is "
        "applied to does not list (one variant of a task lacks names another uses), so that "
        "annotation is not used.",

@@ -87,7 +87,7 @@ std::string rule_of(tree::ReadProblem::Kind kind) {
     case tree::ReadProblem::Kind::structure:
       return "BT023";
     case tree::ReadProblem::Kind::besim_class:
-      return "BT032";
+      return "BT033";
   }
   return "BT023";
 }

@@ -14,7 +14,7 @@ namespace btcheck::cli {
 void add_domain_options(CLI::App& command, domain::DomainOptions& options);
 
 // Prints the warnings among `domain.notices` as lint prints findings, without source lines
-// ("file:line:col: warning[BT033]: message", then its help). Notes are left to `lint`: they
+// ("file:line:col: warning[BT034]: message", then its help). Notes are left to `lint`: they
 // say that an annotation serves another variant of the task, which a run need not repeat.
 void print_domain_warnings(const domain::Domain& domain, std::ostream& out);
 

@@ -180,7 +180,7 @@ LintContext load_context(const LintArgs& args) {
   return context;
 }
 
-// What reading the --domain file noticed (docs/rules.md, BT033 and BT034) is reported with the
+// What reading the --domain file noticed (docs/rules.md, BT034 and BT035) is reported with the
 // files' findings, with the lines it points into.
 void add_domain_notices(const domain::Domain& domain, std::vector<Diagnostic>& findings,
                         report::SourceMap& sources) {

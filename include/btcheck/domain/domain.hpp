@@ -189,8 +189,8 @@ struct Domain {
   // PDDL: every predicate is also usable as a condition testing that atom (the binding rule).
   bool predicates_are_conditions = false;
   // What the reading found that leaves the domain usable, located in its files: keys of a
-  // BeSimulator task that its format does not have (BT033 warnings), annotations that the
-  // task does not use (BT034 notes). `btcheck lint` reports them as findings, the other
+  // BeSimulator task that its format does not have (BT034 warnings), annotations that the
+  // task does not use (BT035 notes). `btcheck lint` reports them as findings, the other
   // commands print the warnings on stderr (docs/besim-import.md).
   std::vector<Diagnostic> notices;
 
