@@ -138,6 +138,26 @@ const std::vector<RuleInfo>& tree_rules() {
        "Repeat work with <Repeat> or <RetryUntilSuccessful> instead of copies, or flatten the "
        "SubTree chain.",
        Severity::error},
+      {"BT033", "BeSimulator class ignored",
+       "In BeSimulator's dialect (a file without <root>): a control's `class` that is not its "
+       "tag's (`<Sequence class=\"FallbackNode\">`), or a condition's `class` that differs from "
+       "its `instance_name`. BeSimulator chooses a control by its tag and a condition by its "
+       "instance_name, and so does btcheck: the class is ignored.",
+       "Write the class that matches (SequenceNode, the condition's instance_name), or leave it "
+       "out.",
+       Severity::warning},
+      {"BT034", "Unknown key in a BeSimulator task",
+       "With --domain a BeSimulator task (or an annotation of one): a key its format does not "
+       "have, such as `precondition_name`. BeSimulator reads only the keys it knows; btcheck "
+       "ignores the others too.",
+       "Remove the key, or correct it as the did-you-mean suggests.", Severity::warning},
+      {"BT035", "Annotation unused by the task",
+       "With --domain an annotation file: a name it annotates that the BeSimulator task it is "
+       "applied to does not list (one variant of a task lacks names another uses), so that "
+       "annotation is not used.",
+       "Nothing when another variant uses the name; otherwise correct it (see the "
+       "did-you-mean).",
+       Severity::note},
   };
   return rules;
 }

@@ -8,6 +8,7 @@
 #include "btcheck/tree/tree.hpp"
 #include "cli/cli.hpp"
 #include "cli/code_input.hpp"
+#include "cli/domain_input.hpp"
 #include "cli/output.hpp"
 
 namespace btcheck::cli {
@@ -21,6 +22,7 @@ struct ConvertArgs {
   std::string to;  // "xml" or "python"; default by the input's kind
   std::vector<std::string> include_roots;
   CodeInputArgs code;
+  domain::DomainOptions domain_options;
 };
 
 // The files every conversion reads besides what it loads: the input, domain and rounds.
@@ -39,7 +41,9 @@ tree::Dialect dialect_named(const std::string& name) {
 }
 
 int convert_code_to_tree(const ConvertArgs& args) {
-  const domain::Domain domain = load_code_domain(args.domain, args.code, args.input);
+  const domain::Domain domain =
+      load_code_domain(args.domain, args.code, args.input, args.domain_options);
+  print_domain_warnings(domain, std::cerr);
   const codebt::CodeLintResult lint = lint_code_input(args.input, domain, args.code);
   if (!lint.tree) {
     // The code breaks rules: say which, as lint does, and write nothing.
@@ -60,7 +64,10 @@ int convert_code_to_tree(const ConvertArgs& args) {
 
 int convert_tree_to_code(const ConvertArgs& args) {
   std::optional<domain::Domain> domain;
-  if (!args.domain.empty()) domain = domain::load_domain(args.domain);
+  if (!args.domain.empty()) {
+    domain = domain::load_domain(args.domain, args.domain_options);
+    print_domain_warnings(*domain, std::cerr);
+  }
   tree::ReadOptions read;
   read.include_roots = args.include_roots;
   const tree::TreeDocument document = tree::load_tree_file(args.input, read);
@@ -101,6 +108,7 @@ Command add_convert_command(CLI::App& app) {
   convert->add_option("--to", args->to, "what to write (default: the other kind of the input)")
       ->check(CLI::IsMember({"xml", "python"}));
   add_include_root_option(*convert, args->include_roots);
+  add_domain_options(*convert, args->domain_options);
   add_code_input_options(*convert, args->code);
   return {convert, [args] { return run_convert(*args); }};
 }
