@@ -4,6 +4,7 @@
 // ../shared read in place.
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <filesystem>
@@ -19,6 +20,7 @@
 #include "btcheck/domain/bddl.hpp"
 #include "btcheck/domain/domain.hpp"
 #include "input_error_text.hpp"
+#include "shared_fixtures.hpp"
 
 namespace btcheck::domain {
 namespace {
@@ -399,9 +401,7 @@ TEST(BddlReader, OverlayMovesInitAtomsIntoOneOf) {
 // counts are pinned (docs/bddl-import.md has the report).
 class BddlExternal : public ::testing::Test {
  protected:
-  void SetUp() override {
-    if (!fs::exists(kActivities)) GTEST_SKIP() << "no BEHAVIOR-1K activities at " << kActivities;
-  }
+  void SetUp() override { BTCHECK_REQUIRE_SHARED(); }
 
   static std::vector<fs::path> activities() {
     std::vector<fs::path> out;
@@ -440,6 +440,46 @@ class BddlExternal : public ::testing::Test {
     return out;
   }
 };
+
+// The household benchmark ships the BEHAVIOR-1K files its tasks name (domains/household/bddl,
+// with BEHAVIOR-1K's MIT licence): every task names one of them, never ../shared ...
+TEST(BddlVendored, EveryHouseholdTaskNamesAVendoredActivity) {
+  const fs::path household = fs::path(BTCHECK_SOURCE_DIR) / "domains" / "household";
+  int tasks = 0;
+  for (const auto& entry : fs::directory_iterator(household / "activities")) {
+    std::ifstream in(entry.path() / "task.json");
+    const auto task = nlohmann::json::parse(in);
+    const fs::path bddl = fs::weakly_canonical(entry.path() / task.at("bddl").get<std::string>());
+    EXPECT_EQ(bddl,
+              fs::weakly_canonical(household / "bddl" / entry.path().filename() / "problem0.bddl"));
+    EXPECT_TRUE(fs::is_regular_file(bddl)) << bddl;
+    ++tasks;
+  }
+  EXPECT_EQ(tasks, 24);
+  EXPECT_TRUE(fs::is_regular_file(household / "bddl" / "LICENSE"));
+}
+
+// ... and each is the activity file itself, unchanged.
+TEST(BddlVendored, VendoredActivitiesAreTheOriginals) {
+  BTCHECK_REQUIRE_SHARED();
+  const fs::path vendored = fs::path(BTCHECK_SOURCE_DIR) / "domains" / "household" / "bddl";
+  const auto slurp = [](const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  const fs::path original = ::btcheck::testing::shared_external() / "bddl";
+  EXPECT_EQ(slurp(vendored / "LICENSE"), slurp(original / "LICENSE"));
+  int files = 0;
+  for (const auto& entry : fs::directory_iterator(vendored)) {
+    if (!entry.is_directory()) continue;
+    const fs::path name = entry.path().filename();
+    EXPECT_EQ(slurp(entry.path() / "problem0.bddl"),
+              slurp(original / "bddl" / "activity_definitions" / name / "problem0.bddl"))
+        << name;
+    ++files;
+  }
+  EXPECT_EQ(files, 24);
+}
 
 // The activities that fail have mistakes of their own (docs/bddl-import.md).
 const std::vector<std::string> kFailingActivities = {

@@ -23,6 +23,7 @@
 #include "btcheck/codebt/code_writer.hpp"
 #include "btcheck/tree/tree.hpp"
 #include "codebt_test_support.hpp"
+#include "shared_fixtures.hpp"
 
 namespace btcheck::codebt {
 namespace {
@@ -229,10 +230,6 @@ TEST(CodeBtRoundTrip, RandomTreesSurviveCodeAndBack) {
 
 // --- real trees ----------------------------------------------------------------------------
 
-std::string external(const std::string& name) {
-  return std::string(BTCHECK_SOURCE_DIR) + "/../shared/fixtures/external/" + name;
-}
-
 bool is_plain_identifier(const std::string& name) {
   static const std::set<std::string> reserved{
       "False", "None",     "True",  "and",    "as",   "assert", "async",  "await",    "break",
@@ -327,27 +324,37 @@ int round_trip_documents(const std::vector<std::pair<std::string, std::string>>&
   return expressible;
 }
 
-TEST(CodeBtRoundTrip, RealTreesMadeOfSequencesAndFallbacks) {
+std::vector<std::pair<std::string, std::string>> xml_files_in(
+    const std::vector<std::string>& dirs) {
   std::vector<std::pair<std::string, std::string>> sources;
-  for (const std::string& dir : {external("behaviortree_cpp"), external("nav2"),
-                                 std::string(BTCHECK_SOURCE_DIR) + "/fixtures"}) {
-    if (!fs::exists(dir)) continue;
+  for (const std::string& dir : dirs)
     for (const auto& entry : fs::recursive_directory_iterator(dir))
       if (entry.is_regular_file() && entry.path().extension() == ".xml")
         sources.emplace_back(entry.path().string(), read_file(entry.path()));
-  }
-  if (sources.empty()) GTEST_SKIP() << "no external fixtures";
   std::sort(sources.begin(), sources.end());
-  const int expressible = round_trip_documents(sources);
-  // BehaviorTree.CPP and Nav2 trees use decorators and `{key}` ports; these are the project's own
-  // fixtures and the external trees made only of Sequence, Fallback, leaves and SubTrees.
-  // (fixtures/trees/besim_plain.xml is one since its condition's ignored `class` is no port.)
-  EXPECT_EQ(expressible, 21);
+  return sources;
+}
+
+TEST(CodeBtRoundTrip, TheProjectsTreesMadeOfSequencesAndFallbacks) {
+  // These are the fixtures made only of Sequence, Fallback, leaves and SubTrees
+  // (fixtures/trees/besim_plain.xml is one since its condition's ignored `class` is no port).
+  EXPECT_EQ(round_trip_documents(xml_files_in({std::string(BTCHECK_SOURCE_DIR) + "/fixtures"})),
+            21);
+}
+
+TEST(CodeBtRoundTrip, RealTreesMadeOfSequencesAndFallbacks) {
+  BTCHECK_REQUIRE_SHARED();
+  // BehaviorTree.CPP and Nav2 trees all use decorators, other controls or `{key}` ports: none is
+  // made only of Sequence, Fallback, leaves and SubTrees (the walk still reads every one).
+  EXPECT_EQ(
+      round_trip_documents(xml_files_in({::btcheck::testing::shared_external("behaviortree_cpp"),
+                                         ::btcheck::testing::shared_external("nav2")})),
+      0);
 }
 
 TEST(CodeBtRoundTrip, BtGenBotTreesMadeOfSequencesAndFallbacks) {
-  const std::string path = external("btgenbot/dataset/bt_dataset.json");
-  if (!fs::exists(path)) GTEST_SKIP();
+  BTCHECK_REQUIRE_SHARED();
+  const std::string path = ::btcheck::testing::shared_external("btgenbot/dataset/bt_dataset.json");
   std::ifstream in(path);
   const auto records = nlohmann::json::parse(in);
   std::vector<std::pair<std::string, std::string>> sources;

@@ -1,7 +1,7 @@
 // Every row of the domain benchmarks (domains/*/benchmark.json: household, tamp) scores its
 // expected verdict, counts and reason, through the score library exactly as `btcheck score`
 // runs it. One test per row. A benchmark file that does not exist (yet) is one skipped test
-// saying so; rows that read BEHAVIOR-1K files from ../shared are skipped when it is absent.
+// saying so; rows that read ../shared (none of the shipped ones) are skipped, counted, without it.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "btcheck/score/score.hpp"
+#include "shared_fixtures.hpp"
 
 namespace {
 
@@ -45,9 +46,11 @@ bool under(const fs::path& path, const fs::path& dir) {
   return d == dir.end();
 }
 
-// True when the row's task is, or points at (a BDDL overlay's `bddl`), a file in ../shared.
+// True when the row's tree or task is, or its task points at (a BDDL overlay's `bddl`), a file
+// in ../shared.
 bool reads_shared(const score::Row& row) {
-  if (under(row.task, kShared)) return true;
+  const bool source_is_file = row.source_name == row.source;
+  if (under(row.task, kShared) || (source_is_file && under(row.source, kShared))) return true;
   if (fs::path(row.task).extension() != ".json") return false;
   std::ifstream in(row.task, std::ios::binary);
   if (!in) return false;
@@ -120,8 +123,8 @@ TEST_P(DomainBenchmarkRow, ScoresItsExpectedVerdict) {
   SCOPED_TRACE(entry.row.why);
   ASSERT_FALSE(entry.error) << *entry.error;
   ASSERT_TRUE(entry.row.expected) << "every benchmark row has an expected verdict";
-  if (!fs::exists(kShared) && reads_shared(entry.row))
-    GTEST_SKIP() << "reads BEHAVIOR-1K files from " << kShared.string() << ", which is absent";
+  // The shipped domains vendor what they need; a row that still reads ../shared is counted.
+  if (reads_shared(entry.row)) BTCHECK_REQUIRE_SHARED();
   const score::Scorer scorer;
   const score::RowResult result = scorer.score(entry);
   EXPECT_EQ(score::to_string(result.verdict), score::to_string(entry.row.expected->verdict))

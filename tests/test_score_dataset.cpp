@@ -604,9 +604,7 @@ TEST(ScoreInputs, TheInputsAreEveryFileRowsReadTransitively) {
       dir + "/d.jsonl");
   const std::vector<std::string> files = score::hash_inputs(dataset, {});
   const std::string activity =
-      fs::path(dir +
-               "/activities/store_a_quilt/../../../../../shared/fixtures/external/bddl/bddl/"
-               "activity_definitions/store_a_quilt/problem0.bddl")
+      fs::path(dir + "/activities/store_a_quilt/../../bddl/store_a_quilt/problem0.bddl")
           .lexically_normal()
           .string();
   std::vector<std::string> expected{dir + "/d.jsonl",

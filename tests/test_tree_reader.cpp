@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "btcheck/tree/tree.hpp"
+#include "shared_fixtures.hpp"
 
 namespace btcheck::tree {
 namespace {
@@ -877,7 +878,7 @@ std::vector<fs::path> external_xml_files() {
 
 TEST(TreeExternal, EveryFileLoadsAndRoundTrips) {
   const auto files = external_xml_files();
-  if (files.empty()) GTEST_SKIP() << "no external fixtures at " << external("");
+  BTCHECK_REQUIRE_SHARED();
   EXPECT_GE(files.size(), 50u);
   // None of them is broken: every file there is read without an error.
   for (const fs::path& file : files) {
@@ -902,7 +903,7 @@ TEST(TreeExternal, EveryFileLoadsAndRoundTrips) {
 // tinyxml2, and so BehaviorTree.CPP, accepts those, and so does btcheck.
 TEST(TreeExternal, BtGenBotDatasetRecords) {
   const std::string path = external("btgenbot/dataset/bt_dataset.json");
-  if (!fs::exists(path)) GTEST_SKIP();
+  BTCHECK_REQUIRE_SHARED();
   std::ifstream in(path);
   const auto records = nlohmann::json::parse(in);
   ASSERT_EQ(records.size(), 594u);
@@ -947,7 +948,7 @@ TEST(TreeExternal, BtGenBotDatasetRecords) {
 
 TEST(TreeExternal, FuzzSampleWithoutRootIsBeSimulator) {
   const std::string sample = external("behaviortree_cpp/fuzzing/corpus/bt_corpus/sample1");
-  if (!fs::exists(sample)) GTEST_SKIP();
+  BTCHECK_REQUIRE_SHARED();
   const TreeDocument doc = load_tree_file(sample);
   EXPECT_EQ(doc.dialect, Dialect::besimulator);
   EXPECT_EQ(doc.trees[0].root.type, "Sequence");
@@ -958,7 +959,7 @@ TEST(TreeExternal, FuzzSampleWithoutRootIsBeSimulator) {
 TEST(TreeExternal, Nav2NavigatorTree) {
   const std::string path = external(
       "nav2/nav2_bt_navigator/behavior_trees/navigate_to_pose_w_replanning_and_recovery.xml");
-  if (!fs::exists(path)) GTEST_SKIP();
+  BTCHECK_REQUIRE_SHARED();
   const TreeDocument doc = load_tree_file(path);
   EXPECT_EQ(doc.dialect, Dialect::btcpp_v4);
   EXPECT_EQ(doc.main_tree, "NavigateToPoseWReplanningAndRecovery");
@@ -986,7 +987,7 @@ TEST(TreeExternal, Nav2NavigatorTree) {
 TEST(TreeExternal, Nav2DockingExampleIsFormat3) {
   const std::string path =
       external("nav2/nav2_docking/opennav_docking_bt/behavior_trees/application_example.xml");
-  if (!fs::exists(path)) GTEST_SKIP();
+  BTCHECK_REQUIRE_SHARED();
   const TreeDocument doc = load_tree_file(path);
   EXPECT_EQ(doc.dialect, Dialect::btcpp_v3);
   EXPECT_EQ(doc.main_tree, "MainTree");
@@ -999,7 +1000,7 @@ TEST(TreeExternal, Nav2DockingExampleIsFormat3) {
 
 TEST(TreeExternal, Nav2NodeModels) {
   const std::string path = external("nav2/nav2_behavior_tree/nav2_tree_nodes.xml");
-  if (!fs::exists(path)) GTEST_SKIP();
+  BTCHECK_REQUIRE_SHARED();
   const TreeDocument doc = load_tree_file(path);
   EXPECT_TRUE(doc.trees.empty());
   EXPECT_EQ(doc.models.size(), 81u);
@@ -1023,7 +1024,7 @@ TEST(TreeExternal, Nav2NodeModels) {
 
 TEST(TreeExternal, BtcppSubtreeExampleWithIncludes) {
   const std::string path = external("behaviortree_cpp/examples/test_files/subtree_test.xml");
-  if (!fs::exists(path)) GTEST_SKIP();
+  BTCHECK_REQUIRE_SHARED();
   const TreeDocument doc = load_tree_file(path);
   EXPECT_EQ(doc.files.size(), 3u);
   ASSERT_EQ(doc.trees.size(), 3u);
@@ -1035,7 +1036,7 @@ TEST(TreeExternal, BtcppSubtreeExampleWithIncludes) {
 
 TEST(TreeExternal, BtcppIncludeTests) {
   const std::string dir = external("behaviortree_cpp/tests/trees/");
-  if (!fs::exists(dir)) GTEST_SKIP();
+  BTCHECK_REQUIRE_SHARED();
   const TreeDocument parent = load_tree_file(dir + "parent_include_child_include_parent.xml");
   EXPECT_EQ(parent.files.size(), 3u);
   EXPECT_EQ(parent.main_tree, "ParentIncludeChildIncludeParent");

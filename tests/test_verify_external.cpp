@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "btcheck/verify/verify.hpp"
+#include "shared_fixtures.hpp"
 
 namespace fs = std::filesystem;
 namespace verify = btcheck::verify;
@@ -41,9 +42,7 @@ std::vector<fs::path> xml_files_under(const fs::path& dir) {
 // skips these tests rather than failing them, as the reader's external tests do.
 class VerifyExternal : public ::testing::Test {
  protected:
-  void SetUp() override {
-    if (!fs::exists(kExternal)) GTEST_SKIP() << "no external fixtures at " << kExternal;
-  }
+  void SetUp() override { BTCHECK_REQUIRE_SHARED(); }
 };
 
 }  // namespace
