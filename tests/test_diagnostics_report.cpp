@@ -170,12 +170,12 @@ TEST(DiagnosticsReport, JsonInRuffShape) {
     "severity": "error",
     "filename": "trees/b.xml",
     "location": {
-      "row": 0,
-      "column": 0
+      "row": null,
+      "column": null
     },
     "end_location": {
-      "row": 0,
-      "column": 0
+      "row": null,
+      "column": null
     },
     "fix": null,
     "help": null,

@@ -1,7 +1,12 @@
 // btcheck: command-line interface over the btcheck library.
 // Exit codes: 0 good / clean, 1 not good / findings, 2 the input is unusable.
+#include <algorithm>
 #include <iostream>
+#include <string>
 #include <vector>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "btcheck/diagnostics/diagnostics.hpp"
 #include "btcheck/diagnostics/files.hpp"
@@ -20,6 +25,18 @@ int main(int argc, char** argv) {
   commands.push_back(add_convert_command(app));
   commands.push_back(add_score_command(app));
 
+  // CLI11 says only "A subcommand is required" for a misspelt command; name it.
+  if (argc > 1 && argv[1][0] != '-') {
+    std::vector<std::string> names;
+    for (const Command& command : commands)
+      names.push_back(command.app->get_name());
+    if (std::find(names.begin(), names.end(), argv[1]) == names.end()) {
+      std::cerr << "btcheck: error: unknown command `" << argv[1] << "`"
+                << btcheck::did_you_mean(argv[1], names) << "\n  help: the commands are "
+                << fmt::format("{}", fmt::join(names, ", ")) << "; see btcheck --help\n";
+      return kExitUnusable;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

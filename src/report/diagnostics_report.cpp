@@ -62,10 +62,12 @@ std::string plural(std::size_t n, std::string_view word) {
   return fmt::format("{} {}{}", n, word, n == 1 ? "" : "s");
 }
 
+// A part of the position that is not known is null, not 0, as SARIF leaves it out: a reader
+// that takes 0 for a column would point at the line's start.
 Json position_json(const SourceLocation& where) {
   Json j;
-  j["row"] = where.line;
-  j["column"] = where.column;
+  j["row"] = where.line > 0 ? Json(where.line) : Json(nullptr);
+  j["column"] = where.column > 0 ? Json(where.column) : Json(nullptr);
   return j;
 }
 
