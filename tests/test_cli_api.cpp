@@ -130,7 +130,7 @@ TEST(CliApiSelection, AResponseWithErrorsOrNoSelectionIsUnusable) {
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_EQ(run.err,
             "fixtures/codebt/responses/nothing.json: error: cannot open "
-            "`fixtures/codebt/responses/nothing.json`\n");
+            "`fixtures/codebt/responses/nothing.json`: no such file\n");
 }
 
 }  // namespace

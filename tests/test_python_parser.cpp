@@ -2,7 +2,12 @@
 // Python reports them, hostile input.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
 #include <string>
+#include <string_view>
 #include <thread>
 #include <vector>
 
@@ -164,13 +169,116 @@ TEST(PythonParser, HostileInputIsAFindingNeverACrash) {
   ParseResult big = parse_python("def f():\n    return True\n", "plan.py", small);
   ASSERT_TRUE(big.syntax_error.has_value());
   EXPECT_EQ(big.syntax_error->message, "the code is 25 bytes long; the limit is 10 bytes");
+}
 
+// Nesting errors point at the place that nests too deeply, not at 1:1.
+TEST(PythonParser, NestingErrorsAtTheOffendingPlace) {
+  // btcheck's own limit: the first node deeper than it (module > def > return > f > f > f).
   ParseLimits shallow;
   shallow.max_depth = 5;
-  ParseResult deep_ast =
-      parse_python("def g():\n    return f(f(f(f(f(f(1))))))\n", "plan.py", shallow);
+  ParseResult deep_ast = parse_python(
+      "def g():\n    \"\"\"Deep.\"\"\"\n    return f(f(f(f(f(f(1))))))\n", "plan.py", shallow);
   ASSERT_TRUE(deep_ast.syntax_error.has_value());
   EXPECT_EQ(deep_ast.syntax_error->message, "the code nests deeper than 5 levels; simplify it");
+  EXPECT_EQ(deep_ast.syntax_error->begin.line, 3);
+  EXPECT_EQ(deep_ast.syntax_error->begin.column, 16);
+
+  // Python's: 100 levels of indentation, at the line that has them.
+  std::string indented;
+  for (int i = 0; i < 101; ++i)
+    indented += std::string(static_cast<std::size_t>(i), ' ') + "if a():\n";
+  const Diagnostic indentation = parse_error(indented);
+  EXPECT_EQ(indentation.message, "too many levels of indentation");
+  EXPECT_EQ(indentation.begin.line, 101);
+  EXPECT_EQ(indentation.begin.column, 1);
+}
+
+// "too many statically nested blocks" comes from CPython's compiler, which parsing alone does
+// not run: it is reported where `compile()` reports it, at the 21st block.
+TEST(PythonParser, TooManyStaticallyNestedBlocksAtTheBlock) {
+  const auto nested = [](int loops, const std::string& block) {
+    std::string code = "def f():\n";
+    for (int i = 1; i <= loops; ++i)
+      code += std::string(static_cast<std::size_t>(4 * i), ' ') + block + "\n";
+    return code + std::string(static_cast<std::size_t>(4 * loops + 4), ' ') + "return True\n";
+  };
+  const Diagnostic loops = parse_error(nested(21, "for x in y():"));
+  EXPECT_EQ(loops.rule_id, "CB001");
+  EXPECT_EQ(loops.message, "too many statically nested blocks");
+  EXPECT_EQ(loops.begin.line, 22);
+  EXPECT_EQ(loops.begin.column, 85);
+  EXPECT_TRUE(parse_python(nested(20, "for x in y():"), "plan.py").module.has_value());
+  // Each item of a `with` is a block: 18 loops and three items are 21.
+  std::string with = "def f():\n";
+  for (int i = 1; i <= 18; ++i)
+    with += std::string(static_cast<std::size_t>(4 * i), ' ') + "while a():\n";
+  with += std::string(76, ' ') + "with a(), b(), c():\n" + std::string(80, ' ') + "pass\n";
+  const Diagnostic items = parse_error(with);
+  EXPECT_EQ(items.message, "too many statically nested blocks");
+  EXPECT_EQ(items.begin.line, 20);
+  EXPECT_EQ(items.begin.column, 77);
+  // `if`s are not blocks to the compiler.
+  EXPECT_TRUE(parse_python(nested(60, "if a():"), "plan.py").module.has_value());
+}
+
+// RecursionError and MemoryError say no place: the first prefix of the code that makes Python
+// give up is found, to the line and character.
+TEST(PythonParser, PythonGivingUpAtTheOffendingPlace) {
+  const std::string head = "def f():\n    \"\"\"Deep.\"\"\"\n";
+  const auto repeated = [](std::string_view piece, int times) {
+    std::string out;
+    for (int i = 0; i < times; ++i)
+      out += piece;
+    return out;
+  };
+  // The AST of 1+1+... is too deep to build from about its 3,000th operand on.
+  const Diagnostic sum = parse_error(head + "    return " + repeated("1+", 5000) + "1\n");
+  EXPECT_EQ(sum.message,
+            "Python could not parse the code: RecursionError: maximum recursion depth exceeded "
+            "during ast construction (it nests too deeply here for Python's parser)");
+  EXPECT_EQ(sum.begin.line, 3);
+  EXPECT_EQ(sum.begin.column, 6006);  // the 2,998th `1`
+  // Unary minus fills the parser's stack (MemoryError) while it reads the chain.
+  const Diagnostic minus = parse_error(head + "    return " + std::string(100000, '-') + "1\n");
+  EXPECT_EQ(minus.message,
+            "Python could not parse the code: MemoryError (it nests too deeply here for Python's "
+            "parser)");
+  EXPECT_EQ(minus.begin.line, 3);
+  EXPECT_EQ(minus.begin.column, 6250);
+  // An elif chain nests in the AST without indenting: the place is in the chain, past line 1.
+  const Diagnostic elif = parse_error(head + "    if a():\n        return True\n" +
+                                      repeated("    elif b():\n        return True\n", 4000) +
+                                      "    else:\n        return False\n");
+  EXPECT_EQ(elif.begin.line, 5996);  // the `return` of the 2,996th `elif`
+  EXPECT_EQ(elif.begin.column, 9);
+  // An expression that only parses whole is placed where it ends.
+  const Diagnostic lines = parse_error("x = (1\n" + repeated("     + 1\n", 5000) + ")\n");
+  EXPECT_EQ(lines.begin.line, 5002);
+  EXPECT_EQ(lines.begin.column, 1);
+}
+
+// A function's name is found after `def`, not inside it (`f` is in `def`).
+TEST(PythonParser, FunctionNameSpanFollowsTheKeyword) {
+  const Module module = parse_ok("def f():\n    return True\nasync def e():\n    return True\n");
+  ASSERT_EQ(module.body.size(), 2u);
+  EXPECT_EQ(module.body[0].name_span.column, 5);
+  EXPECT_EQ(module.body[0].name_span.end_column, 6);
+  EXPECT_EQ(module.body[1].name_span.column, 11);
+  EXPECT_EQ(module.body[1].name_span.end_column, 12);
+}
+
+// CPython 3.11 reopens the file named in a parse to quote an error's line, and counts the
+// column in what it read there. The code parsed is what counts, whatever is on the disk under
+// that name (a response, a decoded file, a file changed since, a FIFO).
+TEST(PythonParser, ErrorColumnsComeFromTheCodeNotFromTheFileOnDisk) {
+  const std::filesystem::path file = std::filesystem::temp_directory_path() /
+                                     ("btcheck_disk_" + std::to_string(::getpid()) + ".py");
+  std::ofstream(file) << "aaaaaaaaaaaaaaaaaaaaaaaaaaaaaa\n";
+  const ParseResult result = parse_python("\xc3\xa9\xc3\xa9\xc3\xa9 = 1 2\n", file.string());
+  std::filesystem::remove(file);
+  ASSERT_TRUE(result.syntax_error.has_value());
+  EXPECT_EQ(result.syntax_error->message, "invalid syntax");
+  EXPECT_EQ(result.syntax_error->begin.column, 9);  // the disk's line said 12
 }
 
 TEST(PythonParser, ParsesFromManyThreads) {

@@ -2,13 +2,12 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "btcheck/codebt/response.hpp"
+#include "btcheck/diagnostics/files.hpp"
 
 namespace btcheck::codebt {
 namespace {
@@ -28,18 +27,10 @@ struct ParsedRound {
 }  // namespace
 
 CodeFile read_code_file(const std::string& path, std::size_t max_bytes) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec))
-    throw InputError({path, 0, 0}, fmt::format("cannot open `{}`: no such file", path));
-  if (std::filesystem::is_directory(path, ec))
-    throw InputError({path, 0, 0}, fmt::format("`{}` is a directory, not a code file", path));
-  const auto size = std::filesystem::file_size(path, ec);
-  if (!ec && size > max_bytes)
-    throw InputError({path, 0, 0},
-                     fmt::format("`{}` is {} bytes; the limit is {} bytes", path, size, max_bytes));
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError({path, 0, 0}, fmt::format("cannot read `{}`", path));
-  return {path, std::string(std::istreambuf_iterator<char>(in), {})};
+  InputFileOptions options;
+  options.what = "a code file";
+  options.max_bytes = max_bytes;
+  return {path, read_input_file(path, options)};
 }
 
 CodeLintResult lint_code(const std::vector<CodeFile>& rounds, const domain::Domain& domain,
@@ -62,7 +53,17 @@ CodeLintResult lint_code(const std::vector<CodeFile>& rounds, const domain::Doma
     }
     const bool extracted = !round.code.empty() || is_raw_python(file.path);
     if (extracted) {
-      ParseResult parse = parse_python(round.code, file.path, options.limits);
+      // A .py file is a source file (its BOM and coding cookie apply); a response's code is a
+      // JSON string or a fenced block of the response's UTF-8 text: already text.
+      ParseResult parse =
+          parse_python(round.code, file.path, options.limits,
+                       round.response ? CodeOrigin::unicode_text : CodeOrigin::source_file);
+      if (!round.response) {
+        // The text as Python read it (decoded, without BOM, "\n" line breaks) is what the
+        // findings' positions, quotes and fixes refer to.
+        round.code = parse.text;
+        result.sources.back().second = std::move(parse.text);
+      }
       if (parse.syntax_error) {
         Diagnostic error = *parse.syntax_error;
         if (round.response) {
@@ -117,7 +118,10 @@ CodeLintResult lint_code(const std::vector<CodeFile>& rounds, const domain::Doma
 }
 
 Session load_session(const std::string& path) {
-  const CodeFile file = read_code_file(path, 1u << 20);
+  InputFileOptions options;
+  options.what = "a session file";
+  options.max_bytes = std::size_t{1} << 20;
+  const CodeFile file{path, read_input_file(path, options)};
   nlohmann::json json;
   try {
     json = nlohmann::json::parse(file.text, nullptr, true, false);

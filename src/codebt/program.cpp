@@ -3,9 +3,11 @@
 #include "btcheck/codebt/program.hpp"
 
 #include "btcheck/codebt/api_library.hpp"
+#include "codebt/text_lines.hpp"
 
 #include <algorithm>
 #include <map>
+#include <memory>
 #include <set>
 #include <unordered_map>
 
@@ -194,11 +196,27 @@ struct FunctionEntry {
   std::set<std::string> callees;
 };
 
+std::unordered_map<std::string, std::string> object_types(const domain::Domain& domain,
+                                                          const domain::Task* task) {
+  std::unordered_map<std::string, std::string> types;
+  for (const auto& c : domain.constants)
+    types[c.name] = c.type;
+  if (task != nullptr)
+    for (const auto& o : task->objects)
+      types[o.name] = o.type;
+  return types;
+}
+
 class Checker {
  public:
   Checker(const std::vector<ProgramUnit>& units, const domain::Domain& domain,
           const ProgramOptions& options)
-      : units_(units), domain_(domain), library_(domain), options_(options) {}
+      : units_(units),
+        domain_(domain),
+        library_(domain),
+        options_(options),
+        unit_lines_(units.size()),
+        object_types_(object_types(domain, options.task)) {}
 
   ProgramResult run() {
     collect_functions();
@@ -288,31 +306,23 @@ class Checker {
     finding.fix = Fix{std::move(message), {std::move(edit)}};
   }
 
+  // The code of `span`, to quote in messages and fixes. The unit's line index is built on first
+  // use, so that quoting stays O(1) per finding (scanning from the start made 50,000 findings
+  // quadratic).
   std::string source_text(const Span& span) const {
     const std::string* code = units_[unit_].code;
     if (code == nullptr) return {};
-    auto offset = [&](int line, int column) -> std::size_t {
-      std::size_t at = 0;
-      for (int l = 1; l < line && at != std::string::npos; ++l) {
-        at = code->find('\n', at);
-        if (at != std::string::npos) ++at;
-      }
-      if (at == std::string::npos) return code->size();
-      for (int c = 1; c < column && at < code->size(); ++at)
-        if ((static_cast<unsigned char>((*code)[at]) & 0xC0) != 0x80) ++c;
-      while (at < code->size() && (static_cast<unsigned char>((*code)[at]) & 0xC0) == 0x80)
-        ++at;
-      return at;
-    };
-    const std::size_t begin = offset(span.line, span.column);
-    const std::size_t end = offset(span.end_line, span.end_column);
+    std::unique_ptr<TextLines>& lines = unit_lines_[unit_];
+    if (!lines) lines = std::make_unique<TextLines>(*code);
+    const std::size_t begin = lines->offset_of(span.line, span.column);
+    const std::size_t end = lines->offset_of(span.end_line, span.end_column);
     return end > begin ? code->substr(begin, end - begin) : std::string();
   }
 
   // --- functions ---------------------------------------------------------------------------
 
   void collect_functions() {
-    std::map<std::string, std::size_t> seen;
+    std::unordered_map<std::string, std::size_t>& seen = function_index_;
     for (std::size_t u = 0; u < units_.size(); ++u) {
       unit_ = u;
       bool any_function = false;
@@ -816,8 +826,8 @@ class Checker {
              "a behaviour tree does not print; remove the call");
       return std::nullopt;
     }
-    for (std::size_t f = 0; f < functions_.size(); ++f) {
-      if (functions_[f].name != name) continue;
+    if (const auto found = function_index_.find(name); found != function_index_.end()) {
+      const std::size_t f = found->second;
       if (f >= current_) {
         report("CB014", callee.span,
                f == current_ ? fmt::format("`{}` calls itself: recursion is not allowed", name)
@@ -843,7 +853,11 @@ class Checker {
       return node;
     }
     std::vector<std::string> candidates = library_.names();
-    for (std::size_t f = 0; f < current_; ++f)
+    // Every unknown call weighs its name against the functions before it: the budget keeps a file
+    // of thousands of functions and typos linear. Past it, only API names are suggested.
+    const std::size_t considered = std::min(current_, suggestion_budget_);
+    suggestion_budget_ -= considered;
+    for (std::size_t f = current_ - considered; f < current_; ++f)
       candidates.push_back(functions_[f].name);
     const std::vector<std::string> close = closest_names(name, candidates);
     Diagnostic& finding = report(
@@ -1025,12 +1039,8 @@ class Checker {
                                             const std::string& api,
                                             const domain::Parameter& param) {
     const domain::Task* task = options_.task;
-    std::string type;
-    for (const auto& c : domain_.constants)
-      if (c.name == object) type = c.type;
-    if (task != nullptr)
-      for (const auto& o : task->objects)
-        if (o.name == object) type = o.type;
+    const auto known = object_types_.find(object);
+    const std::string type = known == object_types_.end() ? std::string() : known->second;
     if (type.empty()) {
       if (task == nullptr) return object;  // objects are known only with a task
       // The candidates for the did-you-mean are collected only for the error.
@@ -1091,6 +1101,13 @@ class Checker {
   Library library_;
   const ProgramOptions& options_;
   std::vector<FunctionEntry> functions_;
+  std::unordered_map<std::string, std::size_t> function_index_;  // name -> functions_ index
+  // Function names an unknown call may still be compared with, for its did-you-mean (CB013).
+  std::size_t suggestion_budget_ = 1'000'000;
+  mutable std::vector<std::unique_ptr<TextLines>> unit_lines_;  // see source_text
+  // Object name -> type: the domain's constants, then the task's objects (which win), as the
+  // simulator resolves them; one lookup per argument.
+  std::unordered_map<std::string, std::string> object_types_;
   std::size_t current_ = 0;
   std::size_t unit_ = 0;
   ProgramResult result_;

@@ -1,174 +1,38 @@
 // Embedded CPython: start-up, parsing with PyCF_ONLY_AST, and conversion of Python's AST
 // objects to the project's model.
-#define PY_SSIZE_T_CLEAN
-#include <Python.h>
+#include "codebt/embedded_python.hpp"
 
-#include <mutex>
-#include <stdexcept>
+#include <algorithm>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <fmt/format.h>
 
 #include "btcheck/codebt/python.hpp"
+#include "codebt/source_encoding.hpp"
+#include "codebt/text_lines.hpp"
 
 namespace btcheck::codebt {
 namespace {
 
-// --- the interpreter -----------------------------------------------------------------------
-
-void start_interpreter() {
-  PyConfig config;
-  PyConfig_InitIsolatedConfig(&config);
-  config.site_import = 0;  // nothing beyond the core is needed to parse
-  config.install_signal_handlers = 0;
-  config.write_bytecode = 0;
-  config.buffered_stdio = 0;
-  PyStatus status = Py_InitializeFromConfig(&config);
-  PyConfig_Clear(&config);
-  if (PyStatus_Exception(status)) {
-    throw std::runtime_error(fmt::format("cannot start the embedded Python interpreter: {}",
-                                         status.err_msg != nullptr ? status.err_msg : "unknown"));
-  }
-  // Release the global lock taken by initialisation: every parse takes it with
-  // PyGILState_Ensure, from whichever thread it runs on.
-  PyEval_SaveThread();
-}
-
-void ensure_interpreter() {
-  // CPython's state is per process; starting it is the one process-wide side effect here.
-  static std::once_flag started;
-  std::call_once(started, [] {
-    if (!Py_IsInitialized()) start_interpreter();
-  });
-}
-
-class GilLock {
- public:
-  GilLock() : state_(PyGILState_Ensure()) {}
-  ~GilLock() { PyGILState_Release(state_); }
-  GilLock(const GilLock&) = delete;
-  GilLock& operator=(const GilLock&) = delete;
-
- private:
-  PyGILState_STATE state_;
-};
-
-// An owned reference.
-class PyRef {
- public:
-  PyRef() = default;
-  explicit PyRef(PyObject* object) : object_(object) {}
-  ~PyRef() { Py_XDECREF(object_); }
-  PyRef(PyRef&& other) noexcept : object_(other.object_) { other.object_ = nullptr; }
-  PyRef& operator=(PyRef&& other) noexcept {
-    std::swap(object_, other.object_);
-    return *this;
-  }
-  PyRef(const PyRef&) = delete;
-  PyRef& operator=(const PyRef&) = delete;
-
-  PyObject* get() const { return object_; }
-  explicit operator bool() const { return object_ != nullptr; }
-
- private:
-  PyObject* object_ = nullptr;
-};
-
-std::string utf8_of(PyObject* object) {
-  if (object == nullptr || !PyUnicode_Check(object)) return {};
-  Py_ssize_t size = 0;
-  const char* data = PyUnicode_AsUTF8AndSize(object, &size);
-  if (data == nullptr) {
-    PyErr_Clear();  // a lone surrogate cannot be encoded; say what it was, not crash
-    return "<unprintable>";
-  }
-  return std::string(data, static_cast<std::size_t>(size));
-}
-
-std::string repr_of(PyObject* object) {
-  PyRef repr(PyObject_Repr(object));
-  if (!repr) {
-    PyErr_Clear();
-    return "<unprintable>";
-  }
-  return utf8_of(repr.get());
-}
-
-// The exception being handled, as "Type: message".
-std::string describe_pending_exception() {
-  PyObject* type = nullptr;
-  PyObject* value = nullptr;
-  PyObject* traceback = nullptr;
-  PyErr_Fetch(&type, &value, &traceback);
-  PyErr_NormalizeException(&type, &value, &traceback);
-  PyRef type_ref(type), value_ref(value), traceback_ref(traceback);
-  std::string name = type != nullptr ? reinterpret_cast<PyTypeObject*>(type)->tp_name : "error";
-  PyRef text(value != nullptr ? PyObject_Str(value) : nullptr);
-  if (!text) PyErr_Clear();
-  std::string message = text ? utf8_of(text.get()) : std::string();
-  return message.empty() ? name : name + ": " + message;
-}
-
-// --- positions -----------------------------------------------------------------------------
-
-// Byte offsets of line starts, to turn Python's UTF-8 byte columns into characters.
-class LineIndex {
- public:
-  explicit LineIndex(std::string_view text) : text_(text) {
-    starts_.push_back(0);
-    for (std::size_t i = 0; i < text.size(); ++i)
-      if (text[i] == '\n') starts_.push_back(i + 1);
-  }
-
-  // 1-based character column of the 0-based byte column `byte_column` on 1-based `line`.
-  int character_column(int line, long byte_column) const {
-    if (line < 1 || static_cast<std::size_t>(line) > starts_.size() || byte_column < 0)
-      return static_cast<int>(byte_column) + 1;
-    const std::size_t start = starts_[static_cast<std::size_t>(line) - 1];
-    const std::size_t end = std::min(text_.size(), start + static_cast<std::size_t>(byte_column));
-    int characters = 0;
-    for (std::size_t i = start; i < end; ++i)
-      if ((static_cast<unsigned char>(text_[i]) & 0xC0) != 0x80) ++characters;
-    return characters + 1;
-  }
-
-  std::string_view line_text(int line) const {
-    if (line < 1 || static_cast<std::size_t>(line) > starts_.size()) return {};
-    const std::size_t start = starts_[static_cast<std::size_t>(line) - 1];
-    std::size_t end = text_.find('\n', start);
-    if (end == std::string_view::npos) end = text_.size();
-    return text_.substr(start, end - start);
-  }
-
-  std::size_t line_count() const { return starts_.size(); }
-
- private:
-  std::string_view text_;
-  std::vector<std::size_t> starts_;
-};
-
-long long_attribute(PyObject* node, const char* name, long fallback) {
-  PyRef value(PyObject_GetAttrString(node, name));
-  if (!value || value.get() == Py_None) {
-    PyErr_Clear();
-    return fallback;
-  }
-  const long result = PyLong_AsLong(value.get());
-  if (result == -1 && PyErr_Occurred()) {
-    PyErr_Clear();
-    return fallback;
-  }
-  return result;
-}
+using embedded::attribute;
+using embedded::ensure_interpreter;
+using embedded::GilLock;
+using embedded::long_attribute;
+using embedded::PendingException;
+using embedded::PyRef;
+using embedded::repr_of;
+using embedded::utf8_of;
 
 // --- AST conversion ------------------------------------------------------------------------
 
 class AstConverter {
  public:
-  AstConverter(const LineIndex& lines, int max_depth) : lines_(lines), max_depth_(max_depth) {}
+  AstConverter(const TextLines& lines, int max_depth) : lines_(lines), max_depth_(max_depth) {}
 
-  bool too_deep() const { return too_deep_; }
+  // The first node nested deeper than the limit, when there is one.
+  const std::optional<Span>& too_deep() const { return too_deep_; }
 
   Module module(PyObject* tree, const std::string& file) {
     Module result;
@@ -194,11 +58,7 @@ class AstConverter {
     return span;
   }
 
-  PyRef field(PyObject* node, const char* name) {
-    PyRef value(PyObject_GetAttrString(node, name));
-    if (!value) PyErr_Clear();
-    return value;
-  }
+  PyRef field(PyObject* node, const char* name) { return attribute(node, name); }
 
   // The elements of a list field, each converted by `convert`.
   template <typename T, typename Convert>
@@ -231,9 +91,9 @@ class AstConverter {
     AstConverter& converter;
     explicit DepthGuard(AstConverter& c) : converter(c) { ++converter.depth_; }
     ~DepthGuard() { --converter.depth_; }
-    bool exceeded() const {
+    bool exceeded(const Span& span) const {
       if (converter.depth_ <= converter.max_depth_) return false;
-      converter.too_deep_ = true;
+      if (!converter.too_deep_) converter.too_deep_ = span;
       return true;
     }
   };
@@ -243,7 +103,7 @@ class AstConverter {
     stmt.python_kind = kind_of(node);
     stmt.span = span_of(node);
     DepthGuard guard(*this);
-    if (guard.exceeded()) return stmt;
+    if (guard.exceeded(stmt.span)) return stmt;
     const std::string& kind = stmt.python_kind;
     if (kind == "FunctionDef" || kind == "AsyncFunctionDef") {
       stmt.kind = Stmt::Kind::function_def;
@@ -314,11 +174,15 @@ class AstConverter {
     return at <= text.size() && text.substr(at, keyword.size()) == keyword;
   }
 
-  // The function's name follows `def ` (or `async def `) on its first line.
+  // The function's name follows `def` (or `async def`) on its first line; it is searched after
+  // the keyword, since a name like `f` or `e` also occurs inside `def`.
   Span name_span(const Stmt& def) const {
     Span span{def.span.line, def.span.column, def.span.line, def.span.column};
     const std::string_view text = lines_.line_text(def.span.line);
-    const std::size_t at = text.find(def.name);
+    const std::size_t keyword = text.find(
+        "def", lines_.offset_of(def.span.line, def.span.column) - lines_.line_start(def.span.line));
+    const std::size_t at =
+        keyword == std::string_view::npos ? keyword : text.find(def.name, keyword + 3);
     if (at != std::string_view::npos) {
       span.column = lines_.character_column(def.span.line, static_cast<long>(at));
       span.end_column =
@@ -337,8 +201,7 @@ class AstConverter {
       std::size_t from = 0;
       if (line == first && !stmt.body.empty()) {
         // Skip the body's last statement, which ends on this line.
-        const int end_char = stmt.body.back().span.end_column;
-        from = byte_of_character(text, end_char);
+        from = lines_.offset_of(line, stmt.body.back().span.end_column) - lines_.line_start(line);
       }
       const std::size_t comment = text.find('#', from);
       const std::string_view searchable =
@@ -353,22 +216,12 @@ class AstConverter {
     return {};
   }
 
-  static std::size_t byte_of_character(std::string_view text, int character_column) {
-    int seen = 1;
-    for (std::size_t i = 0; i < text.size(); ++i) {
-      if ((static_cast<unsigned char>(text[i]) & 0xC0) == 0x80) continue;
-      if (seen == character_column) return i;
-      ++seen;
-    }
-    return text.size();
-  }
-
   Expr expression(PyObject* node) {
     Expr expr;
     expr.python_kind = kind_of(node);
     expr.span = span_of(node);
     DepthGuard guard(*this);
-    if (guard.exceeded()) return expr;
+    if (guard.exceeded(expr.span)) return expr;
     const std::string& kind = expr.python_kind;
     if (kind == "Call") {
       expr.kind = Expr::Kind::call;
@@ -458,10 +311,10 @@ class AstConverter {
     }
   }
 
-  const LineIndex& lines_;
+  const TextLines& lines_;
   int max_depth_;
   int depth_ = 0;
-  bool too_deep_ = false;
+  std::optional<Span> too_deep_;
 };
 
 Diagnostic syntax_finding(const std::string& file, int line, int column, int end_line,
@@ -478,26 +331,204 @@ Diagnostic syntax_finding(const std::string& file, int line, int column, int end
   return finding;
 }
 
-// The SyntaxError being handled, as a finding at its line and column.
-Diagnostic syntax_error_finding(const std::string& file) {
-  PyObject* type = nullptr;
-  PyObject* value = nullptr;
-  PyObject* traceback = nullptr;
-  PyErr_Fetch(&type, &value, &traceback);
-  PyErr_NormalizeException(&type, &value, &traceback);
-  PyRef type_ref(type), value_ref(value), traceback_ref(traceback);
+// The SyntaxError being handled, as a finding at its line and column. The parser's offsets
+// count characters from 1 (Python 3.10+); the compiler's count UTF-8 bytes from 1, and
+// `compiler_lines` (the text compiled) turns them into characters.
+Diagnostic syntax_error_finding(const std::string& file,
+                                const TextLines* compiler_lines = nullptr) {
+  const PendingException error;
+  PyObject* value = error.value.get();
   PyRef message(value != nullptr ? PyObject_GetAttrString(value, "msg") : nullptr);
   if (!message) PyErr_Clear();
   std::string text = message ? utf8_of(message.get()) : std::string("invalid syntax");
-  // SyntaxError's offsets count characters from 1 (Python 3.10+); line 0 (e.g. a bad coding
-  // cookie) becomes line 1.
-  const int line = static_cast<int>(value != nullptr ? long_attribute(value, "lineno", 1) : 1);
-  const int column = static_cast<int>(value != nullptr ? long_attribute(value, "offset", 1) : 1);
-  const int end_line =
-      static_cast<int>(value != nullptr ? long_attribute(value, "end_lineno", 0) : 0);
-  const int end_column =
-      static_cast<int>(value != nullptr ? long_attribute(value, "end_offset", 0) : 0);
+  const auto number = [value](const char* name, long fallback) {
+    return static_cast<int>(value != nullptr ? long_attribute(value, name, fallback) : fallback);
+  };
+  const int line = number("lineno", 1);
+  int column = number("offset", 1);
+  const int end_line = number("end_lineno", 0);
+  int end_column = number("end_offset", 0);
+  if (compiler_lines != nullptr) {
+    column = compiler_lines->character_column(line, column - 1);
+    if (end_column > 0) end_column = compiler_lines->character_column(end_line, end_column - 1);
+  }
   return syntax_finding(file, line, column, end_line, end_column, std::move(text));
+}
+
+// The file name Python is given. Not the real one: for an error in a file input, CPython 3.11
+// reopens the file of that name to quote the line, and counts the error's column in what it
+// read there, which is another text for a response, a decoded file or a file that has changed
+// (and would block on a FIFO). A name no file can have makes it use the text parsed.
+const char* const kPythonFileName = "";
+
+PyCompilerFlags compiler_flags(int flags) {
+  PyCompilerFlags out = _PyCompilerFlags_INIT;
+  // The text is UTF-8 already (read_code decoded it): its cookie must not apply twice.
+  out.cf_flags = flags | PyCF_IGNORE_COOKIE;
+  return out;
+}
+
+// --- where Python gives up -----------------------------------------------------------------
+
+// Where Python gives up on a text (an exception other than SyntaxError: MemoryError when its
+// parser's stack is full, RecursionError when the AST is too deep to build), since it says no
+// place itself. Prefixes of the text are parsed, bisecting: first over lines, then over the
+// characters of the line found. A prefix that ends inside a construct is a SyntaxError and says
+// nothing (AST depth is only measured on what parses), so the search steps forward to the next
+// prefix that tells. The bytes parsed are capped (four times the text, and 4 MiB): past the cap,
+// the place found so far, which does make Python give up, is the answer, less precise but never
+// slow.
+class GiveUpSearch {
+ public:
+  GiveUpSearch(const std::string& text, const TextLines& lines)
+      : text_(text), lines_(lines), budget_(4 * text.size() + (std::size_t{4} << 20)) {}
+
+  // Line and column (characters, from 1) of the first prefix found that makes Python give up.
+  std::pair<int, int> locate() {
+    // The last line is empty when the text ends with a line break: it cannot be the place.
+    const std::size_t last =
+        lines_.line_count() -
+        (lines_.line_count() > 1 && lines_.line_text(static_cast<int>(lines_.line_count())).empty()
+             ? 1
+             : 0);
+    const int line = static_cast<int>(first_giving_up(0, last, [&](std::size_t n) {
+      return lines_.line_start(static_cast<int>(n) + 1);  // the first n lines
+    }));
+    const std::size_t characters = static_cast<std::size_t>(lines_.character_column(
+                                       line, static_cast<long>(lines_.line_text(line).size()))) -
+                                   1;
+    if (characters == 0 ||
+        probe(lines_.line_start(line) + lines_.line_text(line).size()) != Outcome::gives_up)
+      return {line, 1};  // only with its line break
+    const std::size_t column = first_giving_up(0, characters, [&](std::size_t n) {
+      return lines_.offset_of(line, static_cast<int>(n) + 1);  // n characters of the line
+    });
+    return {line, static_cast<int>(column)};
+  }
+
+ private:
+  enum class Outcome { fine, gives_up, incomplete };
+
+  Outcome probe(std::size_t end) {
+    budget_ -= std::min(budget_, end);
+    const std::string prefix = text_.substr(0, end);
+    PyCompilerFlags flags = compiler_flags(PyCF_ONLY_AST);
+    PyRef tree(Py_CompileStringExFlags(prefix.c_str(), kPythonFileName, Py_file_input, &flags, 0));
+    if (tree) return Outcome::fine;
+    const bool syntax_error = PyErr_ExceptionMatches(PyExc_SyntaxError);
+    PyErr_Clear();
+    return syntax_error ? Outcome::incomplete : Outcome::gives_up;
+  }
+
+  // The smallest n in (good, bad] whose prefix (end_of(n)) gives up, found by bisection, given
+  // that `good`'s does not and `bad`'s does. A probe that says nothing is followed by probes
+  // further on, at growing steps (a construct can span many lines, all of whose prefixes say
+  // nothing); when none of them tells before the upper end, the upper end comes down to it.
+  template <typename EndOf>
+  std::size_t first_giving_up(std::size_t good, std::size_t bad, EndOf end_of) {
+    std::size_t limit = bad;  // the search goes on in (good, limit)
+    while (limit - good > 1 && budget_ > 0) {
+      const std::size_t mid = good + (limit - good) / 2;
+      std::size_t at = mid;
+      Outcome outcome = probe(end_of(at));
+      for (std::size_t step = 1; outcome == Outcome::incomplete && at + step < limit && budget_ > 0;
+           step *= 2) {
+        at += step;
+        outcome = probe(end_of(at));
+      }
+      if (outcome == Outcome::gives_up) {
+        bad = limit = at;
+      } else if (outcome == Outcome::fine) {
+        good = at;
+      } else {
+        limit = mid;
+      }
+    }
+    return bad;
+  }
+
+  const std::string& text_;
+  const TextLines& lines_;
+  std::size_t budget_;  // bytes the probes may still parse
+};
+
+// --- blocks CPython's compiler counts ------------------------------------------------------
+
+// CPython's compiler allows 20 nested blocks (CO_MAXBLOCKS).
+constexpr int kMaxCompilerBlocks = 20;
+
+// An upper bound of how deeply the statements of `list` nest the blocks CPython's compiler counts
+// against that limit: one per loop, one per item of a `with`, up to three for a `try` (finally,
+// except, the handler); a function or class body is compiled on its own and starts from 0.
+int block_nesting_bound(PyObject* list, int depth = 0) {
+  if (list == nullptr || !PyList_Check(list)) return 0;
+  // Statements nest at most ~100 deep in code Python parses (indentation), but `elif` chains
+  // nest in orelse without indenting: past this, the bound is simply "too many".
+  if (depth > 1000) return kMaxCompilerBlocks + 1;
+  int deepest = 0;
+  for (Py_ssize_t i = 0; i < PyList_GET_SIZE(list); ++i) {
+    PyObject* stmt = PyList_GET_ITEM(list, i);
+    const std::string kind = Py_TYPE(stmt)->tp_name;
+    int inner = 0;
+    for (const char* name : {"body", "orelse", "finalbody"})
+      inner = std::max(inner, block_nesting_bound(attribute(stmt, name).get(), depth + 1));
+    for (const char* name : {"handlers", "cases"}) {
+      const PyRef clauses = attribute(stmt, name);
+      if (!clauses || !PyList_Check(clauses.get())) continue;
+      for (Py_ssize_t c = 0; c < PyList_GET_SIZE(clauses.get()); ++c)
+        inner = std::max(
+            inner, block_nesting_bound(attribute(PyList_GET_ITEM(clauses.get(), c), "body").get(),
+                                       depth + 1));
+    }
+    int own = 0;
+    if (kind == "For" || kind == "AsyncFor" || kind == "While") {
+      own = 1;
+    } else if (kind == "With" || kind == "AsyncWith") {
+      const PyRef items = attribute(stmt, "items");
+      own = items && PyList_Check(items.get()) ? static_cast<int>(PyList_GET_SIZE(items.get())) : 1;
+    } else if (kind == "Try" || kind == "TryStar") {
+      own = 3;
+    }
+    const bool new_unit = kind == "FunctionDef" || kind == "AsyncFunctionDef" || kind == "ClassDef";
+    deepest = std::max(deepest, new_unit ? inner : own + inner);
+  }
+  return deepest;
+}
+
+// Parsing alone (PyCF_ONLY_AST) never says "too many statically nested blocks": CPython's
+// compiler does. When the bound allows it, the code is compiled to bytecode (nothing runs), and
+// if that is the error the compiler reports, it is the finding, where Python places it (the
+// block). Another compile-time error reported first (`break` outside a loop) hides it; the
+// Code-BT rules report those constructs themselves.
+std::optional<Diagnostic> nested_blocks_error(const std::string& text, PyObject* tree,
+                                              const TextLines& lines, const std::string& file) {
+  if (block_nesting_bound(attribute(tree, "body").get()) <= kMaxCompilerBlocks) return std::nullopt;
+  PyCompilerFlags flags = compiler_flags(0);
+  PyRef code(Py_CompileStringExFlags(text.c_str(), kPythonFileName, Py_file_input, &flags, 0));
+  if (code) return std::nullopt;
+  if (!PyErr_ExceptionMatches(PyExc_SyntaxError)) {
+    PyErr_Clear();
+    return std::nullopt;
+  }
+  Diagnostic finding = syntax_error_finding(file, &lines);
+  if (finding.message != "too many statically nested blocks") return std::nullopt;
+  return finding;
+}
+
+// The finding for a failed parse, with the exception still pending.
+Diagnostic parse_failure(const std::string& text, const TextLines& lines, const std::string& file) {
+  if (PyErr_ExceptionMatches(PyExc_SyntaxError)) return syntax_error_finding(file);
+  // RecursionError, MemoryError: Python gave up, without a place; it is still about this code.
+  const std::string what = PendingException().describe();
+  PyErr_Clear();
+  const auto [line, column] = GiveUpSearch(text, lines).locate();
+  Diagnostic finding = syntax_finding(
+      file, line, column, 0, 0,
+      fmt::format("Python could not parse the code: {} (it nests too deeply here for Python's "
+                  "parser)",
+                  what));
+  finding.help = "split the deep expression or statement chain into subtask functions";
+  return finding;
 }
 
 }  // namespace
@@ -507,7 +538,7 @@ void start_python() {
 }
 
 ParseResult parse_python(std::string_view code, const std::string& file_name,
-                         const ParseLimits& limits) {
+                         const ParseLimits& limits, CodeOrigin origin) {
   ParseResult result;
   if (code.size() > limits.max_bytes) {
     result.syntax_error =
@@ -516,38 +547,32 @@ ParseResult parse_python(std::string_view code, const std::string& file_name,
                                    limits.max_bytes));
     return result;
   }
-  // CPython stops at a NUL byte and parses only what precedes it: refuse it here, at its place.
-  if (const std::size_t nul = code.find('\0'); nul != std::string_view::npos) {
-    const SourceLocation where = location_of_offset(code, nul, file_name);
-    result.syntax_error = syntax_finding(file_name, where.line, where.column, 0, 0,
-                                         "source code cannot contain null bytes");
+  DecodedCode decoded = decode_code(code, file_name, origin);
+  result.text = std::move(decoded.text);
+  if (decoded.error) {
+    result.syntax_error = std::move(decoded.error);
     return result;
   }
+  const std::string& text = decoded.parse ? *decoded.parse : result.text;
+  const TextLines lines(text);
   ensure_interpreter();
-  const std::string source(code);
-  const LineIndex lines(source);
   GilLock lock;
-  PyCompilerFlags flags = _PyCompilerFlags_INIT;
-  flags.cf_flags = PyCF_ONLY_AST | PyCF_IGNORE_COOKIE;
-  PyRef tree(Py_CompileStringExFlags(source.c_str(), file_name.c_str(), Py_file_input, &flags, 0));
+  PyCompilerFlags flags = compiler_flags(PyCF_ONLY_AST);
+  PyRef tree(Py_CompileStringExFlags(text.c_str(), kPythonFileName, Py_file_input, &flags, 0));
   if (!tree) {
-    if (PyErr_ExceptionMatches(PyExc_SyntaxError)) {
-      result.syntax_error = syntax_error_finding(file_name);
-    } else {
-      // RecursionError, MemoryError, ...: Python gave up; it is still about this code.
-      result.syntax_error = syntax_finding(
-          file_name, 1, 1, 0, 0,
-          fmt::format("Python could not parse the code: {}", describe_pending_exception()));
-    }
-    PyErr_Clear();
+    result.syntax_error = parse_failure(text, lines, file_name);
     return result;
   }
   AstConverter converter(lines, limits.max_depth);
   Module module = converter.module(tree.get(), file_name);
-  if (converter.too_deep()) {
+  if (const std::optional<Span>& deep = converter.too_deep()) {
     result.syntax_error = syntax_finding(
-        file_name, 1, 1, 0, 0,
+        file_name, deep->line, deep->column, deep->end_line, deep->end_column,
         fmt::format("the code nests deeper than {} levels; simplify it", limits.max_depth));
+    return result;
+  }
+  if (auto blocks = nested_blocks_error(text, tree.get(), lines, file_name)) {
+    result.syntax_error = std::move(blocks);
     return result;
   }
   result.module = std::move(module);

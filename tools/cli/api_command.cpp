@@ -1,8 +1,6 @@
 // `btcheck api`: print a domain's API library as Code-BT's phase 1 shows it to the LLM.
 #include <algorithm>
-#include <fstream>
 #include <iostream>
-#include <iterator>
 #include <memory>
 #include <optional>
 #include <string>
@@ -10,6 +8,7 @@
 
 #include "btcheck/codebt/api_library.hpp"
 #include "btcheck/codebt/response.hpp"
+#include "btcheck/diagnostics/files.hpp"
 #include "btcheck/domain/domain.hpp"
 #include "cli/cli.hpp"
 
@@ -27,9 +26,9 @@ struct ApiArgs {
 // The APIs a phase-1 answer selected, plus every query (the answer does not choose queries).
 // A response with errors, or without a selection, cannot say what to print: InputError.
 std::vector<std::string> selected_names(const std::string& path, const domain::Domain& domain) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(SourceLocation{path, 0, 0}, "cannot open `" + path + "`");
-  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  InputFileOptions options;
+  options.what = "a response file";
+  const std::string text = read_input_file(path, options);
   const codebt::ExtractedCode response = codebt::extract_code(text, path, &domain);
   for (const Diagnostic& finding : response.findings) {
     if (finding.severity == Severity::error) {

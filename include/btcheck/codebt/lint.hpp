@@ -12,6 +12,7 @@
 #include "btcheck/codebt/program.hpp"
 #include "btcheck/codebt/python.hpp"
 #include "btcheck/diagnostics/diagnostics.hpp"
+#include "btcheck/diagnostics/files.hpp"
 #include "btcheck/domain/domain.hpp"
 #include "btcheck/tree/tree.hpp"
 
@@ -22,8 +23,12 @@ struct CodeFile {
   std::string text;
 };
 
-// Reads a file as bytes; a missing or unreadable file is an InputError (exit 2).
-CodeFile read_code_file(const std::string& path, std::size_t max_bytes = 16u << 20);
+// Reads a file as bytes with the shared capped reader (read_input_file: a pipe or a device is
+// read up to the cap, one that falls silent is refused); a missing or unreadable file, a
+// directory or a file over the cap is an InputError (exit 2). The cap is the one responses share
+// with the other JSON inputs; raw code has its own, smaller limit (ParseLimits::max_bytes), which
+// is a finding.
+CodeFile read_code_file(const std::string& path, std::size_t max_bytes = kDefaultMaxInputBytes);
 
 struct CodeLintOptions {
   ProgramOptions program;

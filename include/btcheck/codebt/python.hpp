@@ -4,7 +4,9 @@
 //
 // Columns: Python's SyntaxError counts characters, its AST nodes count UTF-8 bytes; both are
 // converted to characters (code points) counted from 1, the unit of every btcheck location.
-// The code is read as UTF-8 whatever its coding cookie says.
+// A source file's bytes are read as CPython 3.11 reads them (PEP 263: a UTF-8 byte order mark, a
+// coding cookie on line 1 or 2); text that is already Unicode (an LLM response's `code` string)
+// is read as UTF-8, with cookies as plain comments (docs/codebt.md, "Encodings").
 //
 // CPython has one interpreter per process: it is started on first use (isolated config: no
 // environment variables, no site import, no signal handlers) and lives until the process
@@ -30,15 +32,31 @@ struct ParseLimits {
   int max_depth = 400;               // AST nesting converted (Python itself stops near 100-200)
 };
 
+// What the bytes given to parse_python are.
+enum class CodeOrigin {
+  // The bytes of a Python source file: a UTF-8 byte order mark or a coding cookie says the
+  // encoding, UTF-8 otherwise, as when CPython reads a module.
+  source_file,
+  // Text that already is Unicode, as UTF-8: the cookie is a comment and U+FEFF a character, as
+  // for Python's compile() of a str.
+  unicode_text,
+};
+
 struct ParseResult {
   std::optional<Module> module;            // present when the code parsed
   std::optional<Diagnostic> syntax_error;  // present when it did not (rule CB001)
+  // The code as Python read it: UTF-8, the byte order mark removed, a source file's line breaks
+  // as "\n" (CPython counts a lone "\r" as one). Every position in `module` and
+  // `syntax_error` is a position in it, so it is the text to quote and to fix. When the bytes
+  // could not be decoded, they are shown with U+FFFD for each bad byte.
+  std::string text;
 };
 
 // Parses `code` (the contents of `file_name`, used in locations). Never throws for bad code;
 // throws std::runtime_error only when the interpreter itself cannot start.
 ParseResult parse_python(std::string_view code, const std::string& file_name,
-                         const ParseLimits& limits = {});
+                         const ParseLimits& limits = {},
+                         CodeOrigin origin = CodeOrigin::source_file);
 
 // Starts the interpreter now (otherwise the first parse does), so that start-up is not
 // counted in the first parse (benchmarks) and failures surface early.
