@@ -101,6 +101,23 @@ TEST_F(CodeBtCliInputs, CodeIsReadWithTheCappedReader) {
             "fixtures/codebt: error: `fixtures/codebt` is a directory, not a response file\n");
 }
 
+// The embedded interpreter prints nothing of its own: compiling code with 21 nested loops (to
+// find "too many statically nested blocks") warns about `x = 1 is 1`, silently.
+TEST_F(CodeBtCliInputs, PythonWarningsAreNotPrinted) {
+  std::string code = "def f():\n    x = 1 is 1\n";
+  for (int i = 1; i <= 21; ++i)
+    code += std::string(static_cast<std::size_t>(4 * i), ' ') + "for x in y():\n";
+  code += std::string(88, ' ') + "pass\n";
+  const std::string plan = put("warn.py", code);
+  const CliRun run = run_cli({"lint", plan, "--domain", kDomain, "--format", "github"});
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_EQ(run.err, "");
+  EXPECT_NE(run.out.find("line=23,col=85,endLine=24,endColumn=93,title=CB001::too many "
+                         "statically nested blocks"),
+            std::string::npos)
+      << run.out;
+}
+
 // The tree of a 50,000-line function converts (one Sequence of 50,001 leaves) and simulates.
 TEST_F(CodeBtCliInputs, FiftyThousandLinesConvertAndSimulate) {
   const std::string plan = put(

@@ -169,6 +169,7 @@ TEST(PythonParser, HostileInputIsAFindingNeverACrash) {
   ParseResult big = parse_python("def f():\n    return True\n", "plan.py", small);
   ASSERT_TRUE(big.syntax_error.has_value());
   EXPECT_EQ(big.syntax_error->message, "the code is 25 bytes long; the limit is 10 bytes");
+  EXPECT_EQ(big.text, "def f():\n    return True\n");  // what the finding quotes
 }
 
 // Nesting errors point at the place that nests too deeply, not at 1:1.

@@ -15,7 +15,10 @@ void start_interpreter() {
   config.install_signal_handlers = 0;
   config.write_bytecode = 0;
   config.buffered_stdio = 0;
-  PyStatus status = Py_InitializeFromConfig(&config);
+  // Compiling (for the nested-blocks check) warns about code such as `x is 1`; Python would print
+  // the warning to btcheck's stderr. Findings are btcheck's to report.
+  PyStatus status = PyWideStringList_Append(&config.warnoptions, L"ignore");
+  if (!PyStatus_Exception(status)) status = Py_InitializeFromConfig(&config);
   PyConfig_Clear(&config);
   if (PyStatus_Exception(status)) {
     throw std::runtime_error(fmt::format("cannot start the embedded Python interpreter: {}",

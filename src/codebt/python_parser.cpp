@@ -541,6 +541,7 @@ ParseResult parse_python(std::string_view code, const std::string& file_name,
                          const ParseLimits& limits, CodeOrigin origin) {
   ParseResult result;
   if (code.size() > limits.max_bytes) {
+    result.text = displayable_utf8(code);  // still quoted by the finding
     result.syntax_error =
         syntax_finding(file_name, 1, 1, 0, 0,
                        fmt::format("the code is {} bytes long; the limit is {} bytes", code.size(),
