@@ -27,6 +27,21 @@ class GilLock {
   PyGILState_STATE state_;
 };
 
+// Python's cyclic garbage collector paused for its scope. A parse builds an AST of new objects
+// with no cycles; each collection walks all of them, which made big parses superlinear.
+class GcPause {
+ public:
+  GcPause() : was_enabled_(PyGC_Disable() != 0) {}
+  ~GcPause() {
+    if (was_enabled_) PyGC_Enable();
+  }
+  GcPause(const GcPause&) = delete;
+  GcPause& operator=(const GcPause&) = delete;
+
+ private:
+  bool was_enabled_;
+};
+
 // An owned reference.
 class PyRef {
  public:

@@ -3,6 +3,7 @@
 #include "codebt/embedded_python.hpp"
 
 #include <algorithm>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -18,6 +19,7 @@ namespace {
 
 using embedded::attribute;
 using embedded::ensure_interpreter;
+using embedded::GcPause;
 using embedded::GilLock;
 using embedded::long_attribute;
 using embedded::PendingException;
@@ -27,12 +29,44 @@ using embedded::utf8_of;
 
 // --- AST conversion ------------------------------------------------------------------------
 
+// CPython's class name of an AST node: "FunctionDef", "Call", ...
+std::string kind_of(PyObject* node) {
+  std::string name = Py_TYPE(node)->tp_name;
+  const auto dot = name.rfind('.');
+  return dot == std::string::npos ? name : name.substr(dot + 1);
+}
+
+// Which statement lists a statement node holds, by its class. Asking a node for a field it does
+// not have raises an AttributeError, and one raised per statement was a third of a parse.
+struct StatementLists {
+  bool body = false;
+  bool orelse = false;
+  bool try_parts = false;  // finalbody, handlers
+  bool cases = false;
+};
+
+StatementLists statement_lists(const std::string& kind) {
+  StatementLists lists;
+  const auto is = [&](std::initializer_list<std::string_view> kinds) {
+    return std::find(kinds.begin(), kinds.end(), kind) != kinds.end();
+  };
+  lists.try_parts = is({"Try", "TryStar"});
+  lists.orelse = lists.try_parts || is({"For", "AsyncFor", "While", "If"});
+  lists.body =
+      lists.orelse || is({"FunctionDef", "AsyncFunctionDef", "ClassDef", "With", "AsyncWith"});
+  lists.cases = kind == "Match";
+  return lists;
+}
+
 class AstConverter {
  public:
   AstConverter(const TextLines& lines, int max_depth) : lines_(lines), max_depth_(max_depth) {}
 
   // The first node nested deeper than the limit, when there is one.
   const std::optional<Span>& too_deep() const { return too_deep_; }
+  // Whether the code has a statement that is, or may hold, a block CPython's compiler counts
+  // (a loop, `with`, `try`, or a `match`, whose cases are not converted).
+  bool has_blocks() const { return has_blocks_; }
 
   Module module(PyObject* tree, const std::string& file) {
     Module result;
@@ -42,12 +76,6 @@ class AstConverter {
   }
 
  private:
-  static std::string kind_of(PyObject* node) {
-    std::string name = Py_TYPE(node)->tp_name;
-    const auto dot = name.rfind('.');
-    return dot == std::string::npos ? name : name.substr(dot + 1);
-  }
-
   Span span_of(PyObject* node) const {
     Span span;
     span.line = static_cast<int>(long_attribute(node, "lineno", 0));
@@ -148,8 +176,12 @@ class AstConverter {
       // Kept so that rules can name it; compound statements keep their bodies so that the
       // code inside them is still checked.
       stmt.kind = Stmt::Kind::other;
-      stmt.body = statements(node, "body");
-      stmt.orelse = statements(node, "orelse");
+      static const std::set<std::string, std::less<>> kBlocks = {
+          "For", "AsyncFor", "While", "With", "AsyncWith", "Try", "TryStar", "Match"};
+      has_blocks_ = has_blocks_ || kBlocks.count(kind) != 0;
+      const StatementLists lists = statement_lists(kind);
+      if (lists.body) stmt.body = statements(node, "body");
+      if (lists.orelse) stmt.orelse = statements(node, "orelse");
     }
     return stmt;
   }
@@ -315,6 +347,7 @@ class AstConverter {
   int max_depth_;
   int depth_ = 0;
   std::optional<Span> too_deep_;
+  bool has_blocks_ = false;
 };
 
 Diagnostic syntax_finding(const std::string& file, int line, int column, int end_line,
@@ -468,18 +501,26 @@ int block_nesting_bound(PyObject* list, int depth = 0) {
   int deepest = 0;
   for (Py_ssize_t i = 0; i < PyList_GET_SIZE(list); ++i) {
     PyObject* stmt = PyList_GET_ITEM(list, i);
-    const std::string kind = Py_TYPE(stmt)->tp_name;
+    const std::string kind = kind_of(stmt);
+    const StatementLists lists = statement_lists(kind);
+    const auto nesting = [depth](PyObject* node, const char* name) {
+      return block_nesting_bound(attribute(node, name).get(), depth + 1);
+    };
     int inner = 0;
-    for (const char* name : {"body", "orelse", "finalbody"})
-      inner = std::max(inner, block_nesting_bound(attribute(stmt, name).get(), depth + 1));
-    for (const char* name : {"handlers", "cases"}) {
+    if (lists.body) inner = std::max(inner, nesting(stmt, "body"));
+    if (lists.orelse) inner = std::max(inner, nesting(stmt, "orelse"));
+    const auto clauses_nesting = [&](const char* name) {  // except handlers, match cases
       const PyRef clauses = attribute(stmt, name);
-      if (!clauses || !PyList_Check(clauses.get())) continue;
-      for (Py_ssize_t c = 0; c < PyList_GET_SIZE(clauses.get()); ++c)
-        inner = std::max(
-            inner, block_nesting_bound(attribute(PyList_GET_ITEM(clauses.get(), c), "body").get(),
-                                       depth + 1));
-    }
+      int deepest_clause = 0;
+      if (clauses && PyList_Check(clauses.get()))
+        for (Py_ssize_t c = 0; c < PyList_GET_SIZE(clauses.get()); ++c)
+          deepest_clause =
+              std::max(deepest_clause, nesting(PyList_GET_ITEM(clauses.get(), c), "body"));
+      return deepest_clause;
+    };
+    if (lists.try_parts)
+      inner = std::max({inner, nesting(stmt, "finalbody"), clauses_nesting("handlers")});
+    if (lists.cases) inner = std::max(inner, clauses_nesting("cases"));
     int own = 0;
     if (kind == "For" || kind == "AsyncFor" || kind == "While") {
       own = 1;
@@ -558,6 +599,7 @@ ParseResult parse_python(std::string_view code, const std::string& file_name,
   const TextLines lines(text);
   ensure_interpreter();
   GilLock lock;
+  const GcPause no_collections;  // the GC is paused until the AST is freed (declared after it)
   PyCompilerFlags flags = compiler_flags(PyCF_ONLY_AST);
   PyRef tree(Py_CompileStringExFlags(text.c_str(), kPythonFileName, Py_file_input, &flags, 0));
   if (!tree) {
@@ -572,7 +614,8 @@ ParseResult parse_python(std::string_view code, const std::string& file_name,
         fmt::format("the code nests deeper than {} levels; simplify it", limits.max_depth));
     return result;
   }
-  if (auto blocks = nested_blocks_error(text, tree.get(), lines, file_name)) {
+  if (auto blocks = converter.has_blocks() ? nested_blocks_error(text, tree.get(), lines, file_name)
+                                           : std::nullopt) {
     result.syntax_error = std::move(blocks);
     return result;
   }

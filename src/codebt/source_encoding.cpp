@@ -79,6 +79,7 @@ bool blank_or_comment(std::string_view line) {
 }  // namespace
 
 std::string translate_newlines(std::string_view text) {
+  if (text.find('\r') == std::string_view::npos) return std::string(text);
   std::string out;
   out.reserve(text.size());
   for (std::size_t i = 0; i < text.size(); ++i) {
