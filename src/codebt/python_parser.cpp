@@ -599,7 +599,7 @@ ParseResult parse_python(std::string_view code, const std::string& file_name,
   const TextLines lines(text);
   ensure_interpreter();
   GilLock lock;
-  const GcPause no_collections;  // the GC is paused until the AST is freed (declared after it)
+  const GcPause no_collections;  // until the AST below is freed (it is destroyed first)
   PyCompilerFlags flags = compiler_flags(PyCF_ONLY_AST);
   PyRef tree(Py_CompileStringExFlags(text.c_str(), kPythonFileName, Py_file_input, &flags, 0));
   if (!tree) {
