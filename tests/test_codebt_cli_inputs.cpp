@@ -101,6 +101,24 @@ TEST_F(CodeBtCliInputs, CodeIsReadWithTheCappedReader) {
             "fixtures/codebt: error: `fixtures/codebt` is a directory, not a response file\n");
 }
 
+// `convert -o` writes through the atomic writer, which refuses to write over an input.
+TEST_F(CodeBtCliInputs, ConvertNeverWritesOverItsInput) {
+  const std::string code =
+      btcheck::testing::slurp(BTCHECK_SOURCE_DIR "/fixtures/codebt/serve/serve.py");
+  const std::string plan = put("plan.py", code);
+  CliRun run = run_cli({"convert", plan, "--domain", kDomain, "-o", plan});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_EQ(run.err, plan + ": error: --output `" + plan +
+                         "` would overwrite an input: it is (an input of this run)\n"
+                         "  help: write the output to a new file\n");
+  EXPECT_EQ(btcheck::testing::slurp(plan), code);
+  const std::string xml = (dir_ / "tree.xml").string();
+  run = run_cli({"convert", plan, "--domain", kDomain, "-o", xml});
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(btcheck::testing::slurp(xml).find("<BehaviorTree ID=\"serve_cup\">"),
+            std::string::npos);
+}
+
 // The embedded interpreter prints nothing of its own: compiling code with 21 nested loops (to
 // find "too many statically nested blocks") warns about `x = 1 is 1`, silently.
 TEST_F(CodeBtCliInputs, PythonWarningsAreNotPrinted) {

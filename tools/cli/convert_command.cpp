@@ -1,9 +1,11 @@
 // `btcheck convert`: Code-BT code -> behaviour-tree XML, and tree XML -> Code-BT code.
-#include <fstream>
 #include <iostream>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "btcheck/codebt/code_writer.hpp"
+#include "btcheck/diagnostics/files.hpp"
 #include "btcheck/domain/domain.hpp"
 #include "btcheck/report/diagnostics_report.hpp"
 #include "btcheck/tree/tree.hpp"
@@ -22,14 +24,19 @@ struct ConvertArgs {
   CodeInputArgs code;
 };
 
-void write_output(const std::string& text, const std::string& path) {
-  if (path.empty() || path == "-") {
+// To stdout, or to --output through the shared atomic writer: a failed write leaves no
+// half-written file, and the output may not be one of the run's inputs (`-o plan.py` on plan.py
+// would destroy the code it converts).
+void write_output(const std::string& text, const ConvertArgs& args) {
+  if (args.output.empty() || args.output == "-") {
     std::cout << text;
     return;
   }
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  if (!out) throw InputError({path, 0, 0}, "cannot write `" + path + "`");
+  std::vector<std::string> inputs{args.input};
+  for (const std::string* path : {&args.domain, &args.code.session})
+    if (!path->empty()) inputs.push_back(*path);
+  inputs.insert(inputs.end(), args.code.context.begin(), args.code.context.end());
+  write_output_file(args.output, text, inputs, "--output");
 }
 
 tree::Dialect dialect_named(const std::string& name) {
@@ -52,7 +59,7 @@ int convert_code_to_tree(const ConvertArgs& args) {
     report::SourceMap sources(lint.sources.begin(), lint.sources.end());
     std::cerr << report::render_text(lint.findings, sources);
   }
-  write_output(tree::write_tree_xml(*lint.tree, dialect_named(args.dialect)), args.output);
+  write_output(tree::write_tree_xml(*lint.tree, dialect_named(args.dialect)), args);
   return kExitGood;
 }
 
@@ -61,7 +68,7 @@ int convert_tree_to_code(const ConvertArgs& args) {
   if (!args.domain.empty()) domain = domain::load_domain(args.domain);
   const tree::TreeDocument document = tree::load_tree_file(args.input);
   codebt::CodeWriterOptions options;
-  write_output(codebt::write_code(document, domain ? &*domain : nullptr, options), args.output);
+  write_output(codebt::write_code(document, domain ? &*domain : nullptr, options), args);
   return kExitGood;
 }
 
