@@ -1103,7 +1103,7 @@ class Checker {
   std::vector<FunctionEntry> functions_;
   std::unordered_map<std::string, std::size_t> function_index_;  // name -> functions_ index
   // Function names an unknown call may still be compared with, for its did-you-mean (CB013).
-  std::size_t suggestion_budget_ = 1'000'000;
+  std::size_t suggestion_budget_ = 200'000;
   mutable std::vector<std::unique_ptr<TextLines>> unit_lines_;  // see source_text
   // Object name -> type: the domain's constants, then the task's objects (which win), as the
   // simulator resolves them; one lookup per argument.
