@@ -1,6 +1,8 @@
 // `btcheck convert`: Code-BT code -> behaviour-tree XML, and tree XML -> Code-BT code.
 #include <iostream>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "btcheck/codebt/code_writer.hpp"
 #include "btcheck/domain/domain.hpp"
