@@ -15,7 +15,6 @@ namespace btcheck::report {
 
 namespace {
 
-using detail::line_of;
 using Json = nlohmann::ordered_json;
 
 constexpr const char* kSarifSchema = "https://json.schemastore.org/sarif-2.1.0.json";
@@ -189,18 +188,16 @@ std::vector<Diagnostic> sorted_findings(const std::vector<Diagnostic>& findings)
 std::string render_text(const std::vector<Diagnostic>& findings, const SourceMap& sources) {
   std::string out;
   std::size_t errors = 0, warnings = 0, notes = 0;
+  detail::SourceLines lines(sources);
   for (const Diagnostic& d : sorted_findings(findings)) {
     (d.severity == Severity::error ? errors : d.severity == Severity::warning ? warnings : notes)++;
     out += fmt::format("{}: {}[{}]: {}\n", to_string(d.begin), to_string(d.severity), d.rule_id,
                        d.message);
     if (d.begin.known()) {
-      const auto source = sources.find(d.begin.file);
-      if (source != sources.end()) {
-        if (const auto line = line_of(source->second, d.begin.line)) {
-          out += *line;
-          out += '\n';
-          if (d.begin.column > 0) out += caret_line(*line, d) + '\n';
-        }
+      if (const auto line = lines.line(d.begin.file, d.begin.line)) {
+        out += *line;
+        out += '\n';
+        if (d.begin.column > 0) out += caret_line(*line, d) + '\n';
       }
     }
     if (!d.help.empty()) out += fmt::format("  help: {}\n", d.help);

@@ -77,16 +77,15 @@ std::string render_feedback(const std::vector<Diagnostic>& findings, const Sourc
                                 fmt::join(tally, ", "));
   const bool with_file = files.size() > 1;
   int number = 0;
+  detail::SourceLines lines(sources);
   for (const Diagnostic& d : sorted) {
     out += fmt::format("{}. {}, {} {}: {}\n", ++number, where_text(d, with_file),
                        to_string(d.severity), d.rule_id, d.message);
     if (d.begin.known()) {
-      const auto source = sources.find(d.begin.file);
-      if (source != sources.end())
-        if (const auto line = detail::line_of(source->second, d.begin.line)) {
-          const std::string quote = trimmed(*line);
-          if (!quote.empty()) out += "   at: " + cut(quote, kMaxQuoteCharacters) + "\n";
-        }
+      if (const auto line = lines.line(d.begin.file, d.begin.line)) {
+        const std::string quote = trimmed(*line);
+        if (!quote.empty()) out += "   at: " + cut(quote, kMaxQuoteCharacters) + "\n";
+      }
     }
     if (!d.help.empty()) out += "   how to fix: " + d.help + "\n";
     if (d.fix) {
