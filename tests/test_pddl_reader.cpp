@@ -544,9 +544,9 @@ TEST(PddlReaderErrors, Formulas) {
             "`(`");
   EXPECT_EQ(formula_error("(?x)"), "f:1:2: expected a predicate name, found the variable `?x`");
   EXPECT_EQ(formula_error("(at-most x (?v) (p ?v))"),
-            "f:1:10: the bound of `at-most` must be an integer, found `x`");
+            "f:1:10: the bound of `at-most` must be a non-negative integer, found `x`");
   EXPECT_EQ(formula_error("(at-least -1 (?v) (p ?v))"),
-            "f:1:11: the bound of `at-least` must not be negative, found `-1`");
+            "f:1:11: the bound of `at-least` must be a non-negative integer, found `-1`");
   EXPECT_EQ(formula_error("(at-most 99999999999 (?v) (p ?v))"),
             "f:1:10: the bound of `at-most` is too large");
   EXPECT_EQ(formula_error("(forall ?x (p ?x))"),

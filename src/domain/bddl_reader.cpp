@@ -25,6 +25,7 @@
 #include <utility>
 #include <vector>
 
+#include "domain/formula_grammar.hpp"
 #include "domain/sexpr.hpp"
 
 namespace btcheck::domain {
@@ -92,11 +93,11 @@ std::string arguments(std::size_t n) {
   return n == 1 ? "1 argument" : std::to_string(n) + " arguments";
 }
 
-class BddlParser : public SexprParser {
+class BddlParser : public FormulaParser {
  public:
   BddlParser(std::string_view text, const SourceLocation& start, const Domain& base,
              const BddlOptions& options)
-      : SexprParser(text, start), base_(base), options_(options) {}
+      : FormulaParser(text, start), base_(base), options_(options) {}
 
   Activity read();
 
@@ -216,17 +217,9 @@ Parameter BddlParser::variable(std::string_view construct) {
 
 // `(N)`: the count of `forn` and `fornpairs`.
 int BddlParser::count(std::string_view construct) {
-  const std::string what = "`" + std::string(construct) + "`";
-  expect_lparen("`(N)`, the count of " + what);
-  const Token t = expect_symbol("the count of " + what + " (an integer)");
-  int value = 0;
-  const char* first = t.text.data();
-  const char* last = first + t.text.size();
-  const auto [end, ec] = std::from_chars(first, last, value);
-  if (ec == std::errc::result_out_of_range) fail(t, "the count of " + what + " is too large");
-  if (ec != std::errc() || end != last || value < 0) {
-    fail(t, "the count of " + what + " must be a non-negative integer, found " + show(t));
-  }
+  const std::string what = "the count of `" + std::string(construct) + "`";
+  expect_lparen("`(N)`, " + what);
+  const int value = non_negative_integer(expect_symbol(what + " (an integer)"), what);
   close("`(N)` holds one integer");
   return value;
 }
@@ -240,20 +233,11 @@ GoalNode BddlParser::goal(Activity& a) {
   n.keyword = std::string(head.text);
   const std::string kw = lower_ascii(head.text);
   using K = GoalNode::Kind;
-  if (kw == "and" || kw == "or") {
-    n.kind = kw == "and" ? K::conjunction : K::disjunction;
-    while (!at_rparen())
-      n.children.push_back(goal(a));
-    lex_.next();
-  } else if (kw == "not") {
-    n.kind = K::negation;
-    n.children.push_back(goal(a));
-    close("`not` takes exactly one formula");
-  } else if (kw == "imply") {
-    n.kind = K::implication;
-    n.children.push_back(goal(a));
-    n.children.push_back(goal(a));
-    close("`imply` takes exactly two formulas");
+  if (const auto c = connective(kw, n.children, [&] { return goal(a); })) {
+    n.kind = c == Connective::conjunction   ? K::conjunction
+             : c == Connective::disjunction ? K::disjunction
+             : c == Connective::negation    ? K::negation
+                                            : K::implication;
   } else if (kw == "forall" || kw == "exists" || kw == "forn") {
     n.kind = kw == "forall" ? K::forall : kw == "exists" ? K::exists : K::forn;
     if (n.kind == K::forn) n.count = count(kw);
@@ -272,18 +256,9 @@ GoalNode BddlParser::goal(Activity& a) {
   } else {
     n.kind = K::atom;
     n.predicate = n.keyword;
-    while (true) {
-      const Token t = lex_.next();
-      if (t.is(Token::Kind::rparen)) break;
-      if (t.is(Token::Kind::lparen)) fail(t, "expected a term or `)`, found `(`");
-      if (!t.is(Token::Kind::symbol)) unexpected(t, "a term or `)`");
-      if (t.text[0] == '?') {
-        if (t.text.size() == 1) fail(t, "a variable needs a name after `?`");
-        n.args.push_back(Term::variable(std::string(t.text.substr(1)), lex_.location(t)));
-      } else {
-        n.args.push_back(Term::constant(std::string(t.text), lex_.location(t)));
-      }
-    }
+    while (!at_rparen())
+      n.args.push_back(term());
+    lex_.next();
     use_predicate(n.predicate, n.args.size(), n.where, a);
   }
   return n;

@@ -913,42 +913,4 @@ DomainAndTask load_domain_and_task(const std::string& domain_path, const std::st
   return loaded;
 }
 
-GroundAtom parse_ground_atom(const std::string& text, const SourceLocation& where) {
-  const Formula f = parse_formula_text(text, where);
-  const SourceLocation& at = f.where.known() ? f.where : where;
-  if (f.kind != Formula::Kind::atom) {
-    throw InputError(at, "expected a ground atom such as `(door-open)` or `(at robot kitchen)`");
-  }
-  GroundAtom atom{f.predicate, {}, at};
-  for (const auto& t : f.args) {
-    if (t.kind == Term::Kind::variable) {
-      throw InputError(t.where.known() ? t.where : at,
-                       "a ground atom cannot contain the variable `?" + t.name + "`");
-    }
-    atom.args.push_back(t.name);
-  }
-  return atom;
-}
-
-std::vector<GroundAtom> parse_ground_atom_list(const std::string& text,
-                                               const SourceLocation& where) {
-  // Split at the top-level parentheses, then read each atom on its own.
-  std::vector<GroundAtom> out;
-  int depth = 0;
-  std::string current;
-  for (char ch : text) {
-    if (ch == '(') ++depth;
-    if (depth > 0) current += ch;
-    if (ch == ')' && --depth == 0) {
-      out.push_back(parse_ground_atom(current, where));
-      current.clear();
-    }
-    if (depth < 0) break;
-  }
-  if (depth != 0 || out.empty())
-    throw InputError(where, "cannot read `" + text +
-                                "` as a list of atoms such as \"(at cup table) (at cup shelf)\"");
-  return out;
-}
-
 }  // namespace btcheck::domain
