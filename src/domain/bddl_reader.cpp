@@ -89,9 +89,6 @@ std::string backticked(std::string_view name) {
   return show(t);
 }
 
-std::string arguments(std::size_t n) {
-  return n == 1 ? "1 argument" : std::to_string(n) + " arguments";
-}
 
 class BddlParser : public FormulaParser {
  public:

@@ -20,19 +20,13 @@
 #include "btcheck/diagnostics/diagnostics.hpp"
 #include "btcheck/diagnostics/files.hpp"
 #include "btcheck/domain/domain.hpp"
+#include "domain/text.hpp"
 
 namespace btcheck::domain::sexpr {
 
 inline constexpr int kMaxDepth = 500;
 inline constexpr std::size_t kMaxInputBytes = std::size_t{64} << 20;  // 64 MiB
 
-inline std::string lower_ascii(std::string_view s) {
-  std::string out(s);
-  for (char& c : out) {
-    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
-  }
-  return out;
-}
 
 // The root type in canonical spelling; other type names stay as written (see the file comment).
 inline std::string canonical_type(std::string_view name) {
