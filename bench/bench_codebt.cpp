@@ -17,6 +17,7 @@
 #include "btcheck/codebt/program.hpp"
 #include "btcheck/codebt/python.hpp"
 #include "btcheck/domain/domain.hpp"
+#include "btcheck/domain/load.hpp"
 #include "btcheck/tree/tree.hpp"
 
 namespace {

@@ -26,6 +26,7 @@
 #include <fmt/format.h>
 
 #include "btcheck/domain/domain.hpp"
+#include "btcheck/domain/pddl.hpp"
 #include "btcheck/sim/compiled_tree.hpp"
 #include "btcheck/sim/engine.hpp"
 #include "btcheck/sim/problem.hpp"

@@ -8,6 +8,7 @@
 #include "btcheck/codebt/program.hpp"
 #include "btcheck/codebt/python.hpp"
 #include "btcheck/domain/domain.hpp"
+#include "btcheck/domain/load.hpp"
 #include "btcheck/report/diagnostics_report.hpp"
 
 namespace btcheck::codebt::testing {

@@ -7,6 +7,7 @@
 
 #include "btcheck/codebt/api_library.hpp"
 #include "btcheck/domain/domain.hpp"
+#include "btcheck/domain/load.hpp"
 #include "input_error_text.hpp"
 
 namespace btcheck::codebt {

@@ -19,6 +19,8 @@
 
 #include "btcheck/domain/bddl.hpp"
 #include "btcheck/domain/domain.hpp"
+#include "btcheck/domain/load.hpp"
+#include "btcheck/domain/pddl.hpp"
 #include "input_error_text.hpp"
 #include "shared_fixtures.hpp"
 

@@ -8,6 +8,7 @@
 
 #include "btcheck/domain/besim.hpp"
 #include "btcheck/domain/domain.hpp"
+#include "btcheck/domain/load.hpp"
 #include "btcheck/sim/compiled_tree.hpp"
 #include "btcheck/sim/problem.hpp"
 #include "btcheck/sim/simulate.hpp"

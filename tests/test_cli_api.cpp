@@ -6,6 +6,7 @@
 
 #include "btcheck/codebt/api_library.hpp"
 #include "btcheck/domain/domain.hpp"
+#include "btcheck/domain/load.hpp"
 #include "cli_run.hpp"
 
 namespace btcheck::codebt {

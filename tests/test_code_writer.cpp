@@ -6,6 +6,7 @@
 
 #include "btcheck/codebt/code_writer.hpp"
 #include "btcheck/domain/domain.hpp"
+#include "btcheck/domain/load.hpp"
 #include "btcheck/tree/tree.hpp"
 #include "input_error_text.hpp"
 

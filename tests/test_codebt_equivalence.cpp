@@ -21,6 +21,8 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "btcheck/domain/json.hpp"
+#include "btcheck/domain/load.hpp"
 #include "btcheck/sim/compiled_tree.hpp"
 #include "btcheck/sim/node_kind.hpp"
 #include "btcheck/sim/runner.hpp"

@@ -10,6 +10,7 @@
 
 #include "btcheck/codebt/response.hpp"
 #include "btcheck/domain/domain.hpp"
+#include "btcheck/domain/load.hpp"
 
 namespace btcheck::codebt {
 namespace {

@@ -21,6 +21,7 @@
 #include <nlohmann/json.hpp>
 
 #include "btcheck/codebt/code_writer.hpp"
+#include "btcheck/domain/load.hpp"
 #include "btcheck/tree/tree.hpp"
 #include "codebt_test_support.hpp"
 #include "shared_fixtures.hpp"

@@ -6,6 +6,9 @@
 #include <string>
 
 #include "btcheck/domain/domain.hpp"
+#include "btcheck/domain/json.hpp"
+#include "btcheck/domain/load.hpp"
+#include "btcheck/domain/pddl.hpp"
 #include "btcheck/sim/compiled_tree.hpp"
 #include "btcheck/sim/problem.hpp"
 #include "btcheck/sim/simulate.hpp"

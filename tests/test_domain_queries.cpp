@@ -7,6 +7,9 @@
 
 #include "btcheck/diagnostics/diagnostics.hpp"
 #include "btcheck/domain/domain.hpp"
+#include "btcheck/domain/json.hpp"
+#include "btcheck/domain/load.hpp"
+#include "btcheck/domain/pddl.hpp"
 #include "input_error_text.hpp"
 
 namespace btcheck::domain {

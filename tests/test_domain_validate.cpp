@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "btcheck/domain/domain.hpp"
+#include "btcheck/domain/pddl.hpp"
 
 namespace btcheck::domain {
 namespace {

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "btcheck/domain/domain.hpp"
+#include "btcheck/domain/pddl.hpp"
 #include "btcheck/sim/compiled_tree.hpp"
 #include "btcheck/sim/simulate.hpp"
 #include "btcheck/tree/tree.hpp"

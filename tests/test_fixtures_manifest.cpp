@@ -20,6 +20,7 @@
 
 #include "btcheck/diagnostics/diagnostics.hpp"
 #include "btcheck/domain/domain.hpp"
+#include "btcheck/domain/load.hpp"
 #include "btcheck/sim/compiled_tree.hpp"
 #include "btcheck/sim/node_kind.hpp"
 #include "btcheck/sim/problem.hpp"

@@ -7,6 +7,8 @@
 
 #include "btcheck/diagnostics/diagnostics.hpp"
 #include "btcheck/domain/domain.hpp"
+#include "btcheck/domain/json.hpp"
+#include "btcheck/domain/load.hpp"
 
 namespace btcheck::domain {
 namespace {
@@ -292,9 +294,14 @@ TEST(JsonErrors, DuplicateKeyNamesBothPlaces) {
 
 TEST(JsonErrors, DuplicatesAreReportedInDocumentOrderInNestedObjectsToo) {
   // `b` repeats before `a` does: the first duplicate written is reported, at its key.
-  expect_error([] { parse_domain_json("{\"domain\": \"d\", \"x\": {\"a\": 1, \"b\": 2,\n"
-                                      "\"b\": 3, \"a\": 4}}", "d.json"); },
-               "d.json:2:1", "duplicate key `b` (first at 1:31)");
+  expect_error(
+      [] {
+        parse_domain_json(
+            "{\"domain\": \"d\", \"x\": {\"a\": 1, \"b\": 2,\n"
+            "\"b\": 3, \"a\": 4}}",
+            "d.json");
+      },
+      "d.json:2:1", "duplicate key `b` (first at 1:31)");
   expect_error([] { parse_domain_json("{\"domain\": \"d\", \"domain\": \"e\"}", "d.json"); },
                "d.json:1:17", "duplicate key `domain` (first at 1:2)");
 }

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "btcheck/domain/domain.hpp"
+#include "btcheck/domain/pddl.hpp"
 #include "btcheck/sim/compiled_tree.hpp"
 #include "btcheck/sim/node_kind.hpp"
 #include "cli_test_support.hpp"

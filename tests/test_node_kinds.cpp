@@ -13,6 +13,8 @@
 
 #include "btcheck/diagnostics/diagnostics.hpp"
 #include "btcheck/domain/domain.hpp"
+#include "btcheck/domain/json.hpp"
+#include "btcheck/domain/load.hpp"
 #include "btcheck/sim/compiled_tree.hpp"
 #include "btcheck/sim/problem.hpp"
 #include "btcheck/sim/runner.hpp"

@@ -13,6 +13,8 @@
 #include <unistd.h>
 
 #include "btcheck/domain/domain.hpp"
+#include "btcheck/domain/load.hpp"
+#include "btcheck/domain/pddl.hpp"
 
 namespace btcheck::domain {
 namespace {

@@ -5,6 +5,8 @@
 #include <string>
 
 #include "btcheck/domain/domain.hpp"
+#include "btcheck/domain/json.hpp"
+#include "btcheck/domain/load.hpp"
 #include "btcheck/sim/compiled_tree.hpp"
 #include "btcheck/sim/simulate.hpp"
 #include "btcheck/tree/tree.hpp"

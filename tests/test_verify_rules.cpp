@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "btcheck/domain/domain.hpp"
+#include "btcheck/domain/load.hpp"
 #include "btcheck/verify/verify.hpp"
 
 namespace verify = btcheck::verify;

@@ -89,7 +89,6 @@ std::string backticked(std::string_view name) {
   return show(t);
 }
 
-
 class BddlParser : public FormulaParser {
  public:
   BddlParser(std::string_view text, const SourceLocation& start, const Domain& base,
@@ -506,39 +505,6 @@ BddlTask parse_bddl_task(std::string_view text, const std::string& file_name, co
   BddlParser parser(without_bom(text), start, base, options);
   const Activity activity = parser.read();
   return build(activity, file_name, base);
-}
-
-BddlTask load_bddl_task(const std::string& path, const Domain& base, const BddlOptions& options) {
-  return parse_bddl_task(read_capped(path, "BDDL"), path, base, options);
-}
-
-BddlTask apply_bddl_overlay(const BddlOverlay& overlay, const Domain& base,
-                            const BddlOptions& options) {
-  BddlTask loaded = [&] {
-    try {
-      return load_bddl_task(overlay.bddl_path, base, options);
-    } catch (const InputError& error) {
-      // A missing or unreadable activity is the overlay's mistake: say where it is named.
-      if (error.where().line > 0) throw;
-      throw InputError(overlay.bddl_where, error.message(), error.help());
-    }
-  }();
-  Task& t = loaded.task;
-  std::set<GroundAtom> overridden(overlay.task.unknown.begin(), overlay.task.unknown.end());
-  for (const auto& group : overlay.task.one_of)
-    overridden.insert(group.begin(), group.end());
-  std::erase_if(t.init, [&](const GroundAtom& a) { return overridden.count(a) != 0; });
-  t.name = overlay.task.name;
-  t.where = overlay.task.where;
-  t.description = overlay.task.description;
-  t.unknown = overlay.task.unknown;
-  t.one_of = overlay.task.one_of;
-  t.blackboard = overlay.task.blackboard;
-  if (overlay.has_goal) t.goal = overlay.task.goal;
-  t.source_file = overlay.task.source_file;
-  t.also_read.push_back(overlay.bddl_path);
-  validate(t, loaded.domain);
-  return loaded;
 }
 
 }  // namespace btcheck::domain

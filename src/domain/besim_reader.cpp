@@ -5,9 +5,9 @@
 // has the value's file:line:col and duplicate keys are refused. Unknown keys are warnings with
 // a did-you-mean (BeSimulator itself ignores them). Its nodes become conditions and actions
 // without parameters, marked not annotated; an annotation file (a JSON domain with
-// `annotates`) supplies their formulas and effects, and apply_besim_annotation() merges the
-// two. One annotation may serve several variants of a task, so it may annotate names that the
-// task it is applied to lacks.
+// `annotates`) supplies their formulas and effects, and merge_besim_annotation() merges the
+// two (the loader reads the annotated task's file). One annotation may serve several variants of a
+// task, so it may annotate names that the task it is applied to lacks.
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
@@ -19,10 +19,10 @@
 #include <utility>
 #include <vector>
 
-#include "besim_reader.hpp"
 #include "btcheck/diagnostics/diagnostics.hpp"
 #include "btcheck/domain/besim.hpp"
 #include "btcheck/domain/domain.hpp"
+#include "domain/readers.hpp"
 #include "json/located_json.hpp"
 
 namespace btcheck::domain {
@@ -226,55 +226,6 @@ Annotated<Entry> annotate(std::vector<Entry> annotations, const std::vector<Entr
   return out;
 }
 
-// The task file an annotation applies to: its `annotates` value, relative to the annotation
-// file's directory, or the --annotates path as given. `what` names the source in messages.
-struct TaskReference {
-  std::string path;
-  std::string what;
-  SourceLocation where;
-};
-
-TaskReference task_reference(const Domain& annotation, const std::string& annotates,
-                             const SourceLocation& annotates_at, const std::string& chosen) {
-  namespace fs = std::filesystem;
-  if (!chosen.empty()) {
-    return {fs::path(chosen).lexically_normal().generic_string(), "`--annotates`",
-            SourceLocation{"--annotates", 0, 0}};
-  }
-  if (annotates.empty()) {
-    throw InputError(annotates_at, "`annotates` must name the BeSimulator task file it annotates");
-  }
-  const fs::path base = fs::path(annotation.source_file).parent_path();
-  const std::string path =
-      (fs::path(annotates).is_absolute() ? fs::path(annotates) : base / annotates)
-          .lexically_normal()
-          .generic_string();
-  return {path, "`annotates`", annotates_at};
-}
-
-// The BeSimulator task at `ref`, read and validated; its errors are reported in it.
-Domain read_referenced_task(const TaskReference& ref) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  if (!fs::is_regular_file(ref.path, ec)) {
-    throw InputError(
-        ref.where,
-        ref.what + " names `" + ref.path + "`, which " +
-            (fs::exists(ref.path, ec) ? "is not a file" : "does not exist"),
-        ref.what == "`annotates`" ? "the path is relative to the annotation file's directory" : "");
-  }
-  const std::string text = read_domain_file(ref.path);
-  const Walker walker(text, ref.path, json::parse_located_json(text, ref.path));
-  if (!is_besim_task(*walker.root().value)) {
-    throw InputError(ref.where, ref.what + " names `" + ref.path +
-                                    "`, which is not a BeSimulator task (a JSON object with "
-                                    "`bt_task`, `action_node` and `condition_node`)");
-  }
-  Domain task = read_besim_task(walker);
-  validate(task);
-  return task;
-}
-
 }  // namespace
 
 bool is_besim_task(const Json& root) {
@@ -294,22 +245,15 @@ Domain parse_besim_task(const std::string& text, const std::string& file_name) {
   return domain;
 }
 
-Domain load_besim_task(const std::string& path) {
-  return parse_besim_task(read_domain_file(path), path);
-}
-
-Domain apply_besim_annotation(Domain annotation, const std::string& annotates,
-                              const SourceLocation& annotates_at, const std::string& chosen) {
-  const TaskReference ref = task_reference(annotation, annotates, annotates_at, chosen);
-  Domain task = read_referenced_task(ref);
+Domain merge_besim_annotation(Domain annotation, Domain task, const std::string& task_path) {
   auto conditions = annotate(annotation.conditions, task.conditions, task.actions, "condition",
-                             "conditions", "actions", ref.path);
+                             "conditions", "actions", task_path);
   auto actions = annotate(annotation.actions, task.actions, task.conditions, "action", "actions",
-                          "conditions", ref.path);
+                          "conditions", task_path);
   // An annotation this task does not use must still be right: another variant uses it.
   validate(annotation);
   Domain merged = std::move(annotation);
-  merged.also_read.push_back(ref.path);
+  merged.also_read.push_back(task_path);
   if (merged.name.empty()) merged.name = task.name;
   if (merged.description.empty()) merged.description = task.description;
   merged.conditions = std::move(conditions.entries);
@@ -317,22 +261,8 @@ Domain apply_besim_annotation(Domain annotation, const std::string& annotates,
   merged.notices = std::move(task.notices);
   for (auto* unused : {&conditions.unused, &actions.unused})
     merged.notices.insert(merged.notices.end(), unused->begin(), unused->end());
+  validate(merged);
   return merged;
-}
-
-InputError not_an_annotation(const std::string& path, std::string_view why) {
-  return InputError(SourceLocation{"--annotates", 0, 0},
-                    "`--annotates` applies to an annotation file, and `" + path +
-                        "` is none: " + std::string(why),
-                    "an annotation file is a JSON domain whose \"annotates\" names a BeSimulator "
-                    "task (docs/besim-import.md); pass it as --domain");
-}
-
-std::string annotation_help(const std::string& library, std::size_t names) {
-  const std::string task = library.empty() ? "the BeSimulator task" : "`" + library + "`";
-  return task + " gives only names and descriptions; give " + (names == 1 ? "it" : "them") +
-         " a formula or effects in an annotation file (a JSON domain whose \"annotates\" names " +
-         task + ", docs/besim-import.md) and pass that file as --domain";
 }
 
 }  // namespace btcheck::domain

@@ -89,4 +89,11 @@ std::string to_string(const GroundAtom& atom) {
   return out + ")";
 }
 
+std::string annotation_help(const std::string& library, std::size_t names) {
+  const std::string task = library.empty() ? "the BeSimulator task" : "`" + library + "`";
+  return task + " gives only names and descriptions; give " + (names == 1 ? "it" : "them") +
+         " a formula or effects in an annotation file (a JSON domain whose \"annotates\" names " +
+         task + ", docs/besim-import.md) and pass that file as --domain";
+}
+
 }  // namespace btcheck::domain

@@ -14,6 +14,7 @@
 #include <limits>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <string_view>
 #include <system_error>
@@ -24,11 +25,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "besim_reader.hpp"
 #include "btcheck/diagnostics/diagnostics.hpp"
-#include "btcheck/diagnostics/files.hpp"
 #include "btcheck/domain/bddl.hpp"
 #include "btcheck/domain/domain.hpp"
+#include "btcheck/domain/json.hpp"
+#include "domain/readers.hpp"
 #include "json/located_json.hpp"
 
 namespace btcheck::domain {
@@ -108,9 +109,9 @@ auto parse_embedded(const EmbeddedText& text, Parse&& parse) {
 
 class DomainReader {
  public:
-  DomainReader(const Walker& w, const DomainOptions& options) : w_(w), options_(options) {}
+  explicit DomainReader(const Walker& w) : w_(w) {}
 
-  Domain read() const {
+  JsonDomainFile read() const {
     const auto root =
         w_.object(w_.root(), "a domain file",
                   {"domain", "description", "types", "constants", "predicates", "conditions",
@@ -142,13 +143,12 @@ class DomainReader {
       d.queries.push_back(query(n));
     d.predicates_are_conditions = w_.optional_bool(root, "predicates_are_conditions", false);
     d.source_file = w_.file();
+    JsonDomainFile file{std::move(d), std::nullopt, {}};
     if (annotates) {
-      return apply_besim_annotation(std::move(d), w_.string(*annotates), w_.at(*annotates),
-                                    options_.annotates);
+      file.annotates = w_.string(*annotates);
+      file.annotates_at = w_.at(*annotates);
     }
-    if (!options_.annotates.empty())
-      throw not_an_annotation(w_.file(), "it is a domain file without `annotates`");
-    return d;
+    return file;
   }
 
  private:
@@ -302,7 +302,6 @@ class DomainReader {
   }
 
   const Walker& w_;
-  const DomainOptions& options_;
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -428,27 +427,8 @@ class TaskReader {
 
 }  // namespace
 
-// Reads a whole file through the project's capped reader.
-std::string read_domain_file(const std::string& path) {
-  InputFileOptions options;
-  options.what = "a domain or task file";
-  options.max_bytes = kMaxFileBytes;
-  return read_input_file(path, options);
-}
-
-Domain parse_domain_json(const std::string& text, const std::string& file_name,
-                         const DomainOptions& options) {
-  const Walker walker(text, file_name, json::parse_located_json(text, file_name));
-  const bool besim = is_besim_task(*walker.root().value);
-  if (besim && !options.annotates.empty())
-    throw not_an_annotation(file_name, "it is a BeSimulator task itself");
-  Domain domain = besim ? read_besim_task(walker) : DomainReader(walker, options).read();
-  validate(domain);
-  return domain;
-}
-
-Domain load_domain_json(const std::string& path, const DomainOptions& options) {
-  return parse_domain_json(read_domain_file(path), path, options);
+JsonDomainFile read_json_domain(const Walker& walker) {
+  return DomainReader(walker).read();
 }
 
 Task parse_task_json(const std::string& text, const std::string& file_name, const Domain& domain) {
@@ -456,10 +436,6 @@ Task parse_task_json(const std::string& text, const std::string& file_name, cons
   Task task = TaskReader(walker, domain).read();
   validate(task, domain);
   return task;
-}
-
-Task load_task_json(const std::string& path, const Domain& domain) {
-  return parse_task_json(read_domain_file(path), path, domain);
 }
 
 std::optional<BddlOverlay> parse_bddl_overlay_json(const std::string& text,
@@ -472,8 +448,24 @@ std::optional<BddlOverlay> parse_bddl_overlay_json(const std::string& text,
   return TaskReader(walker, unused).overlay();
 }
 
-std::optional<BddlOverlay> load_bddl_overlay_json(const std::string& path) {
-  return parse_bddl_overlay_json(read_domain_file(path), path);
+BddlTask apply_bddl_overlay(const BddlOverlay& overlay, BddlTask activity) {
+  BddlTask loaded = std::move(activity);
+  Task& t = loaded.task;
+  std::set<GroundAtom> overridden(overlay.task.unknown.begin(), overlay.task.unknown.end());
+  for (const auto& group : overlay.task.one_of)
+    overridden.insert(group.begin(), group.end());
+  std::erase_if(t.init, [&](const GroundAtom& a) { return overridden.count(a) != 0; });
+  t.name = overlay.task.name;
+  t.where = overlay.task.where;
+  t.description = overlay.task.description;
+  t.unknown = overlay.task.unknown;
+  t.one_of = overlay.task.one_of;
+  t.blackboard = overlay.task.blackboard;
+  if (overlay.has_goal) t.goal = overlay.task.goal;
+  t.source_file = overlay.task.source_file;
+  t.also_read.push_back(overlay.bddl_path);
+  validate(t, loaded.domain);
+  return loaded;
 }
 
 }  // namespace btcheck::domain

@@ -20,8 +20,6 @@
 #include <charconv>
 #include <cstdio>
 #include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <map>
 #include <string>
 #include <string_view>
@@ -30,6 +28,7 @@
 #include <vector>
 
 #include "btcheck/domain/domain.hpp"
+#include "btcheck/domain/pddl.hpp"
 #include "domain/formula_grammar.hpp"
 #include "domain/sexpr.hpp"
 
@@ -307,10 +306,6 @@ Domain parse_domain_pddl(const std::string& text, const std::string& file_name) 
   return d;
 }
 
-Domain load_domain_pddl(const std::string& path) {
-  return parse_domain_pddl(read_capped(path, "PDDL"), path);
-}
-
 Task parse_task_pddl(const std::string& text, const std::string& file_name, const Domain& domain) {
   const SourceLocation start{file_name, 1, 1};
   check_input_size(text, start, "PDDL");
@@ -318,10 +313,6 @@ Task parse_task_pddl(const std::string& text, const std::string& file_name, cons
   Task t = parser.task(file_name, domain);
   validate(t, domain);
   return t;
-}
-
-Task load_task_pddl(const std::string& path, const Domain& domain) {
-  return parse_task_pddl(read_capped(path, "PDDL"), path, domain);
 }
 
 }  // namespace btcheck::domain

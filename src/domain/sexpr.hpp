@@ -18,7 +18,6 @@
 #include <vector>
 
 #include "btcheck/diagnostics/diagnostics.hpp"
-#include "btcheck/diagnostics/files.hpp"
 #include "btcheck/domain/domain.hpp"
 #include "domain/text.hpp"
 
@@ -26,7 +25,6 @@ namespace btcheck::domain::sexpr {
 
 inline constexpr int kMaxDepth = 500;
 inline constexpr std::size_t kMaxInputBytes = std::size_t{64} << 20;  // 64 MiB
-
 
 // The root type in canonical spelling; other type names stay as written (see the file comment).
 inline std::string canonical_type(std::string_view name) {
@@ -46,15 +44,6 @@ inline void check_input_size(std::string_view text, const SourceLocation& where,
         SourceLocation{where.file, 0, 0},
         "input is larger than 64 MiB; btcheck does not read " + std::string(format) + " that big");
   }
-}
-
-// Reads a whole file through the project's capped reader (pipes and devices included).
-inline std::string read_capped(const std::string& path, std::string_view format) {
-  const std::string what = "a " + std::string(format) + " file";
-  InputFileOptions options;
-  options.what = what;
-  options.max_bytes = kMaxInputBytes;
-  return read_input_file(path, options);
 }
 
 struct Token {

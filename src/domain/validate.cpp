@@ -35,7 +35,6 @@ bool is_formula_keyword(const std::string& name) {
   return std::find(keywords.begin(), keywords.end(), lower_ascii(name)) != keywords.end();
 }
 
-
 const char* kind_name(Formula::Kind kind) {
   switch (kind) {
     case Formula::Kind::forall:

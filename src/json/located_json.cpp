@@ -2,8 +2,8 @@
 // location index.
 #include "json/located_json.hpp"
 
-#include <iterator>
 #include <algorithm>
+#include <iterator>
 #include <optional>
 
 namespace btcheck::json {
@@ -367,9 +367,9 @@ ParsedJson parse_located_json(const std::string& text, const std::string& file) 
   if (!ok || sax.problem()) {
     const SaxProblem problem =
         sax.problem().value_or(SaxProblem{consumed, "JSON syntax error", {}, {}});
-    const SourceLocation where = problem.where.known()
-                                     ? SourceLocation{file, problem.where.line, problem.where.column}
-                                     : location_of_offset(text, problem.offset, file);
+    const SourceLocation where =
+        problem.where.known() ? SourceLocation{file, problem.where.line, problem.where.column}
+                              : location_of_offset(text, problem.offset, file);
     throw InputError(where, problem.message, problem.help);
   }
   return out;

@@ -10,6 +10,7 @@
 #include "btcheck/codebt/lint.hpp"
 #include "btcheck/diagnostics/files.hpp"
 #include "btcheck/domain/bddl.hpp"
+#include "btcheck/domain/json.hpp"
 #include "btcheck/score/score.hpp"
 #include "score/input_hash.hpp"
 

@@ -14,6 +14,7 @@
 #include <fmt/format.h>
 
 #include "btcheck/codebt/lint.hpp"
+#include "btcheck/domain/load.hpp"
 #include "btcheck/report/diagnostics_report.hpp"
 #include "btcheck/score/score.hpp"
 #include "btcheck/sim/compiled_tree.hpp"

@@ -7,7 +7,7 @@
 
 #include <fmt/format.h>
 
-#include "btcheck/domain/besim.hpp"
+#include "btcheck/domain/domain.hpp"
 #include "btcheck/sim/compiled_tree.hpp"
 
 namespace btcheck::sim {

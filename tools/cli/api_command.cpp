@@ -10,6 +10,7 @@
 #include "btcheck/codebt/response.hpp"
 #include "btcheck/diagnostics/files.hpp"
 #include "btcheck/domain/domain.hpp"
+#include "btcheck/domain/load.hpp"
 #include "cli/cli.hpp"
 #include "cli/domain_input.hpp"
 

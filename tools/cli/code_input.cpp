@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
+#include "btcheck/domain/load.hpp"
 
 namespace btcheck::cli {
 

@@ -7,6 +7,7 @@
 
 #include "btcheck/codebt/lint.hpp"
 #include "btcheck/domain/domain.hpp"
+#include "btcheck/domain/load.hpp"
 #include "cli/cli.hpp"
 
 namespace btcheck::cli {

@@ -6,6 +6,7 @@
 
 #include "btcheck/codebt/code_writer.hpp"
 #include "btcheck/domain/domain.hpp"
+#include "btcheck/domain/load.hpp"
 #include "btcheck/report/diagnostics_report.hpp"
 #include "btcheck/tree/tree.hpp"
 #include "cli/cli.hpp"

@@ -1,4 +1,5 @@
 #include "cli/domain_input.hpp"
+#include "btcheck/domain/load.hpp"
 
 namespace btcheck::cli {
 

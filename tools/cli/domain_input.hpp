@@ -6,6 +6,7 @@
 #include <string>
 
 #include "btcheck/domain/domain.hpp"
+#include "btcheck/domain/load.hpp"
 #include "cli/cli.hpp"
 
 namespace btcheck::cli {

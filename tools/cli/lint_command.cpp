@@ -19,6 +19,7 @@
 #include "btcheck/codebt/response.hpp"
 #include "btcheck/diagnostics/diagnostics.hpp"
 #include "btcheck/domain/domain.hpp"
+#include "btcheck/domain/load.hpp"
 #include "btcheck/report/diagnostics_report.hpp"
 #include "btcheck/sim/compiled_tree.hpp"
 #include "btcheck/verify/verify.hpp"

@@ -4,6 +4,7 @@
 
 #include "btcheck/diagnostics/diagnostics.hpp"
 #include "btcheck/domain/domain.hpp"
+#include "btcheck/domain/load.hpp"
 #include "btcheck/report/diagnostics_report.hpp"
 #include "btcheck/report/simulation_report.hpp"
 #include "btcheck/sim/compiled_tree.hpp"

@@ -21,7 +21,7 @@ struct BddlOptions {
   bool declare_missing_predicates = false;
 };
 
-// A BDDL activity read against a base domain.
+// A BDDL activity read against a base domain. Files and overlays: load.hpp, json.hpp.
 struct BddlTask : DomainAndTask {
   std::string bddl_domain;  // `(:domain omnigibson)`: recorded, not checked against the base
   SourceLocation bddl_domain_where;
@@ -34,28 +34,4 @@ struct BddlTask : DomainAndTask {
 // file:line:col on anything unusable.
 BddlTask parse_bddl_task(std::string_view text, const std::string& file_name, const Domain& base,
                          const BddlOptions& options = {});
-BddlTask load_bddl_task(const std::string& path, const Domain& base,
-                        const BddlOptions& options = {});
-
-// A JSON task file that names a BDDL activity (`"bddl": "path/problem0.bddl"`, relative to the
-// overlay) and adds to it: `task`, `description`, `unknown`, `one_of`, `goal` (replaces the
-// activity's goal; PDDL formula syntax as in the JSON task format) and `blackboard`. Atoms it
-// makes unknown or one-of leave the activity's `:init`.
-struct BddlOverlay {
-  Task task;  // name, description, unknown, one_of, goal (if given), blackboard
-  bool has_goal = false;
-  std::string bddl_path;  // as resolved against the overlay's directory
-  SourceLocation bddl_where;
-};
-
-// Reads `text` as a JSON task; returns nothing when it is a plain task (no `bddl` key), and
-// the overlay otherwise. Defined beside the JSON task reader it shares (json_reader.cpp).
-std::optional<BddlOverlay> parse_bddl_overlay_json(const std::string& text,
-                                                   const std::string& file_name);
-std::optional<BddlOverlay> load_bddl_overlay_json(const std::string& path);
-
-// Reads the overlay's activity against `base` and applies the overlay.
-BddlTask apply_bddl_overlay(const BddlOverlay& overlay, const Domain& base,
-                            const BddlOptions& options = {});
-
 }  // namespace btcheck::domain

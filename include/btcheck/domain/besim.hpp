@@ -21,12 +21,7 @@
 namespace btcheck::domain {
 
 // Read and validated; InputError (file:line:col, did-you-mean for unknown keys) otherwise.
-// `load_domain` and `load_domain_json` recognise the format by its content as well.
+// `load_domain` and `load_domain_json` (load.hpp) recognise the format by its content as well.
 Domain parse_besim_task(const std::string& text, const std::string& file_name);
-Domain load_besim_task(const std::string& path);
-
-// What to do about unannotated APIs `names` (the help of the simulator's refusal): they come
-// from BeSimulator task `library`, and an annotation file gives them their semantics.
-std::string annotation_help(const std::string& library, std::size_t names);
 
 }  // namespace btcheck::domain

@@ -1,7 +1,8 @@
 // The domain model: "API effect annotations" — what each condition of a robot API library tests,
 // what each action needs and changes — and the tasks (objects, initial state, uncertainty, goal)
-// that trees are simulated against. Readers for the project's JSON format and for PDDL fill it;
-// the simulator grounds it. Everything here is plain data with source locations.
+// that trees are simulated against. Readers fill it (json.hpp, pddl.hpp, bddl.hpp, besim.hpp,
+// each from text), load.hpp reads files and picks the reader, validate() checks what they
+// read, and the simulator grounds it. Everything here is plain data with source locations.
 #pragma once
 
 #include <map>
@@ -239,40 +240,12 @@ struct Task {
 void validate(const Domain& domain);
 void validate(const Task& task, const Domain& domain);
 
-// How a domain file is read. `annotates`: for an annotation of a BeSimulator task
-// (docs/besim-import.md), the task file to apply it to instead of the one its `annotates`
-// key names, e.g. another variant (good / badlogic / unreachable) of the same task; a path
-// as given on the command line (`--annotates`). Refused for a file that is no annotation.
-struct DomainOptions {
-  std::string annotates;
-};
-
-// Readers. All throw InputError (file:line:col) on unusable input, never crash or hang.
-Domain load_domain_json(const std::string& path, const DomainOptions& options = {});
-Domain parse_domain_json(const std::string& text, const std::string& file_name,
-                         const DomainOptions& options = {});
-Task load_task_json(const std::string& path, const Domain& domain);
-Task parse_task_json(const std::string& text, const std::string& file_name, const Domain& domain);
-
-Domain load_domain_pddl(const std::string& path);
-Domain parse_domain_pddl(const std::string& text, const std::string& file_name);
-Task load_task_pddl(const std::string& path, const Domain& domain);
-Task parse_task_pddl(const std::string& text, const std::string& file_name, const Domain& domain);
-
-// Picks the reader from the file's extension (.json or .pddl) or, failing that, its content.
-Domain load_domain(const std::string& path, const DomainOptions& options = {});
-Task load_task(const std::string& path, const Domain& domain);
-
-// A domain together with one task of it. Loading them together matters for tasks that extend
-// their domain: a BEHAVIOR-1K activity (.bddl, or a JSON overlay naming one) declares its
-// objects' types (WordNet synsets) itself, and they are added to the domain. Commands that take
-// `--domain` and `--task` load through this.
+// A domain together with one task of it: tasks that extend their domain (a BEHAVIOR-1K
+// activity declares its objects' types) come with the domain they extend (load.hpp).
 struct DomainAndTask {
   Domain domain;
   Task task;
 };
-DomainAndTask load_domain_and_task(const std::string& domain_path, const std::string& task_path,
-                                   const DomainOptions& options = {});
 
 // PDDL-syntax fragments, shared by the PDDL and JSON readers; `start` is the location of
 // text[0] (the JSON reader passes the position of the string's first character).
@@ -289,5 +262,9 @@ std::vector<GroundAtom> parse_ground_atom_list(const std::string& text,
 
 // Parses one ground atom in PDDL syntax, e.g. "(door-open)" or "(at robot kitchen)".
 GroundAtom parse_ground_atom(const std::string& text, const SourceLocation& where);
+
+// The help of the simulator's refusal of `names` unannotated APIs of BeSimulator task
+// `library`: an annotation file gives them their semantics (docs/besim-import.md).
+std::string annotation_help(const std::string& library, std::size_t names);
 
 }  // namespace btcheck::domain
