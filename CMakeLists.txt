@@ -44,14 +44,66 @@ if(BTCHECK_IPO_SUPPORTED AND BTCHECK_LTO AND NOT BTCHECK_SANITIZE)
   set(CMAKE_INTERPROCEDURAL_OPTIMIZATION_RELWITHDEBINFO ON)
 endif()
 
-file(GLOB_RECURSE BTCHECK_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-add_library(btcheck_lib STATIC ${BTCHECK_LIB_SOURCES})
-set_target_properties(btcheck_lib PROPERTIES OUTPUT_NAME btcheck)
-target_include_directories(btcheck_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
-                                       PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_compile_options(btcheck_lib PRIVATE ${BTCHECK_WARNINGS})
-target_link_libraries(btcheck_lib PUBLIC nlohmann_json::nlohmann_json tinyxml2::tinyxml2 fmt::fmt
-                                         Threads::Threads PRIVATE Python3::Python)
+# One static library per module, each compiled against an include tree that holds only the
+# headers of the modules it may use (cmake/modules.cmake): an upward include does not build.
+include(cmake/modules.cmake)
+find_package(Boost 1.74 REQUIRED)
+set(BTCHECK_THIRD_PARTY_json nlohmann_json::nlohmann_json)
+set(BTCHECK_THIRD_PARTY_domain nlohmann_json::nlohmann_json)
+set(BTCHECK_THIRD_PARTY_tree tinyxml2::tinyxml2)
+set(BTCHECK_THIRD_PARTY_sim fmt::fmt Threads::Threads)
+set(BTCHECK_THIRD_PARTY_verify fmt::fmt Boost::headers tinyxml2::tinyxml2)
+set(BTCHECK_THIRD_PARTY_codebt fmt::fmt nlohmann_json::nlohmann_json)
+set(BTCHECK_PRIVATE_THIRD_PARTY_codebt Python3::Python)
+set(BTCHECK_THIRD_PARTY_report fmt::fmt nlohmann_json::nlohmann_json tinyxml2::tinyxml2)
+set(BTCHECK_THIRD_PARTY_check nlohmann_json::nlohmann_json)
+set(BTCHECK_THIRD_PARTY_score fmt::fmt nlohmann_json::nlohmann_json Threads::Threads)
+
+# The project version, written once (here) for the CLI and the reports.
+configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/btcheck/version.hpp @ONLY)
+
+function(btcheck_add_module module)
+  set(tree ${CMAKE_CURRENT_BINARY_DIR}/layers/${module})
+  file(MAKE_DIRECTORY ${tree}/btcheck)
+  btcheck_module_closure(${module} visible)
+  # Its own headers, public and private; the public headers of the modules it may use; and
+  # the private headers of those that have no public ones (json).
+  set(links "include/btcheck/${module}" "btcheck/${module}" "src/${module}" "${module}")
+  foreach(used IN LISTS visible)
+    if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/include/btcheck/${used})
+      list(APPEND links "include/btcheck/${used}" "btcheck/${used}")
+    else()
+      list(APPEND links "src/${used}" "${used}")
+    endif()
+  endforeach()
+  while(links)
+    list(POP_FRONT links original link)
+    if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${original} AND NOT IS_SYMLINK ${tree}/${link})
+      file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/${original} ${tree}/${link} SYMBOLIC)
+    endif()
+  endwhile()
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${module}/*.cpp)
+  add_library(btcheck_${module} STATIC ${sources})
+  target_include_directories(btcheck_${module} PRIVATE ${tree})
+  target_compile_options(btcheck_${module} PRIVATE ${BTCHECK_WARNINGS})
+  foreach(used IN LISTS BTCHECK_MODULE_USES_${module})
+    target_link_libraries(btcheck_${module} PUBLIC btcheck_${used})
+  endforeach()
+  target_link_libraries(btcheck_${module} PUBLIC ${BTCHECK_THIRD_PARTY_${module}}
+                                          PRIVATE ${BTCHECK_PRIVATE_THIRD_PARTY_${module}})
+endfunction()
+
+foreach(module IN LISTS BTCHECK_MODULES)
+  btcheck_add_module(${module})
+endforeach()
+
+# What the CLI, the tests and the benchmarks link: every module, and all public headers.
+add_library(btcheck_lib INTERFACE)
+foreach(module IN LISTS BTCHECK_MODULES)
+  target_link_libraries(btcheck_lib INTERFACE btcheck_${module})
+endforeach()
+target_include_directories(btcheck_lib INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                                 ${CMAKE_CURRENT_BINARY_DIR}/generated)
 
 file(GLOB BTCHECK_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/tools/cli/*.cpp)
@@ -76,6 +128,21 @@ if(BTCHECK_BUILD_TESTS)
   include(GoogleTest)
   gtest_discover_tests(btcheck_tests WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
                        DISCOVERY_TIMEOUT 60)
+  add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DBTCHECK_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}
+                                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_layering.cmake)
+  # The build refuses an upward include: compiled against the tree module's include tree, a
+  # file that includes a sim header does not find it, while one that includes a header of a
+  # module below (diagnostics) builds.
+  set(probe_dir ${CMAKE_CURRENT_BINARY_DIR}/layering-probes)
+  file(WRITE ${probe_dir}/upward.cpp "#include \"btcheck/sim/simulate.hpp\"\n")
+  file(WRITE ${probe_dir}/downward.cpp "#include \"btcheck/diagnostics/diagnostics.hpp\"\n")
+  foreach(probe upward downward)
+    add_test(NAME layering_${probe}_include
+             COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 -fsyntax-only
+                     -I${CMAKE_CURRENT_BINARY_DIR}/layers/tree ${probe_dir}/${probe}.cpp)
+  endforeach()
+  set_tests_properties(layering_upward_include PROPERTIES
+                       PASS_REGULAR_EXPRESSION "btcheck/sim/simulate.hpp: No such file or directory")
 endif()
 
 if(BTCHECK_BUILD_BENCH)

@@ -152,9 +152,10 @@ TEST(CliCodeBt, SimulateCodeNamesCodeLines) {
             "table)` is false (`go_to` can make it true) and `(robot-at kitchen)` is false "
             "(`go_to` can make it true)\n"
             "Never reached in any initial state: line 5 `hand_over(cup)`.\n"
-            "Fix each problem so that the goal holds in every initial state, then answer with "
-            "the corrected Code-BT code (functions of nested if/else over the given APIs, each "
-            "returning True or False).\n");
+            "Fix each problem so that the goal holds in every initial state, then reply with "
+            "the corrected code only: Python functions written with nested if / if not ... else, "
+            "calling only the given APIs and functions defined before, each path ending in "
+            "return True or return False.\n");
 }
 
 TEST(CliCodeBt, SimulateRefusesCodeThatBreaksRules) {
@@ -163,6 +164,20 @@ TEST(CliCodeBt, SimulateRefusesCodeThatBreaksRules) {
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_NE(run.out.find("error[CB010]: `elif` is not allowed"), std::string::npos) << run.out;
   EXPECT_EQ(run.err, "btcheck: error: not simulated: the code has errors (see above)\n");
+}
+
+// A loop that asked for JSON gets JSON also when the code was not simulated.
+TEST(CliCodeBt, SimulateAsJsonStaysJsonWhenTheCodeBreaksRules) {
+  CliRun run = run_cli({"simulate", "fixtures/codebt/rules/CB010_elif.py", "--domain", kDomain,
+                        "--task", kTask, "--format", "json"});
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_EQ(run.err, "");
+  const nlohmann::json out = nlohmann::json::parse(run.out);
+  EXPECT_EQ(out["simulated"], false);
+  ASSERT_TRUE(out["findings"].is_array());
+  ASSERT_FALSE(out["findings"].empty());
+  EXPECT_EQ(out["findings"][0]["code"], "CB010");
+  EXPECT_EQ(out["findings"][0]["filename"], "fixtures/codebt/rules/CB010_elif.py");
 }
 
 }  // namespace

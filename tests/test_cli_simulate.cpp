@@ -351,6 +351,16 @@ TEST(CliSimulate, GoodJsonReportHasNoCounterexamples) {
 // Determinism
 
 // Cases with splits, environment choices, events and several verdicts.
+// Where two outputs first differ, with a little of each from there.
+std::string first_difference(const std::string& a, const std::string& b) {
+  std::size_t at = 0;
+  while (at < a.size() && at < b.size() && a[at] == b[at])
+    ++at;
+  const std::size_t from = at < 80 ? 0 : at - 80;
+  return "outputs differ at byte " + std::to_string(at) + ":\n<<<" + a.substr(from, 200) +
+         "\n===\n" + b.substr(from, 200) + "\n>>>";
+}
+
 const std::vector<std::vector<std::string>>& determinism_cases() {
   static const std::vector<std::vector<std::string>> cases{
       simulate("fixtures/sim/door/event_retry.xml", "fixtures/sim/door/domain_twice.json",
@@ -383,7 +393,12 @@ TEST(CliSimulate, TwoRunsGiveIdenticalBytes) {
 }
 
 TEST(CliSimulate, ThreadCountDoesNotChangeTheBytes) {
-  for (auto args : determinism_cases()) {
+  std::vector<std::vector<std::string>> cases = determinism_cases();
+  // The cases above fork a few times only: the threads' frontier takes every fork before a
+  // worker starts. This one forks 12,011 times, so the workers explore most of it.
+  cases.push_back(simulate("fixtures/sim/deep/repeat_3000.xml", "fixtures/sim/deep/domain.json",
+                           "fixtures/sim/deep/task.json"));
+  for (auto args : cases) {
     args.insert(args.end(), {"--format", "json"});
     for (bool coverage : {false, true}) {
       std::vector<std::string> base = args;
@@ -391,16 +406,18 @@ TEST(CliSimulate, ThreadCountDoesNotChangeTheBytes) {
       SCOPED_TRACE(args[1] + (coverage ? " with coverage" : " without coverage"));
       std::vector<std::string> one = base, two = base, many = base;
       one.insert(one.end(), {"--threads", "1"});
-      two.insert(two.end(), {"--threads", "2"});
-      many.insert(many.end(), {"--threads", "8"});
+      // Small trees would finish before threads start: take the parallel path at once.
+      two.insert(two.end(), {"--threads", "2", "--parallel-after-forks", "0"});
+      many.insert(many.end(), {"--threads", "8", "--parallel-after-forks", "0"});
       const CliRun r1 = run_cli(one);
       const CliRun r2 = run_cli(two);
       const CliRun r8 = run_cli(many);
       EXPECT_EQ(r1.exit_code, 1) << r1.err;
       EXPECT_EQ(r1.exit_code, r2.exit_code);
-      EXPECT_EQ(r1.out, r2.out);
       EXPECT_EQ(r1.exit_code, r8.exit_code);
-      EXPECT_EQ(r1.out, r8.out);
+      // Not EXPECT_EQ on the outputs: gtest's diff of two megabyte strings needs gigabytes.
+      EXPECT_TRUE(r1.out == r2.out) << first_difference(r1.out, r2.out);
+      EXPECT_TRUE(r1.out == r8.out) << first_difference(r1.out, r8.out);
     }
   }
 }

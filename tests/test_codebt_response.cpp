@@ -188,7 +188,9 @@ TEST(CodebtResponse, MissingCodeAndUnknownKeys) {
   EXPECT_EQ(r.code, "");
   EXPECT_EQ(r.findings[2].help,
             "answer with one JSON object only: {\"code\": \"<the Python code, \\n between "
-            "lines>\"}");
+            "lines>\"}, the code being Python functions written with nested if / if not ... "
+            "else, calling only the given APIs and functions defined before, each path ending "
+            "in return True or return False");
 }
 
 TEST(CodebtResponse, WrongTypes) {

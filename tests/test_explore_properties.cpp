@@ -167,6 +167,10 @@ std::array<uint64_t, sim::kVerdictCount> lazy_counts(const RandomCase& c, int th
   sim::SimulationOptions options;
   options.max_ticks = 60;
   options.threads = threads;
+  // More than one thread: the parallel path from the start, the workers exploring all but the
+  // first fork.
+  options.parallel_after_forks = 0;
+  options.parallel_frontier_depth = 1;
   options.memoize = memo;
   options.counterexamples = false;
   return sim::simulate(tree, options).counts;
@@ -213,6 +217,7 @@ RC_GTEST_PROP(ExploreProperty, LazyExplorationEqualsBruteForce, (uint32_t seed))
   RC_ASSERT(lazy_counts(c, 1, true) == expected);
   RC_ASSERT(lazy_counts(c, 1, false) == expected);
   RC_ASSERT(lazy_counts(c, 2, true) == expected);
+  RC_ASSERT(lazy_counts(c, 8, false) == expected);
 }
 
 }  // namespace

@@ -10,13 +10,14 @@
 
 #include "btcheck/diagnostics/diagnostics.hpp"
 #include "btcheck/diagnostics/files.hpp"
+#include "btcheck/version.hpp"
 #include "cli/cli.hpp"
 
 int main(int argc, char** argv) {
   using namespace btcheck::cli;
   CLI::App app{"btcheck: a behaviour-tree simulator and verifier"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "btcheck 0.1.0");
+  app.set_version_flag("--version", fmt::format("btcheck {}", btcheck::kVersion));
 
   std::vector<Command> commands;
   commands.push_back(add_simulate_command(app));

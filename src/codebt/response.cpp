@@ -14,6 +14,7 @@
 #include <tuple>
 
 #include "btcheck/codebt/api_library.hpp"
+#include "btcheck/diagnostics/answer_format.hpp"
 #include "json/located_json.hpp"
 
 namespace btcheck::codebt {
@@ -84,8 +85,7 @@ namespace {
 using json::Json;
 using json::Node;
 
-const char* const kAnswerFormat =
-    "answer with one JSON object only: {\"code\": \"<the Python code, \\n between lines>\"}";
+const std::string kAnswerFormat{answer_format(AnswerKind::json_code).format};
 
 bool ends_with_py(std::string_view name) {
   if (name.size() < 3) return false;

@@ -175,7 +175,7 @@ std::string render_simulation_feedback(const sim::CompiledTree& tree,
     out += ".\n";
   }
   out += "Fix each problem so that the goal holds in every initial state, then " + answer_format +
-         "\n";
+         ".\n";
   return out;
 }
 

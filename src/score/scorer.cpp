@@ -13,15 +13,11 @@
 
 #include <fmt/format.h>
 
+#include "btcheck/check/check.hpp"
 #include "btcheck/codebt/lint.hpp"
+#include "btcheck/diagnostics/answer_format.hpp"
 #include "btcheck/domain/load.hpp"
-#include "btcheck/report/diagnostics_report.hpp"
 #include "btcheck/score/score.hpp"
-#include "btcheck/sim/compiled_tree.hpp"
-#include "btcheck/sim/node_kind.hpp"
-#include "btcheck/sim/problem.hpp"
-#include "btcheck/tree/tree.hpp"
-#include "btcheck/verify/verify.hpp"
 
 namespace btcheck::score {
 namespace {
@@ -208,17 +204,14 @@ class TaskCache {
   std::map<std::pair<std::string, std::string>, std::shared_ptr<Slot>> slots;
 };
 
-Scorer::Scorer(ScoreOptions options)
-    : options_(options),
-      cache_(std::make_unique<TaskCache>()),
-      registry_(sim::NodeKindRegistry::builtin()) {}
+Scorer::Scorer(ScoreOptions options) : options_(options), cache_(std::make_unique<TaskCache>()) {}
 Scorer::~Scorer() = default;
 
 namespace {
 
 // The steps of scoring one readable row; failures are thrown (RowFailure or InputError).
 void score_readable(const Row& row, const ScoreOptions& options, TaskCache& cache,
-                    const sim::NodeKindRegistry& registry, RowResult& result) {
+                    RowResult& result) {
   std::string domain_path = row.domain;
   std::vector<std::string> earlier_rounds;
   if (!row.session.empty()) {
@@ -231,49 +224,38 @@ void score_readable(const Row& row, const ScoreOptions& options, TaskCache& cach
     earlier_rounds = std::move(session.rounds);
   }
   const std::shared_ptr<const domain::DomainAndTask> loaded = cache.get(domain_path, row.task);
-  const domain::Domain& domain = loaded->domain;
-  sim::GroundProblem problem(domain, loaded->task);
-  for (const domain::GroundAtom& atom : row.vary)
-    problem.add_unknown(atom);
-  for (const auto& group : row.oneof)
-    problem.add_one_of(group);
-
-  tree::TreeDocument document;
+  check::Scenario scenario{row.vary, row.oneof};
+  check::Candidate candidate;
   if (row.source_kind == SourceKind::tree || row.source_kind == SourceKind::tree_xml) {
-    const bool inline_xml = row.source_kind == SourceKind::tree_xml;
-    if (!inline_xml) require_file(row.source, "tree file", row);
-    if (options.lint_trees) {
-      verify::VerifyOptions verify_options;
-      verify_options.domain = &domain;
-      verify::TreeLint lint =
-          inline_xml ? verify::lint_tree_text(row.source, row.source_name, verify_options)
-                     : verify::lint_tree_file(row.source, verify_options);
-      result.findings = report::sorted_findings(lint.findings);
+    if (row.source_kind == SourceKind::tree_xml) {
+      candidate = check::Candidate::tree_text(row.source, row.source_name);
+    } else {
+      require_file(row.source, "tree file", row);
+      candidate = check::Candidate::tree_file(row.source);
     }
-    document = inline_xml ? tree::parse_tree_string(row.source, row.source_name)
-                          : tree::load_tree_file(row.source);
   } else {
     std::vector<codebt::CodeFile> rounds;
     for (const std::string& file : earlier_rounds)
       rounds.push_back(codebt::read_code_file(file));
     rounds.push_back(candidate_code(row));
-    codebt::CodeLintOptions lint_options;
-    lint_options.program.task = &loaded->task;
-    codebt::CodeLintResult lint = codebt::lint_code(rounds, domain, lint_options);
-    result.findings = report::sorted_findings(lint.findings);
-    if (!lint.tree) {
-      result.verdict = RowVerdict::lint_error;
-      return;
-    }
-    document = std::move(*lint.tree);
+    const bool raw =
+        row.source_kind == SourceKind::code || row.source_kind == SourceKind::code_text;
+    candidate = check::Candidate::code(std::move(rounds),
+                                       raw ? AnswerKind::python_code : AnswerKind::json_code);
   }
-  const sim::CompiledTree compiled = sim::compile_tree(document, problem, registry);
-  sim::SimulationOptions sim_options;
-  sim_options.max_ticks = row.max_ticks.value_or(options.max_ticks);
-  sim_options.max_states = options.max_states;
-  sim_options.memo_bytes = options.memo_bytes;
-  sim_options.threads = 1;  // rows run in parallel instead
-  const sim::SimulationResult simulated = sim::simulate(compiled, sim_options);
+  check::CheckOptions check_options;
+  check_options.lint_trees = options.lint_trees;
+  check_options.simulation.max_ticks = row.max_ticks.value_or(options.max_ticks);
+  check_options.simulation.max_states = options.max_states;
+  check_options.simulation.memo_bytes = options.memo_bytes;
+  check_options.simulation.threads = 1;  // rows run in parallel instead
+  check::CheckResult checked = check::run_check(*loaded, scenario, candidate, check_options);
+  result.findings = std::move(checked.findings);
+  if (!checked.simulated()) {
+    result.verdict = RowVerdict::lint_error;
+    return;
+  }
+  const sim::SimulationResult& simulated = checked.simulation->result;
   result.verdict = row_verdict_of(simulated.verdict);
   result.simulated = true;
   result.counts = simulated.counts;
@@ -302,7 +284,7 @@ RowResult Scorer::score(const DatasetRow& entry) const {
     result.task = row.task;
     result.meta = row.meta;
     try {
-      score_readable(row, options_, *cache_, registry_, result);
+      score_readable(row, options_, *cache_, result);
     } catch (const RowFailure& failure) {
       result.error = failure.message;
     } catch (const InputError& e) {

@@ -715,9 +715,6 @@ int32_t caller_depth_limit() {
   return static_cast<int32_t>(std::min<std::ptrdiff_t>(usable / 4096, kMaxForkDepth - 1));
 }
 
-// Forks a sequential exploration may take before a parallel one is started instead.
-constexpr uint64_t kSequentialForkBudget = 4096;
-
 // One complete exploration and everything its report needs.
 struct Exploration {
   Exploration(const CompiledTree& tree, const SimulationOptions& options)
@@ -736,6 +733,7 @@ void explore_in_parallel(Exploration& x, const CompiledTree& tree, const Simulat
   int32_t spawn_depth = 0;
   while ((1 << spawn_depth) < threads * 8)
     ++spawn_depth;
+  if (options.parallel_frontier_depth >= 0) spawn_depth = options.parallel_frontier_depth;
   Frontier frontier(x.explorer, spawn_depth);
   const int32_t top = frontier.expand(initial, 0, 0);
   const int worker_count = std::min<int>(threads, static_cast<int>(frontier.tasks.size()));
@@ -772,6 +770,15 @@ void explore_in_parallel(Exploration& x, const CompiledTree& tree, const Simulat
 
 }  // namespace
 
+TreeSimulation simulate_tree(const tree::TreeDocument& document, GroundProblem& problem,
+                             const CompileOptions& compile_options,
+                             const SimulationOptions& options) {
+  TreeSimulation out{NodeKindRegistry::builtin(), {}, {}};
+  out.compiled = compile_tree(document, problem, out.kinds, compile_options);
+  out.result = simulate(out.compiled, options);
+  return out;
+}
+
 SimulationResult simulate(const CompiledTree& tree, const SimulationOptions& options) {
   const GroundProblem& problem = *tree.problem;
   SimulationResult result;
@@ -795,7 +802,8 @@ SimulationResult simulate(const CompiledTree& tree, const SimulationOptions& opt
   std::unique_ptr<Exploration> x = std::make_unique<Exploration>(tree, options);
   bool on_caller = true;
   try {
-    x->explorer.set_limits(caller_depth_limit(), threads > 1 ? kSequentialForkBudget : UINT64_MAX);
+    x->explorer.set_limits(caller_depth_limit(),
+                           threads > 1 ? options.parallel_after_forks : UINT64_MAX);
     x->root = x->explorer.explore(x->explorer.engine().initial_config(), 0, 0).dd;
   } catch (const Explorer::NeedsBigStack&) {
     on_caller = false;

@@ -43,8 +43,8 @@
 #include <unordered_map>
 
 #include "btcheck/diagnostics/files.hpp"
+#include "btcheck/tree/btcpp_names.hpp"
 #include "btcheck/tree/tree.hpp"
-#include "tree/btcpp_names.hpp"
 
 namespace btcheck::tree {
 namespace {

@@ -10,8 +10,8 @@
 #include <initializer_list>
 #include <stdexcept>
 
+#include "btcheck/tree/btcpp_names.hpp"
 #include "btcheck/tree/tree.hpp"
-#include "tree/btcpp_names.hpp"
 
 namespace btcheck::tree {
 namespace {

@@ -8,7 +8,7 @@
 
 #include <fmt/format.h>
 
-#include "tree/btcpp_names.hpp"
+#include "btcheck/tree/btcpp_names.hpp"
 #include "verify/checker.hpp"
 
 namespace btcheck::verify::detail {

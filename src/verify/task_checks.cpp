@@ -9,6 +9,7 @@
 
 #include "btcheck/sim/compiled_tree.hpp"
 #include "btcheck/sim/problem.hpp"
+#include "btcheck/sim/simulate.hpp"
 #include "verify/checker.hpp"
 
 namespace btcheck::verify::detail {
@@ -94,10 +95,9 @@ void check_with_task(Checker& c) {
   }
   try {
     sim::GroundProblem problem(*options.domain, *options.task);
-    const sim::NodeKindRegistry registry = sim::NodeKindRegistry::builtin();
-    const sim::CompiledTree compiled = sim::compile_tree(doc, problem, registry);
-    const sim::SimulationResult result = sim::simulate(compiled, options.simulation);
-    report_coverage(c, compiled, result);
+    const sim::TreeSimulation simulated = sim::simulate_tree(doc, problem, {}, options.simulation);
+    const sim::SimulationResult& result = simulated.result;
+    report_coverage(c, simulated.compiled, result);
     std::string message =
         fmt::format("simulation verdict: {} ({} initial state{}", to_string(result.verdict),
                     result.initial_states, result.initial_states == 1 ? "" : "s");

@@ -38,8 +38,7 @@ domain::Domain load_code_domain(const std::string& domain_path, const CodeInputA
                    "e.g. --domain domain.json (a PDDL domain works too)");
 }
 
-codebt::CodeLintResult lint_code_input(const std::string& path, const domain::Domain& domain,
-                                       const CodeInputArgs& args, const domain::Task* task) {
+std::vector<codebt::CodeFile> code_rounds(const std::string& path, const CodeInputArgs& args) {
   std::vector<std::string> earlier;
   if (!args.session.empty()) earlier = codebt::load_session(args.session).rounds;
   earlier.insert(earlier.end(), args.context.begin(), args.context.end());
@@ -47,6 +46,12 @@ codebt::CodeLintResult lint_code_input(const std::string& path, const domain::Do
   for (const std::string& file : earlier)
     rounds.push_back(codebt::read_code_file(file));
   rounds.push_back(codebt::read_code_file(path));
+  return rounds;
+}
+
+codebt::CodeLintResult lint_code_input(const std::string& path, const domain::Domain& domain,
+                                       const CodeInputArgs& args, const domain::Task* task) {
+  const std::vector<codebt::CodeFile> rounds = code_rounds(path, args);
   codebt::CodeLintOptions options;
   options.program.allow_and_or = args.allow_and_or;
   options.program.main_function = args.main_function;

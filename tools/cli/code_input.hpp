@@ -31,6 +31,9 @@ domain::Domain load_code_domain(const std::string& domain_path, const CodeInputA
                                 const std::string& input,
                                 const domain::DomainOptions& options = {});
 
+// The rounds of a code input: the session's and --context's, oldest first, then `path`.
+std::vector<codebt::CodeFile> code_rounds(const std::string& path, const CodeInputArgs& args);
+
 // Lints `path` with the earlier rounds of `args` as context.
 codebt::CodeLintResult lint_code_input(const std::string& path, const domain::Domain& domain,
                                        const CodeInputArgs& args,

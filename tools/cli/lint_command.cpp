@@ -17,12 +17,15 @@
 
 #include "btcheck/codebt/program.hpp"
 #include "btcheck/codebt/response.hpp"
+#include "btcheck/diagnostics/answer_format.hpp"
 #include "btcheck/diagnostics/diagnostics.hpp"
 #include "btcheck/domain/domain.hpp"
 #include "btcheck/domain/load.hpp"
 #include "btcheck/report/diagnostics_report.hpp"
+#include "btcheck/report/findings_formats.hpp"
 #include "btcheck/sim/compiled_tree.hpp"
 #include "btcheck/verify/verify.hpp"
+#include "btcheck/version.hpp"
 #include "cli/cli.hpp"
 #include "cli/code_input.hpp"
 #include "cli/domain_input.hpp"
@@ -32,8 +35,6 @@ namespace btcheck::cli {
 namespace {
 
 namespace fs = std::filesystem;
-
-constexpr const char* kToolVersion = "0.1.0";
 
 struct LintArgs {
   std::vector<std::string> files;
@@ -213,33 +214,42 @@ std::vector<RuleInfo> rules_of_run() {
   return rules;
 }
 
+// The answer the footer asks for: the kind all the files hold; code as .py when code files of
+// both kinds are mixed, and a tree when trees and code are.
 report::FeedbackOptions feedback_options(const std::vector<std::string>& files) {
-  if (!files.empty() && std::all_of(files.begin(), files.end(), is_code_input))
-    return {"Your code",
-            "reply with the corrected code only: Python functions written with nested if / "
-            "if not ... else, calling only the given APIs and functions defined before, each "
-            "path ending in return True or return False"};
-  return {"Your behaviour tree",
-          "reply with the whole corrected tree as one BehaviorTree.CPP XML document "
-          "(<root BTCPP_format=\"4\"> ... </root>), and nothing else"};
+  AnswerKind kind = files.empty() ? AnswerKind::tree_xml : answer_kind_of_file(files.front());
+  for (const std::string& file : files) {
+    const AnswerKind other = answer_kind_of_file(file);
+    if (other == kind) continue;
+    kind = other == AnswerKind::tree_xml || kind == AnswerKind::tree_xml ? AnswerKind::tree_xml
+                                                                         : AnswerKind::python_code;
+  }
+  const AnswerFormat& answer = answer_format(kind);
+  return {std::string(answer.subject), std::string(answer.format)};
 }
 
 std::string rendered(const LintArgs& args, const std::vector<std::string>& files,
                      const std::vector<Diagnostic>& findings, const report::SourceMap& sources) {
-  const Severity fail_on = severity_named(args.fail_on);
-  if (args.format == "json") return report::render_json(findings);
-  if (args.format == "sarif")
-    return report::render_sarif(findings, rules_of_run(), kToolVersion,
-                                fs::current_path().generic_string());
-  if (args.format == "github") return report::render_github(findings);
-  if (args.format == "feedback")
-    return report::render_feedback(findings, sources, feedback_options(files));
-  if (args.format == "junit") {
-    report::JunitOptions options;
-    options.fail_on = fail_on;
-    return report::render_junit(findings, files, rules_of_run(), options);
-  }
-  return report::render_text(findings, sources);
+  const std::vector<RuleInfo> rules = rules_of_run();
+  const std::string base_dir = fs::current_path().generic_string();
+  report::FindingsRun run;
+  run.findings = &findings;
+  run.sources = &sources;
+  run.files = &files;
+  run.rules = &rules;
+  run.tool_version = kVersion;
+  run.base_dir = base_dir;
+  run.fail_on = severity_named(args.fail_on);
+  run.feedback = feedback_options(files);
+  return report::find_findings_format(args.format)->render(run);
+}
+
+// The --format choices: the registry's names.
+std::vector<std::string> findings_format_names() {
+  std::vector<std::string> names;
+  for (const report::FindingsFormat& format : report::findings_formats())
+    names.emplace_back(format.name);
+  return names;
 }
 
 int run_lint(const LintArgs& args) {
@@ -296,7 +306,7 @@ Command add_lint_command(CLI::App& app) {
   lint->add_option("--task,-t", args->task,
                    "task (.json or .pddl, needs --domain): objects exist; simulation checks");
   lint->add_option("--format,-f", args->format, "output format")
-      ->check(CLI::IsMember({"text", "json", "sarif", "feedback", "junit", "github"}));
+      ->check(CLI::IsMember(findings_format_names()));
   lint->add_option("--fail-on", args->fail_on, "lowest severity that makes the exit code 1")
       ->check(CLI::IsMember({"error", "warning", "note"}));
   lint->add_option("--output,-o", args->output, "write the report to this file, not stdout");

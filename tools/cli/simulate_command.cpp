@@ -2,13 +2,12 @@
 #include <iostream>
 #include <memory>
 
+#include "btcheck/check/check.hpp"
+#include "btcheck/diagnostics/answer_format.hpp"
 #include "btcheck/diagnostics/diagnostics.hpp"
 #include "btcheck/domain/domain.hpp"
 #include "btcheck/domain/load.hpp"
-#include "btcheck/report/diagnostics_report.hpp"
 #include "btcheck/report/simulation_report.hpp"
-#include "btcheck/sim/compiled_tree.hpp"
-#include "btcheck/sim/problem.hpp"
 #include "btcheck/sim/simulate.hpp"
 #include "btcheck/tree/tree.hpp"
 #include "cli/cli.hpp"
@@ -29,6 +28,7 @@ struct SimulateArgs {
   uint64_t max_states = uint64_t{1} << 32;
   int tick_ms = 100;
   int threads = 0;
+  uint64_t parallel_after_forks = sim::SimulationOptions{}.parallel_after_forks;
   std::size_t memo_mb = 1024;
   std::string format = "text";
   bool trace = false;
@@ -40,68 +40,57 @@ struct SimulateArgs {
   domain::DomainOptions domain_options;
 };
 
-// The answer format restated by the feedback format.
-constexpr const char* kCodeAnswerFormat =
-    "answer with the corrected Code-BT code (functions of nested if/else over the given APIs, "
-    "each returning True or False).";
-constexpr const char* kTreeAnswerFormat =
-    "answer with the whole corrected tree as one BehaviorTree.CPP XML document.";
+check::OutputFormat output_format(const std::string& name) {
+  if (name == "json") return check::OutputFormat::json;
+  if (name == "feedback") return check::OutputFormat::feedback;
+  return check::OutputFormat::text;
+}
 
 int run_simulate(const SimulateArgs& args) {
-  auto [domain, task] = domain::load_domain_and_task(args.domain, args.task, args.domain_options);
-  print_domain_warnings(domain, std::cerr);
-  sim::GroundProblem problem(domain, task);
+  const domain::DomainAndTask loaded =
+      domain::load_domain_and_task(args.domain, args.task, args.domain_options);
+  print_domain_warnings(loaded.domain, std::cerr);
+  check::Scenario scenario;
   for (const auto& atom : args.vary)
-    problem.add_unknown(domain::parse_ground_atom(atom, {"--vary", 0, 0}));
+    scenario.vary.push_back(domain::parse_ground_atom(atom, {"--vary", 0, 0}));
   for (const auto& group : args.oneof)
-    problem.add_one_of(domain::parse_ground_atom_list(group, {"--oneof", 0, 0}));
-  const bool code_input = is_code_input(args.tree);
-  tree::TreeDocument document;
-  if (code_input) {
-    // Code-BT code: lint and convert it first; code that breaks the rules is not simulated.
-    const codebt::CodeLintResult lint = lint_code_input(args.tree, domain, args.code, &task);
-    if (!lint.tree) {
-      report::SourceMap sources(lint.sources.begin(), lint.sources.end());
-      std::cout << (args.format == "feedback"
-                        ? report::render_feedback(lint.findings, sources,
-                                                  {"Your code", kCodeAnswerFormat})
-                        : report::render_text(lint.findings, sources));
-      if (args.format != "feedback")
-        std::cerr << "btcheck: error: not simulated: the code has errors (see above)\n";
-      return kExitNotGood;
-    }
-    document = *lint.tree;
+    scenario.one_of.push_back(domain::parse_ground_atom_list(group, {"--oneof", 0, 0}));
+
+  check::Candidate candidate;
+  if (is_code_input(args.tree)) {
+    candidate =
+        check::Candidate::code(code_rounds(args.tree, args.code), answer_kind_of_file(args.tree));
   } else {
     tree::ReadOptions read;
     read.include_roots = args.include_roots;
-    document = tree::load_tree_file(args.tree, read);
+    candidate = check::Candidate::tree_file(args.tree, read);
   }
-  sim::CompileOptions compile_options;
-  compile_options.tick_period_ms = args.tick_ms;
-  const sim::NodeKindRegistry registry = sim::NodeKindRegistry::builtin();
-  sim::CompiledTree compiled = sim::compile_tree(document, problem, registry, compile_options);
-
-  sim::SimulationOptions options;
-  options.max_ticks = args.max_ticks;
-  options.max_states = args.max_states;
-  options.threads = args.threads;
-  options.memo_bytes = args.memo_mb << 20;
-  options.memoize = !args.no_memo;
-  const sim::SimulationResult result = sim::simulate(compiled, options);
+  check::CheckOptions options;
+  options.compile.tick_period_ms = args.tick_ms;
+  options.simulation.max_ticks = args.max_ticks;
+  options.simulation.max_states = args.max_states;
+  options.simulation.threads = args.threads;
+  options.simulation.parallel_after_forks = args.parallel_after_forks;
+  options.simulation.memo_bytes = args.memo_mb << 20;
+  options.simulation.memoize = !args.no_memo;
+  options.program.allow_and_or = args.code.allow_and_or;
+  options.program.main_function = args.code.main_function;
+  const check::CheckResult result = check::run_check(loaded, scenario, candidate, options);
 
   report::SimulationReportOptions report_options;
   report_options.trace = args.trace;
   report_options.stats = args.stats;
   report_options.coverage = !args.no_coverage;
   report_options.tree_file = args.tree;
-  if (args.format == "json")
-    std::cout << report::simulation_json(compiled, result, report_options).dump(2) << "\n";
-  else if (args.format == "feedback")
-    std::cout << report::render_simulation_feedback(
-        compiled, result, report_options, code_input ? kCodeAnswerFormat : kTreeAnswerFormat);
-  else
-    std::cout << report::render_simulation_text(compiled, result, report_options);
-  return result.verdict == sim::Verdict::good ? kExitGood : kExitNotGood;
+  const check::OutputFormat format = output_format(args.format);
+  std::cout << check::render(result, format, report_options);
+  if (!result.simulated()) {
+    // Code that breaks the rules is not simulated.
+    if (format == check::OutputFormat::text)
+      std::cerr << "btcheck: error: not simulated: the code has errors (see above)\n";
+    return kExitNotGood;
+  }
+  return result.simulation->result.verdict == sim::Verdict::good ? kExitGood : kExitNotGood;
 }
 
 }  // namespace
@@ -129,6 +118,11 @@ Command add_simulate_command(CLI::App& app) {
       ->check(CLI::Range(1, 3600000));
   simulate->add_option("--threads,-j", args->threads, "worker threads (0: all cores)")
       ->check(CLI::Range(0, 1024));
+  simulate
+      ->add_option("--parallel-after-forks", args->parallel_after_forks,
+                   "forks explored on one thread before exploring on --threads threads "
+                   "(the result is the same; 0 takes the parallel path at once, for tests)")
+      ->check(CLI::Range(uint64_t{0}, UINT64_MAX));
   simulate
       ->add_option("--memo-mb", args->memo_mb,
                    "memo table budget in MiB (past it nothing more is memoised)")

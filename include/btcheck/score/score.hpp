@@ -24,7 +24,6 @@
 
 #include "btcheck/diagnostics/diagnostics.hpp"
 #include "btcheck/domain/domain.hpp"
-#include "btcheck/sim/node_kind.hpp"
 #include "btcheck/sim/simulate.hpp"
 
 namespace btcheck {
@@ -162,7 +161,6 @@ class Scorer {
  private:
   ScoreOptions options_;
   std::unique_ptr<TaskCache> cache_;
-  sim::NodeKindRegistry registry_;  // built once: every row compiles against it
 };
 
 // Scores `rows` on `jobs` worker threads (each row simulated single-threaded) and hands the

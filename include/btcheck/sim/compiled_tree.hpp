@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "btcheck/sim/node_kind.hpp"
+#include "btcheck/sim/options.hpp"
 #include "btcheck/sim/problem.hpp"
 #include "btcheck/tree/tree.hpp"
 
@@ -47,12 +48,6 @@ struct DynamicCall {
   std::vector<int32_t> arg_object;  // constant object per parameter
   std::vector<std::string> param_types;
   std::map<std::vector<int>, int> ground;  // object ids -> ground action / condition
-};
-
-struct CompileOptions {
-  int tick_period_ms = 100;          // simulated time that passes per tickOnce
-  std::size_t max_nodes = 1u << 20;  // after SubTree expansion
-  int max_depth = 1024;              // after SubTree expansion
 };
 
 struct CompiledTree {

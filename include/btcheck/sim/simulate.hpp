@@ -12,6 +12,7 @@
 
 #include "btcheck/sim/compiled_tree.hpp"
 #include "btcheck/sim/node_kind.hpp"
+#include "btcheck/sim/options.hpp"
 
 namespace btcheck::sim {
 
@@ -20,16 +21,6 @@ namespace btcheck::sim {
 enum class Verdict : uint8_t { good = 0, unreachable = 1, stuck = 2, bad_logic = 3 };
 std::string_view to_string(Verdict verdict);
 constexpr int kVerdictCount = 4;
-
-struct SimulationOptions {
-  int max_ticks = 10000;                    // tickOnce calls per run before it counts as stuck
-  uint64_t max_states = uint64_t{1} << 32;  // initial states; more is refused up front
-  std::size_t memo_bytes = std::size_t{1} << 30;  // memo table budget; past it, no new entries
-  std::size_t max_decision_nodes = std::size_t{1} << 25;
-  int threads = 0;  // 0: all cores
-  bool memoize = true;
-  bool counterexamples = true;
-};
 
 struct TraceEvent {
   enum class Kind { status, effects, outcome, event, halt };
@@ -84,5 +75,17 @@ struct SimulationResult {
 // diagram over max_decision_nodes): the exploration is refused or stopped, never
 // allowed to exhaust memory.
 SimulationResult simulate(const CompiledTree& tree, const SimulationOptions& options = {});
+
+// The simulator's pipeline for one tree: compiled against `problem` with the built-in node
+// kinds, then explored. The compiled tree points into `problem`, which must outlive it, and
+// into `kinds` (heap-allocated kinds: moving the struct keeps them where they are).
+struct TreeSimulation {
+  NodeKindRegistry kinds;
+  CompiledTree compiled;
+  SimulationResult result;
+};
+TreeSimulation simulate_tree(const tree::TreeDocument& document, GroundProblem& problem,
+                             const CompileOptions& compile_options = {},
+                             const SimulationOptions& options = {});
 
 }  // namespace btcheck::sim

@@ -11,7 +11,7 @@
 
 #include "btcheck/diagnostics/diagnostics.hpp"
 #include "btcheck/domain/domain.hpp"
-#include "btcheck/sim/simulate.hpp"
+#include "btcheck/sim/options.hpp"
 #include "btcheck/tree/tree.hpp"
 
 namespace btcheck::verify {

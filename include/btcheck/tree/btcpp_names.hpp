@@ -1,5 +1,5 @@
-// BehaviorTree.CPP format-3 names and their format-4 equivalents, shared by the XML reader
-// (3 -> 4) and writer (4 -> 3). Private to src/tree.
+// BehaviorTree.CPP format-3 names and their format-4 equivalents: the XML reader maps 3 -> 4,
+// the writer 4 -> 3, and the verifier names a port by the spelling its file used.
 //
 // Where the list comes from (BehaviorTree.CPP 4.10 and its convert_v3_to_v4.py):
 // - bt_factory.cpp registers only one old name, "SequenceStar" (as SequenceWithMemory, under

@@ -1,0 +1,80 @@
+// The pipeline, assembled once: given a loaded domain and task, the initial states a scenario
+// adds, and a candidate — a tree file, tree XML text, or Code-BT code with its earlier rounds —
+// read the tree (or lint the code and convert it), optionally lint the tree, compile it,
+// simulate it, and render the outcome. `btcheck simulate`, `btcheck score` and the Python
+// bindings all go through run_check(), so they cannot disagree on what a candidate means.
+#pragma once
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "btcheck/codebt/lint.hpp"
+#include "btcheck/diagnostics/answer_format.hpp"
+#include "btcheck/diagnostics/diagnostics.hpp"
+#include "btcheck/domain/domain.hpp"
+#include "btcheck/domain/load.hpp"
+#include "btcheck/report/simulation_report.hpp"
+#include "btcheck/sim/simulate.hpp"
+#include "btcheck/tree/tree.hpp"
+
+namespace btcheck::check {
+
+// Initial states beyond the task's own: atoms whose initial value is unknown, and groups of
+// atoms exactly one of which is true.
+struct Scenario {
+  std::vector<domain::GroundAtom> vary;
+  std::vector<std::vector<domain::GroundAtom>> one_of;
+};
+
+// What is checked.
+struct Candidate {
+  enum class Kind { tree_file, tree_text, code };
+  Kind kind = Kind::tree_file;
+  std::string tree;                      // tree_file: the path; tree_text: the XML itself
+  std::string name;                      // tree_text: the file name findings use
+  tree::ReadOptions read;                // tree_file: include roots
+  std::vector<codebt::CodeFile> rounds;  // code: the earlier rounds, oldest first, then this one
+  AnswerKind answer = AnswerKind::tree_xml;  // what the next answer must look like
+
+  static Candidate tree_file(std::string path, tree::ReadOptions read = {});
+  static Candidate tree_text(std::string xml, std::string name);
+  // `answer`: python_code for a raw .py round, json_code for a JSON answer.
+  static Candidate code(std::vector<codebt::CodeFile> rounds, AnswerKind answer);
+};
+
+struct CheckOptions {
+  sim::CompileOptions compile;
+  sim::SimulationOptions simulation;
+  codebt::ProgramOptions program;  // Code-BT rules; its `task` is set to the checked task
+  bool lint_trees = false;         // a tree candidate also goes through the tree verifier
+};
+
+struct CheckResult {
+  std::vector<Diagnostic> findings;  // the Code-BT linter's or the tree verifier's, sorted
+  std::map<std::string, std::string, std::less<>> sources;  // texts the findings point into
+  AnswerKind answer = AnswerKind::tree_xml;
+  // The simulated tree, absent when code broke the rules (nothing could be converted). The
+  // compiled tree inside points into `problem`.
+  std::unique_ptr<sim::GroundProblem> problem;
+  std::optional<sim::TreeSimulation> simulation;
+
+  bool simulated() const { return simulation.has_value(); }
+};
+
+// Throws InputError when an input is unusable (an unreadable tree, an unknown node type, a
+// tree over a limit); a candidate's rule violations are findings instead.
+CheckResult run_check(const domain::DomainAndTask& task, const Scenario& scenario,
+                      const Candidate& candidate, const CheckOptions& options = {});
+
+enum class OutputFormat { text, json, feedback };
+
+// The outcome as `btcheck simulate --format ...` prints it. Code that was not simulated gives
+// its findings (as JSON, an object with "simulated": false and the findings).
+std::string render(const CheckResult& result, OutputFormat format,
+                   const report::SimulationReportOptions& options);
+
+}  // namespace btcheck::check
