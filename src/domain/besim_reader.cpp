@@ -21,6 +21,7 @@
 
 #include "btcheck/diagnostics/diagnostics.hpp"
 #include "btcheck/domain/besim.hpp"
+#include "btcheck/domain/besim_rules.hpp"
 #include "btcheck/domain/domain.hpp"
 #include "domain/readers.hpp"
 #include "json/located_json.hpp"
@@ -51,13 +52,9 @@ bool states_a_precondition(std::string_view text) {
 // A stray key as BT034 warning (docs/rules.md): BeSimulator reads the keys it needs and
 // ignores the rest, so a key btcheck does not know does not make the task unusable.
 Diagnostic stray_key(const SourceLocation& where, std::string message, std::string help) {
-  Diagnostic d;
-  d.rule_id = "BT034";
-  d.severity = Severity::warning;
-  d.begin = where;
-  d.message = std::move(message);
-  d.help = "BeSimulator reads only the keys it knows and btcheck ignores this one too; " + help;
-  return d;
+  return rules::besim_unknown_key.finding(
+      where, std::move(message),
+      "BeSimulator reads only the keys it knows and btcheck ignores this one too; " + help);
 }
 
 class BesimTaskReader {
@@ -167,17 +164,14 @@ std::string joined(const std::vector<std::string>& names) {
 Diagnostic unused_annotation(const SourceLocation& where, const std::string& name,
                              std::string_view kind, const std::vector<std::string>& task_names,
                              std::string_view key, const std::string& task_file) {
-  Diagnostic d;
-  d.rule_id = "BT035";
-  d.severity = Severity::note;
-  d.begin = where;
-  d.message = "the annotation of `" + name + "` is not used: it is not " + std::string(kind) +
-              " of BeSimulator task `" + task_file + "`" + did_you_mean(name, task_names);
-  d.help =
-      "one annotation may serve every variant of a task, so it may annotate names this "
-      "one lacks; its " +
-      std::string(key) + ": " + joined(task_names);
-  return d;
+  std::string message = "the annotation of `" + name + "` is not used: it is not " +
+                        std::string(kind) + " of BeSimulator task `" + task_file + "`" +
+                        did_you_mean(name, task_names);
+  return rules::unused_annotation.finding(
+      where, std::move(message),
+      "one annotation may serve every variant of a task, so it may annotate names this one "
+      "lacks; its " +
+          std::string(key) + ": " + joined(task_names));
 }
 
 // What the task's entries of one kind become, and the notes on annotations it does not use.

@@ -54,9 +54,9 @@ const char* kind_name(Formula::Kind kind) {
   }
 }
 
-class Checker {
+class DomainValidator {
  public:
-  explicit Checker(const Domain& d) : d_(d) {
+  explicit DomainValidator(const Domain& d) : d_(d) {
     for (const auto& t : d.types)
       types_.emplace(t.name, &t);
     for (const auto& p : d.predicates)
@@ -169,7 +169,7 @@ class Checker {
   std::unordered_map<std::string, std::pair<int, int>> interval_;
 };
 
-void Checker::number_types() {
+void DomainValidator::number_types() {
   std::unordered_map<std::string, std::vector<const TypeDecl*>> children;
   std::vector<const TypeDecl*> roots;
   for (const auto& [name, t] : types_) {
@@ -201,7 +201,7 @@ void Checker::number_types() {
   }
 }
 
-void Checker::types() {
+void DomainValidator::types() {
   std::unordered_map<std::string, SourceLocation> seen;
   for (const auto& t : d_.types) {
     name(t.name, "type", t.where);
@@ -245,8 +245,9 @@ void Checker::types() {
   }
 }
 
-void Checker::parameter_names(const std::vector<Parameter>& params, const std::string& owner,
-                              const SourceLocation& owner_where) const {
+void DomainValidator::parameter_names(const std::vector<Parameter>& params,
+                                      const std::string& owner,
+                                      const SourceLocation& owner_where) const {
   std::unordered_map<std::string, SourceLocation> seen;
   for (const auto& p : params) {
     const SourceLocation& where = at(p.where, owner_where);
@@ -261,8 +262,8 @@ void Checker::parameter_names(const std::vector<Parameter>& params, const std::s
   }
 }
 
-void Checker::parameters(const std::vector<Parameter>& params, const std::string& owner,
-                         const SourceLocation& owner_where) {
+void DomainValidator::parameters(const std::vector<Parameter>& params, const std::string& owner,
+                                 const SourceLocation& owner_where) {
   parameter_names(params, owner, owner_where);
   for (const auto& p : params)
     known_type(p.type, at(p.where, owner_where));
@@ -271,9 +272,10 @@ void Checker::parameters(const std::vector<Parameter>& params, const std::string
 // A query's call stands where an object is expected (`go_to(locate("table"))`), so its name
 // must differ from every other name a call can mean, and what it names must be an object of
 // the type it returns. Its parameters are the strings the code writes, not objects.
-void Checker::queries(const std::unordered_map<std::string, SourceLocation>& conditions,
-                      const std::unordered_map<std::string, SourceLocation>& actions,
-                      const std::unordered_map<std::string, SourceLocation>& predicates) const {
+void DomainValidator::queries(
+    const std::unordered_map<std::string, SourceLocation>& conditions,
+    const std::unordered_map<std::string, SourceLocation>& actions,
+    const std::unordered_map<std::string, SourceLocation>& predicates) const {
   std::unordered_map<std::string, SourceLocation> seen;
   for (const auto& q : d_.queries) {
     name(q.name, "query", q.where);
@@ -309,8 +311,8 @@ void Checker::queries(const std::unordered_map<std::string, SourceLocation>& con
   }
 }
 
-void Checker::answer_type(const Query& q, const std::string& argument,
-                          const std::string& type) const {
+void DomainValidator::answer_type(const Query& q, const std::string& argument,
+                                  const std::string& type) const {
   const std::string& object = q.answers.at(argument);
   if (!is_sub(type, q.returns)) {
     fail(q.where, "query " + quoted(q.name) + " answers " + quoted(argument) + " with " +
@@ -321,8 +323,8 @@ void Checker::answer_type(const Query& q, const std::string& argument,
 
 // Adds quantified or forall variables to `scope`. Shadowing is refused: a grounding binds
 // names, and two variables of one name in nested scopes are a mistake more often than not.
-void Checker::bind(Scope& scope, const std::vector<Parameter>& vars,
-                   const SourceLocation& fallback) const {
+void DomainValidator::bind(Scope& scope, const std::vector<Parameter>& vars,
+                           const SourceLocation& fallback) const {
   for (const auto& v : vars) {
     const SourceLocation& where = at(v.where, fallback);
     if (!v.name.empty() && v.name[0] == '?') {
@@ -337,7 +339,8 @@ void Checker::bind(Scope& scope, const std::vector<Parameter>& vars,
   }
 }
 
-std::string Checker::term(const Term& t, const Scope& scope, const SourceLocation& fallback) const {
+std::string DomainValidator::term(const Term& t, const Scope& scope,
+                                  const SourceLocation& fallback) const {
   const SourceLocation& where = at(t.where, fallback);
   if (t.kind == Term::Kind::variable) {
     for (auto it = scope.rbegin(); it != scope.rend(); ++it) {
@@ -359,8 +362,8 @@ std::string Checker::term(const Term& t, const Scope& scope, const SourceLocatio
   return it->second;
 }
 
-void Checker::atom(const std::string& predicate, const std::vector<Term>& args,
-                   const SourceLocation& where, const Scope& scope) const {
+void DomainValidator::atom(const std::string& predicate, const std::vector<Term>& args,
+                           const SourceLocation& where, const Scope& scope) const {
   auto it = predicates_.find(predicate);
   if (it == predicates_.end()) {
     std::vector<std::string> names;
@@ -392,7 +395,8 @@ void Checker::atom(const std::string& predicate, const std::vector<Term>& args,
   }
 }
 
-void Checker::formula(const Formula& f, Scope& scope, const SourceLocation& fallback) const {
+void DomainValidator::formula(const Formula& f, Scope& scope,
+                              const SourceLocation& fallback) const {
   const SourceLocation& where = at(f.where, fallback);
   auto children = [&](std::size_t wanted) {
     if (f.children.size() != wanted) {
@@ -450,7 +454,7 @@ void Checker::formula(const Formula& f, Scope& scope, const SourceLocation& fall
 // `(at-most K f1 f2 ...)` counts the formulas that hold. Over a list the count ranges over
 // 0..n, so a bound that decides it without looking (at-most n or more, at-least 0 or more
 // than n) is refused as a mistake.
-void Checker::counting(const Formula& f, Scope& scope, const SourceLocation& where) const {
+void DomainValidator::counting(const Formula& f, Scope& scope, const SourceLocation& where) const {
   const std::string head =
       std::string("`") + kind_name(f.kind) + " " + std::to_string(f.bound) + "`";
   if (f.bound < 0)
@@ -479,16 +483,16 @@ void Checker::counting(const Formula& f, Scope& scope, const SourceLocation& whe
   scope.resize(depth);
 }
 
-void Checker::not_a_trait(const std::string& predicate, const SourceLocation& where,
-                          const std::string& consequence) const {
+void DomainValidator::not_a_trait(const std::string& predicate, const SourceLocation& where,
+                                  const std::string& consequence) const {
   auto it = predicates_.find(predicate);
   if (it == predicates_.end() || !it->second->is_trait()) return;
   fail(where, quoted(predicate) + " is a type trait (`true_for_types`): it holds by the object's " +
                   "type alone, so " + consequence);
 }
 
-void Checker::effects(const std::vector<Effect>& effects, Scope& scope,
-                      const SourceLocation& fallback) const {
+void DomainValidator::effects(const std::vector<Effect>& effects, Scope& scope,
+                              const SourceLocation& fallback) const {
   for (const auto& e : effects) {
     const SourceLocation& where = at(e.where, fallback);
     const std::size_t depth = scope.size();
@@ -504,7 +508,7 @@ void Checker::effects(const std::vector<Effect>& effects, Scope& scope,
   }
 }
 
-void Checker::domain() {
+void DomainValidator::domain() {
   types();
 
   std::unordered_map<std::string, SourceLocation> constants;
@@ -602,7 +606,7 @@ void Checker::domain() {
   queries(conditions, actions, predicates);
 }
 
-void Checker::query_answers_exist(const Task& t) const {
+void DomainValidator::query_answers_exist(const Task& t) const {
   for (const auto& q : d_.queries) {
     for (const auto& [argument, object] : q.answers) {
       auto it = objects_.find(object);
@@ -620,7 +624,7 @@ void Checker::query_answers_exist(const Task& t) const {
   }
 }
 
-void Checker::ground(const GroundAtom& a, const SourceLocation& fallback) const {
+void DomainValidator::ground(const GroundAtom& a, const SourceLocation& fallback) const {
   const SourceLocation& where = at(a.where, fallback);
   auto it = predicates_.find(a.predicate);
   if (it == predicates_.end()) {
@@ -654,7 +658,7 @@ void Checker::ground(const GroundAtom& a, const SourceLocation& fallback) const 
   }
 }
 
-void Checker::task(const Task& t) {
+void DomainValidator::task(const Task& t) {
   if (!t.source_file.empty()) file_ = t.source_file;
   std::unordered_map<std::string, SourceLocation> constants;
   for (const auto& c : d_.constants)
@@ -719,11 +723,11 @@ void Checker::task(const Task& t) {
 }  // namespace
 
 void validate(const Domain& domain) {
-  Checker(domain).domain();
+  DomainValidator(domain).domain();
 }
 
 void validate(const Task& task, const Domain& domain) {
-  Checker(domain).task(task);
+  DomainValidator(domain).task(task);
 }
 
 }  // namespace btcheck::domain

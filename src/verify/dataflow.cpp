@@ -14,7 +14,7 @@
 
 #include <fmt/format.h>
 
-#include "verify/checker.hpp"
+#include "verify/lint_context.hpp"
 
 namespace btcheck::verify::detail {
 namespace {
@@ -56,7 +56,7 @@ std::vector<std::string> script_assignments(std::string_view code) {
 
 class Flow {
  public:
-  explicit Flow(const Checker& c) : c_(c) {}
+  explicit Flow(const TreeLintContext& c) : c_(c) {}
 
   // Appends the node's accesses in tick order; false once anything may have been written.
   bool collect(const tree::Node& node) {
@@ -119,22 +119,22 @@ class Flow {
     return true;
   }
 
-  const Checker& c_;
+  const TreeLintContext& c_;
 };
 
 }  // namespace
 
-void check_blackboard_flow(Checker& checker) {
-  const tree::TreeDocument& doc = checker.document();
+void check_blackboard_flow(TreeLintContext& context) {
+  const tree::TreeDocument& doc = context.document();
   const tree::BehaviorTree* main = doc.main_tree.empty() ? nullptr : doc.find_tree(doc.main_tree);
   if (!main) return;
-  Flow flow(checker);
+  Flow flow(context);
   flow.collect(main->root);
   std::set<std::string> written_anywhere;
   for (const Access& a : flow.accesses)
     if (a.write) written_anywhere.insert(a.key);
   std::set<std::string> written, reported;
-  if (const domain::Task* task = checker.options().task)
+  if (const domain::Task* task = context.options().task)
     for (const auto& [key, value] : task->blackboard)
       written.insert(key);
   for (const Access& a : flow.accesses) {
@@ -156,7 +156,7 @@ void check_blackboard_flow(Checker& checker) {
         writer = w.node;
         break;
       }
-    checker.add("BT018", Severity::warning, a.port->where.known() ? a.port->where : a.node->where,
+    context.add(rules::read_before_write, a.port->where.known() ? a.port->where : a.node->where,
                 fmt::format("{} reads the blackboard entry {} before anything writes it (the "
                             "first writer, {}, runs later, at line {})",
                             ticked(a.node->type), ticked("{" + a.key + "}"), ticked(writer->type),

@@ -9,7 +9,7 @@
 #include <fmt/format.h>
 
 #include "tree/btcpp_names.hpp"
-#include "verify/checker.hpp"
+#include "verify/lint_context.hpp"
 
 namespace btcheck::verify::detail {
 namespace {
@@ -128,7 +128,7 @@ bool is_fallback_like(std::string_view type) {
 
 class NodeChecks {
  public:
-  explicit NodeChecks(Checker& checker) : c_(checker) {}
+  explicit NodeChecks(TreeLintContext& context) : c_(context) {}
 
   void run() {
     for (const tree::BehaviorTree& tree : c_.document().trees) {
@@ -141,7 +141,7 @@ class NodeChecks {
   void visit(const Node& node, int depth, const tree::BehaviorTree& tree) {
     if (depth > c_.options().max_depth && !depth_reported_) {
       depth_reported_ = true;
-      c_.add("BT022", Severity::warning, node.where,
+      c_.add(rules::tree_too_deep, node.where,
              fmt::format("tree {} is nested deeper than {} levels here", ticked(tree.id),
                          c_.options().max_depth),
              "move a part of it into its own <BehaviorTree> and use <SubTree ID=\"...\"/>");
@@ -154,7 +154,7 @@ class NodeChecks {
   void check(const Node& node) {
     if (const OtherFormatName* other = other_format_name(node.type, c_.v3())) {
       c_.add(
-          "BT002", Severity::error, node.where,
+          rules::unknown_node_type, node.where,
           fmt::format("{} is not a node type of BehaviorTree.CPP {}: {}", ticked(node.type),
                       c_.v3() ? "format 3" : "format 4", other->why),
           fmt::format("write {} instead (in the start and the end tag)", ticked(other->instead)));
@@ -169,7 +169,7 @@ class NodeChecks {
     if (c_.options().domain && !r.builtin && !is_leaf_api && r.model) {
       const auto cls = class_of_model(*r.model);
       if (cls == NodeClass::action || cls == NodeClass::condition) {
-        c_.add("BT024", Severity::error, node.where,
+        c_.add(rules::unknown_api, node.where,
                fmt::format("{} is declared in the node model but is not an API of the domain{}",
                            ticked(node.type), did_you_mean(node.type, api_names())),
                "a leaf must be a condition or action of the domain (--domain)");
@@ -202,7 +202,7 @@ class NodeChecks {
     const auto tagged = class_of_tag(node.category);
     const bool leaf_tag = tagged == NodeClass::action || tagged == NodeClass::condition;
     if (c_.options().domain && (leaf_tag || (leaf && !tagged))) {
-      c_.add("BT024", Severity::error, node.where,
+      c_.add(rules::unknown_api, node.where,
              fmt::format("unknown API {}: neither a built-in node nor a condition or action of "
                          "the domain{}",
                          ticked(node.type), did_you_mean(node.type, api_names())),
@@ -219,7 +219,7 @@ class NodeChecks {
       report = !close.empty() && (!leaf || lowered_equal(close.front(), node.type));
     }
     if (report) {
-      c_.add("BT002", Severity::error, node.where,
+      c_.add(rules::unknown_node_type, node.where,
              fmt::format("unknown node type {}{}", ticked(node.type), hint),
              c_.has_models() ? "declare it in <TreeNodesModel> or use a built-in node"
                              : "BehaviorTree.CPP node names are case-sensitive");
@@ -240,7 +240,7 @@ class NodeChecks {
     const auto tagged = class_of_tag(node.category);
     const auto real = class_of(r);
     if (!tagged || !real || *tagged == NodeClass::subtree || *tagged == *real) return;
-    c_.add("BT008", Severity::warning, node.where,
+    c_.add(rules::category_tag_mismatch, node.where,
            fmt::format("<{} ID=\"{}\"> names a{} {}, not a{} {}", node.tag, node.type,
                        *real == NodeClass::action ? "n" : "", class_name(*real),
                        *tagged == NodeClass::action ? "n" : "", class_name(*tagged)),
@@ -282,15 +282,15 @@ class NodeChecks {
       help = "a leaf has no children; move them under a control node";
     else if (cls == NodeClass::subtree)
       help = "<SubTree> takes no children: the tree it names is its content";
-    c_.add("BT003", Severity::error, node.where,
+    c_.add(rules::wrong_child_count, node.where,
            fmt::format("{} is a{} {} and takes {}, has {}", ticked(node.type),
                        cls == NodeClass::action ? "n" : "", class_name(cls), wants, n),
            help);
   }
 
   void check_unknown_port(const Node& node, const tree::Port& port,
-                          const std::vector<std::string>& names, std::string_view rule) {
-    c_.add(rule, Severity::error, port_location(node, port),
+                          const std::vector<std::string>& names, const Rule& rule) {
+    c_.add(rule, port_location(node, port),
            fmt::format(
                "{} has no port {}{}", ticked(node.type), ticked(port.name),
                names.empty() ? std::string(" (it has no ports)") : did_you_mean(port.name, names)),
@@ -303,7 +303,7 @@ class NodeChecks {
     if (!is_literal(port)) return;
     // Format 3 took a literal output value as the entry's name; format 4 needs {key}.
     if (output && !key_port && !c_.v3()) {
-      c_.add("BT017", Severity::error, port_location(node, port),
+      c_.add(rules::literal_output_port, port_location(node, port),
              fmt::format("output port {} of {} is given the literal {}; an output must name a "
                          "blackboard entry",
                          ticked(port.name), ticked(node.type), ticked(port.value)),
@@ -313,7 +313,7 @@ class NodeChecks {
       return;
     }
     if (output || is_indirect(port.value) || converts_to(port.value, type)) return;
-    c_.add("BT006", Severity::error, port_location(node, port),
+    c_.add(rules::port_value_not_convertible, port_location(node, port),
            fmt::format("port {} of {} takes {}; {} does not convert", ticked(port.name),
                        ticked(node.type), with_article(to_string(type)),
                        port.value.empty() ? std::string("an empty value") : ticked(port.value)),
@@ -336,20 +336,20 @@ class NodeChecks {
       if (spec == builtin.ports.end()) {
         const std::string_view renamed = tree::detail::v4_parallel_port_of_v3(port.name);
         if (node.type == "Parallel" && renamed != port.name) {
-          c_.add("BT005", Severity::error, port_location(node, port),
+          c_.add(rules::unknown_port, port_location(node, port),
                  fmt::format("`Parallel` has no port {}: that is the format-3 name of {}",
                              ticked(port.name), ticked(renamed)),
                  fmt::format("write {}=\"{}\"", renamed, port.value));
           continue;
         }
-        check_unknown_port(node, port, names, "BT005");
+        check_unknown_port(node, port, names, rules::unknown_port);
         continue;
       }
       check_value(node, port, spec->type, spec->output, spec->type == ValueType::key);
     }
     for (const BuiltinPort& spec : builtin.ports)
       if (spec.required && !node.find_port(std::string(spec.name)))
-        c_.add("BT004", Severity::error, node.where,
+        c_.add(rules::missing_required_port, node.where,
                fmt::format("{} needs the port {} ({})", ticked(node.type), ticked(spec.name),
                            to_string(spec.type)),
                fmt::format("add {}=\"...\"", spec.name));
@@ -364,7 +364,7 @@ class NodeChecks {
       const auto spec = std::find_if(model.ports.begin(), model.ports.end(),
                                      [&](const tree::PortModel& p) { return p.name == port.name; });
       if (spec == model.ports.end()) {
-        check_unknown_port(node, port, names, "BT005");
+        check_unknown_port(node, port, names, rules::unknown_port);
         continue;
       }
       check_value(node, port, value_type_of_model(spec->type), spec->direction == "output", false);
@@ -383,12 +383,12 @@ class NodeChecks {
     for (const tree::Port& port : node.ports) {
       if (is_reserved_attribute(port.name)) continue;
       if (std::find(names.begin(), names.end(), port.name) == names.end())
-        check_unknown_port(node, port, names, "BT025");
+        check_unknown_port(node, port, names, rules::wrong_api_parameters);
     }
     for (const domain::Parameter& param : params) {
       const tree::Port* port = node.find_port(param.name);
       if (!port) {
-        c_.add("BT025", Severity::error, node.where,
+        c_.add(rules::wrong_api_parameters, node.where,
                fmt::format("{} needs the parameter {} (a {})", ticked(node.type),
                            ticked(param.name), param.type),
                fmt::format("add {}=\"...\" naming an object, or a blackboard entry {{key}}",
@@ -410,14 +410,14 @@ class NodeChecks {
         if (o.name == port.value) object = &o;
       }
     if (!object) {
-      c_.add("BT026", Severity::error, port_location(node, port),
+      c_.add(rules::wrong_object, port_location(node, port),
              fmt::format("{}: {} is not an object of the task{}", ticked(node.type),
                          ticked(port.value), did_you_mean(port.value, names)),
              fmt::format("parameter {} takes a {}", ticked(param.name), param.type));
       return;
     }
     if (!domain.is_subtype(object->type, param.type))
-      c_.add("BT026", Severity::error, port_location(node, port),
+      c_.add(rules::wrong_object, port_location(node, port),
              fmt::format("{}: parameter {} takes a {}, but {} is a {}", ticked(node.type),
                          ticked(param.name), param.type, ticked(port.value), object->type),
              "pass an object of the parameter's type");
@@ -431,7 +431,7 @@ class NodeChecks {
       const long long t = std::stoll(port->value);
       const long long needed = t < 0 ? n + 1 + t : t;
       if (needed <= n && needed >= 0) continue;
-      c_.add("BT007", Severity::error, port_location(node, *port),
+      c_.add(rules::parallel_threshold_too_large, port_location(node, *port),
              fmt::format("Parallel {} is {}, but it has {} {}: it can never {}", name, port->value,
                          n, n == 1 ? "child" : "children",
                          std::string_view(name) == "success_count" ? "succeed" : "fail"),
@@ -476,7 +476,7 @@ class NodeChecks {
     std::vector<std::string> lines;
     for (const Node* child : running)
       lines.push_back(fmt::format("{} (line {})", ticked(child->type), child->where.line));
-    c_.add("BT019", Severity::warning, node.where,
+    c_.add(rules::several_async_reactive_children, node.where,
            fmt::format("{} has {} children that can return RUNNING: {}; each tick halts the "
                        "others",
                        ticked(node.type), running.size(), fmt::join(lines, ", ")),
@@ -534,7 +534,7 @@ class NodeChecks {
                                : o == Outcome::always_failure ? 1
                                                               : 0;
       if (dead > 0 && dead < node.children.size())
-        c_.add("BT020", Severity::warning, node.children[dead].where,
+        c_.add(rules::dead_children, node.children[dead].where,
                fmt::format("this {} branch of IfThenElse is never ticked: the condition {} "
                            "always {}",
                            dead == 1 ? "then" : "else", ticked(node.children[0].type),
@@ -548,7 +548,7 @@ class NodeChecks {
     for (std::size_t i = 0; i + 1 < node.children.size(); ++i) {
       if (outcome(node.children[i], 0) != ends) continue;
       const std::size_t dead = node.children.size() - i - 1;
-      c_.add("BT020", Severity::warning, node.children[i + 1].where,
+      c_.add(rules::dead_children, node.children[i + 1].where,
              fmt::format("{} {} of {} after {} (line {}) {} never ticked: {} always {}", dead,
                          dead == 1 ? "child" : "children", ticked(node.type),
                          ticked(node.children[i].type), node.children[i].where.line,
@@ -560,15 +560,15 @@ class NodeChecks {
     }
   }
 
-  Checker& c_;
+  TreeLintContext& c_;
   mutable std::map<const tree::BehaviorTree*, Outcome> tree_outcomes_;
   bool depth_reported_ = false;
 };
 
 }  // namespace
 
-void check_nodes(Checker& checker) {
-  NodeChecks(checker).run();
+void check_nodes(TreeLintContext& context) {
+  NodeChecks(context).run();
 }
 
 }  // namespace btcheck::verify::detail

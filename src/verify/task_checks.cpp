@@ -9,7 +9,7 @@
 
 #include "btcheck/sim/compiled_tree.hpp"
 #include "btcheck/sim/problem.hpp"
-#include "verify/checker.hpp"
+#include "verify/lint_context.hpp"
 
 namespace btcheck::verify::detail {
 namespace {
@@ -33,7 +33,7 @@ struct Place {
   int action_api = -1;         // index into Domain::actions when the node is an action
 };
 
-void report_coverage(Checker& c, const sim::CompiledTree& compiled,
+void report_coverage(TreeLintContext& c, const sim::CompiledTree& compiled,
                      const sim::SimulationResult& result) {
   std::map<PlaceKey, Place> places;
   std::vector<PlaceKey> order;
@@ -54,7 +54,7 @@ void report_coverage(Checker& c, const sim::CompiledTree& compiled,
     if (p.statuses == 0) {
       if (p.parent_ticked)
         c.add(
-            "BT027", Severity::warning, info.where,
+            rules::never_ticked, info.where,
             fmt::format("{} is never ticked in any initial state of the task", ticked(info.label)),
             "remove the branch, or fix what keeps it from running");
       continue;
@@ -62,7 +62,7 @@ void report_coverage(Checker& c, const sim::CompiledTree& compiled,
     const bool succeeded = returned(p.statuses, Status::success);
     const bool failed = returned(p.statuses, Status::failure);
     if (info.is_condition && succeeded != failed)
-      c.add("BT028", Severity::warning, info.where,
+      c.add(rules::condition_never_varies, info.where,
             fmt::format("condition {} returned {} in every run: the check is redundant for this "
                         "task",
                         ticked(info.label), succeeded ? "SUCCESS" : "FAILURE"),
@@ -71,7 +71,7 @@ void report_coverage(Checker& c, const sim::CompiledTree& compiled,
       // Without failure outcomes an action fails only when its precondition is false.
       const domain::Action* action = domain.find_action(info.type);
       if (action && action->failure_outcomes.empty())
-        c.add("BT029", Severity::warning, info.where,
+        c.add(rules::precondition_never_held, info.where,
               fmt::format("action {} was ticked, but its precondition never held: it failed "
                           "every time",
                           ticked(info.label)),
@@ -82,13 +82,13 @@ void report_coverage(Checker& c, const sim::CompiledTree& compiled,
 
 }  // namespace
 
-void check_with_task(Checker& c) {
+void check_with_task(TreeLintContext& c) {
   const VerifyOptions& options = c.options();
   if (!options.task || !options.domain) return;
   const tree::TreeDocument& doc = c.document();
   const SourceLocation where = doc.where;
   if (c.error_count() > 0) {
-    c.add("BT030", Severity::note, where, "not simulated: the tree has errors",
+    c.add(rules::not_simulated, Severity::note, where, "not simulated: the tree has errors",
           "fix the errors; the task checks run on a tree without errors");
     return;
   }
@@ -110,10 +110,11 @@ void check_with_task(Checker& c) {
     if (!result.counterexamples.empty())
       help = "counterexample: " + result.counterexamples.front().reason +
              "; run `btcheck simulate` for its trace";
-    c.add("BT031", result.verdict == sim::Verdict::good ? Severity::note : Severity::warning, where,
-          message, help);
+    c.add(rules::simulation_verdict,
+          result.verdict == sim::Verdict::good ? Severity::note : Severity::warning, where, message,
+          help);
   } catch (const InputError& error) {
-    c.add("BT030", Severity::warning, error.where().known() ? error.where() : where,
+    c.add(rules::not_simulated, error.where().known() ? error.where() : where,
           "not simulated: " + error.message(), error.help());
   }
 }

@@ -11,7 +11,7 @@
 #include <boost/graph/strong_components.hpp>
 
 #include "btcheck/sim/compiled_tree.hpp"
-#include "verify/checker.hpp"
+#include "verify/lint_context.hpp"
 
 namespace btcheck::verify::detail {
 namespace {
@@ -72,20 +72,20 @@ void collect_subtrees(const tree::Node& node, std::vector<const tree::Node*>& ou
     collect_subtrees(child, out);
 }
 
-void check_main_tree(Checker& c) {
+void check_main_tree(TreeLintContext& c) {
   const tree::TreeDocument& doc = c.document();
   std::vector<std::string> ids;
   for (const auto& t : doc.trees)
     ids.push_back(t.id);
   if (doc.trees.empty()) {
-    c.add("BT009", Severity::error, doc.where, "the file has no <BehaviorTree>",
+    c.add(rules::no_main_tree, doc.where, "the file has no <BehaviorTree>",
           "add <BehaviorTree ID=\"Main\"> with the tree's root node inside <root>");
     return;
   }
   if (doc.main_tree.empty()) {
     // A warning: BT.CPP's createTree("ID") runs such a file when the program names the tree
     // (its examples do); only createTreeFromFile needs main_tree_to_execute.
-    c.add("BT009", Severity::warning, doc.where,
+    c.add(rules::no_main_tree, Severity::warning, doc.where,
           fmt::format("no main tree: the file has {} trees ({}) and no main_tree_to_execute",
                       doc.trees.size(), fmt::join(ids, ", ")),
           fmt::format("add main_tree_to_execute=\"{}\" (or the tree to run) to <root>",
@@ -93,19 +93,19 @@ void check_main_tree(Checker& c) {
     return;
   }
   if (!doc.find_tree(doc.main_tree))
-    c.add("BT010", Severity::error,
+    c.add(rules::unknown_main_tree,
           doc.main_tree_attribute.known() ? doc.main_tree_attribute : doc.where,
           fmt::format("main_tree_to_execute names {}, which is not a tree{}", ticked(doc.main_tree),
                       did_you_mean(doc.main_tree, ids)),
           fmt::format("the trees are: {}", fmt::join(ids, ", ")));
 }
 
-void check_duplicates(Checker& c) {
+void check_duplicates(TreeLintContext& c) {
   std::map<std::string, const tree::BehaviorTree*> first;
   for (const tree::BehaviorTree& t : c.document().trees) {
     const auto [it, added] = first.emplace(t.id, &t);
     if (added) continue;
-    c.add("BT011", Severity::error, t.where,
+    c.add(rules::duplicate_tree_id, t.where,
           fmt::format("duplicate BehaviorTree ID {} (also at {}); BehaviorTree.CPP silently "
                       "keeps the last one",
                       ticked(t.id), to_string(it->second->where)),
@@ -119,7 +119,7 @@ std::string count_text(std::uint64_t n) {
 
 // BT032: the simulator's limits on the expanded tree (sim::CompileOptions), so that lint says
 // what simulate would refuse, and says it as fast.
-void check_expansion(Checker& c, const tree::BehaviorTree& main) {
+void check_expansion(TreeLintContext& c, const tree::BehaviorTree& main) {
   const tree::ExpandedSize size = tree::expanded_size(c.document(), main);
   const sim::CompileOptions limits;
   const std::string help =
@@ -127,20 +127,20 @@ void check_expansion(Checker& c, const tree::BehaviorTree& main) {
       "doubles at every level; repeat work with <Repeat> or <RetryUntilSuccessful>, or flatten "
       "the SubTree chain";
   if (size.nodes > limits.max_nodes)
-    c.add("BT032", Severity::error, main.where,
+    c.add(rules::expansion_too_large, main.where,
           fmt::format("main tree {} has {} nodes once its SubTrees are expanded, more than the "
                       "{} btcheck simulates (BehaviorTree.CPP would build every copy)",
                       ticked(main.id), count_text(size.nodes), limits.max_nodes),
           help);
   else if (size.depth > static_cast<std::uint64_t>(limits.max_depth))
-    c.add("BT032", Severity::error, main.where,
+    c.add(rules::expansion_too_large, main.where,
           fmt::format("main tree {} is {} levels deep once its SubTrees are expanded, more than "
                       "the {} btcheck simulates",
                       ticked(main.id), count_text(size.depth), limits.max_depth),
           help);
 }
 
-void check_subtree_graph(Checker& c) {
+void check_subtree_graph(TreeLintContext& c) {
   const tree::TreeDocument& doc = c.document();
   std::vector<std::string> ids;
   std::map<std::string, Vertex> vertex_of;
@@ -155,7 +155,7 @@ void check_subtree_graph(Checker& c) {
       if (s->subtree_id.empty()) continue;  // reported by the reader
       const auto target = vertex_of.find(s->subtree_id);
       if (target == vertex_of.end()) {
-        c.add("BT012", Severity::error, s->where,
+        c.add(rules::unknown_subtree, s->where,
               fmt::format("SubTree {} names no BehaviorTree{}", ticked(s->subtree_id),
                           did_you_mean(s->subtree_id, ids)),
               fmt::format("the trees are: {}", fmt::join(ids, ", ")));
@@ -170,7 +170,7 @@ void check_subtree_graph(Checker& c) {
     for (const Edge& e : cycle)
       path += fmt::format(" -> {} (SubTree at line {})", ticked(ids[boost::target(e, g)]),
                           g[e].where.line);
-    c.add("BT013", Severity::error, g[cycle.front()].where, "recursion among subtrees: " + path,
+    c.add(rules::subtree_recursion, g[cycle.front()].where, "recursion among subtrees: " + path,
           "a tree cannot contain itself; repeat with <Repeat> or <RetryUntilSuccessful> instead");
   }
   const auto main = vertex_of.find(doc.main_tree);
@@ -192,13 +192,13 @@ void check_subtree_graph(Checker& c) {
   }
   for (const tree::BehaviorTree& t : doc.trees)
     if (!reached[vertex_of.at(t.id)] && t.where.file == doc.files.front())
-      c.add("BT014", Severity::warning, t.where,
+      c.add(rules::unused_tree, t.where,
             fmt::format("tree {} is never used: the main tree {} does not reach it", ticked(t.id),
                         ticked(doc.main_tree)),
             fmt::format("remove it, or run it with <SubTree ID=\"{}\"/>", t.id));
 }
 
-void check_include_cycles(Checker& c) {
+void check_include_cycles(TreeLintContext& c) {
   const tree::TreeDocument& doc = c.document();
   std::vector<std::string> files;
   std::map<std::string, Vertex> vertex_of;
@@ -217,24 +217,24 @@ void check_include_cycles(Checker& c) {
     std::string path = ticked(files[boost::source(cycle.front(), g)]);
     for (const Edge& e : cycle)
       path += fmt::format(" -> {} (line {})", ticked(files[boost::target(e, g)]), g[e].where.line);
-    c.add("BT016", Severity::error, g[cycle.back()].where, "include cycle: " + path,
+    c.add(rules::include_cycle, g[cycle.back()].where, "include cycle: " + path,
           "remove one <include> of the cycle; BehaviorTree.CPP crashes on it");
   }
 }
 
 }  // namespace
 
-void check_tree_graph(Checker& checker) {
-  const tree::TreeDocument& doc = checker.document();
+void check_tree_graph(TreeLintContext& context) {
+  const tree::TreeDocument& doc = context.document();
   if (doc.dialect != tree::Dialect::besimulator && doc.format_attribute.empty())
-    checker.add("BT021", Severity::warning, doc.where,
+    context.add(rules::missing_format, doc.where,
                 "<root> has no BTCPP_format attribute: btcheck reads the file as format 3, "
                 "BehaviorTree.CPP 4 as format 4",
                 "add BTCPP_format=\"4\" (after renaming format-3 nodes) or BTCPP_format=\"3\"");
-  check_main_tree(checker);
-  check_duplicates(checker);
-  check_subtree_graph(checker);
-  check_include_cycles(checker);
+  check_main_tree(context);
+  check_duplicates(context);
+  check_subtree_graph(context);
+  check_include_cycles(context);
 }
 
 }  // namespace btcheck::verify::detail

@@ -1,5 +1,5 @@
 // lint_tree_file / lint_tree_text: the lenient reading, its problems as findings, then the
-// check families (see checker.hpp).
+// check families (see lint_context.hpp).
 #include "btcheck/verify/verify.hpp"
 
 #include "btcheck/diagnostics/files.hpp"
@@ -9,13 +9,13 @@
 #include <fstream>
 #include <optional>
 
-#include "verify/checker.hpp"
+#include "verify/lint_context.hpp"
 
 namespace btcheck::verify {
 namespace detail {
 
-Checker::Checker(const tree::TreeDocument& document, const VerifyOptions& options,
-                 std::vector<Diagnostic>& findings)
+TreeLintContext::TreeLintContext(const tree::TreeDocument& document, const VerifyOptions& options,
+                                 std::vector<Diagnostic>& findings)
     : document_(document), options_(options), findings_(findings) {
   // The file's own models win over --model ones of the same ID.
   for (const tree::NodeModel& model : options.models)
@@ -31,12 +31,12 @@ Checker::Checker(const tree::TreeDocument& document, const VerifyOptions& option
       known_types_.push_back(std::move(name));
 }
 
-const tree::NodeModel* Checker::find_model(const std::string& id) const {
+const tree::NodeModel* TreeLintContext::find_model(const std::string& id) const {
   const auto it = models_.find(id);
   return it == models_.end() ? nullptr : it->second;
 }
 
-ResolvedNode Checker::resolve(const tree::Node& node) const {
+ResolvedNode TreeLintContext::resolve(const tree::Node& node) const {
   ResolvedNode out;
   if (node.category == tree::CategoryTag::subtree) {
     out.builtin = find_builtin("SubTree", v3());
@@ -53,19 +53,19 @@ ResolvedNode Checker::resolve(const tree::Node& node) const {
   return out;
 }
 
-Diagnostic& Checker::add(std::string_view rule, Severity severity, SourceLocation where,
-                         std::string message, std::string help) {
-  Diagnostic d;
-  d.rule_id = std::string(rule);
-  d.severity = severity;
-  d.begin = std::move(where);
-  d.message = std::move(message);
-  d.help = std::move(help);
-  findings_.push_back(std::move(d));
+Diagnostic& TreeLintContext::add(const Rule& rule, SourceLocation where, std::string message,
+                                 std::string help) {
+  return add(rule, rule.severity, std::move(where), std::move(message), std::move(help));
+}
+
+Diagnostic& TreeLintContext::add(const Rule& rule, Severity case_severity, SourceLocation where,
+                                 std::string message, std::string help) {
+  findings_.push_back(
+      rule.finding(case_severity, std::move(where), std::move(message), std::move(help)));
   return findings_.back();
 }
 
-std::size_t Checker::error_count() const {
+std::size_t TreeLintContext::error_count() const {
   return static_cast<std::size_t>(
       std::count_if(findings_.begin(), findings_.end(),
                     [](const auto& d) { return d.severity == Severity::error; }));
@@ -80,18 +80,18 @@ std::string blackboard_key_of(std::string_view value) {
 
 namespace {
 
-std::string rule_of(tree::ReadProblem::Kind kind) {
+const Rule& rule_of(tree::ReadProblem::Kind kind) {
   switch (kind) {
     case tree::ReadProblem::Kind::malformed_include:
-      return "BT001";
+      return rules::not_well_formed_xml;
     case tree::ReadProblem::Kind::missing_include:
-      return "BT015";
+      return rules::missing_include;
     case tree::ReadProblem::Kind::structure:
-      return "BT023";
+      return rules::invalid_structure;
     case tree::ReadProblem::Kind::besim_class:
-      return "BT033";
+      return rules::besim_class_ignored;
   }
-  return "BT023";
+  return rules::invalid_structure;
 }
 
 // The texts of every tree file the document read, for source lines in reports. Files that
@@ -110,21 +110,16 @@ TreeLint lint_document(const tree::TreeDocument& document, const VerifyOptions& 
     if (const auto text = out.sources.find(file); text != out.sources.end())
       detail::check_xml_wellformed(text->second, file, out.findings);
   for (const tree::ReadProblem& problem : document.problems) {
-    Diagnostic d;
-    d.rule_id = rule_of(problem.kind);
-    // An ignored BeSimulator class changes nothing; every other problem is one BT.CPP refuses.
-    d.severity =
-        problem.kind == tree::ReadProblem::Kind::besim_class ? Severity::warning : Severity::error;
-    d.begin = problem.where;
-    d.message = problem.message;
-    d.help = problem.help;
-    out.findings.push_back(std::move(d));
+    // Each problem's rule reports it at its default severity: BT033's ignored BeSimulator class
+    // changes nothing (a warning); every other problem is one BT.CPP refuses (an error).
+    out.findings.push_back(
+        rule_of(problem.kind).finding(problem.where, problem.message, problem.help));
   }
-  detail::Checker checker(document, options, out.findings);
-  detail::check_tree_graph(checker);
-  detail::check_nodes(checker);
-  detail::check_blackboard_flow(checker);
-  detail::check_with_task(checker);
+  detail::TreeLintContext context(document, options, out.findings);
+  detail::check_tree_graph(context);
+  detail::check_nodes(context);
+  detail::check_blackboard_flow(context);
+  detail::check_with_task(context);
   return out;
 }
 
@@ -139,14 +134,10 @@ tree::ReadOptions lenient_reading(const VerifyOptions& options) {
 TreeLint unreadable(const InputError& error, const std::string& file_name, SourceTexts sources) {
   TreeLint out;
   out.sources = std::move(sources);
-  Diagnostic d;
-  d.rule_id = "BT001";
-  d.severity = Severity::error;
-  d.begin = error.where();
-  if (d.begin.file.empty()) d.begin.file = file_name;
-  d.message = error.message();
-  d.help = error.help();
-  out.findings.push_back(std::move(d));
+  SourceLocation where = error.where();
+  if (where.file.empty()) where.file = file_name;
+  out.findings.push_back(
+      rules::not_well_formed_xml.finding(std::move(where), error.message(), error.help()));
   return out;
 }
 

@@ -4,7 +4,7 @@
 // One linear pass; comments, CDATA sections and processing instructions are skipped whole.
 #include <fmt/format.h>
 
-#include "verify/checker.hpp"
+#include "verify/lint_context.hpp"
 
 namespace btcheck::verify::detail {
 namespace {
@@ -38,13 +38,8 @@ bool is_reference(std::string_view text, std::size_t i) {
 void check_xml_wellformed(std::string_view text, const std::string& file,
                           std::vector<Diagnostic>& findings) {
   auto report = [&](std::size_t offset, std::string message, std::string help) {
-    Diagnostic d;
-    d.rule_id = "BT001";
-    d.severity = Severity::error;
-    d.begin = location_of_offset(text, offset, file);
-    d.message = std::move(message);
-    d.help = std::move(help);
-    findings.push_back(std::move(d));
+    findings.push_back(rules::not_well_formed_xml.finding(location_of_offset(text, offset, file),
+                                                          std::move(message), std::move(help)));
   };
   const std::size_t n = text.size();
   std::size_t i = 0;

@@ -2,7 +2,7 @@
 // (a problem is a finding, not the end of the reading) and checks it against the BT.CPP
 // dialect rules, the node models (<TreeNodesModel> in the file or given separately), a domain's
 // API library and, with a task, what the simulator observes. Every finding has a rule id of the
-// `BT` catalogue (tree_rules(), documented in docs/rules.md).
+// `BT` catalogue (tree_rule_catalogue(), documented in docs/rules.md).
 #pragma once
 
 #include <map>
@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "btcheck/diagnostics/diagnostics.hpp"
+#include "btcheck/diagnostics/rule.hpp"
 #include "btcheck/domain/domain.hpp"
 #include "btcheck/sim/simulate.hpp"
 #include "btcheck/tree/tree.hpp"
@@ -39,7 +40,9 @@ TreeLint lint_tree_file(const std::string& path, const VerifyOptions& options = 
 TreeLint lint_tree_text(const std::string& text, const std::string& file_name,
                         const VerifyOptions& options = {});
 
-// The rules of the `BT` catalogue, sorted by id.
+// The rules of the `BT` catalogue, registered by code, and what reports list of them (sorted
+// by code).
+const RuleCatalogue& tree_rule_catalogue();
 const std::vector<RuleInfo>& tree_rules();
 
 // Reads the <TreeNodesModel> of a file (e.g. Nav2's nav2_tree_nodes.xml) for `--model`.

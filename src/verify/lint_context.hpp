@@ -8,6 +8,7 @@
 
 #include "btcheck/verify/verify.hpp"
 #include "verify/builtin_nodes.hpp"
+#include "verify/tree_rules.hpp"
 
 namespace btcheck::verify::detail {
 
@@ -21,10 +22,12 @@ struct ResolvedNode {
   bool known() const { return builtin || model || action || condition || predicate; }
 };
 
-class Checker {
+// What one lint run shares: the document and options, the node types they make known, and the
+// findings, which every check adds through add().
+class TreeLintContext {
  public:
-  Checker(const tree::TreeDocument& document, const VerifyOptions& options,
-          std::vector<Diagnostic>& findings);
+  TreeLintContext(const tree::TreeDocument& document, const VerifyOptions& options,
+                  std::vector<Diagnostic>& findings);
 
   const tree::TreeDocument& document() const { return document_; }
   const VerifyOptions& options() const { return options_; }
@@ -35,7 +38,11 @@ class Checker {
   // Names for did-you-mean: built-ins of the file's format, models, domain APIs.
   const std::vector<std::string>& known_types() const { return known_types_; }
 
-  Diagnostic& add(std::string_view rule, Severity severity, SourceLocation where,
+  // A finding of `rule` at its default severity, or at `case_severity` for a case the rule
+  // reports differently (see Rule::finding).
+  Diagnostic& add(const Rule& rule, SourceLocation where, std::string message,
+                  std::string help = {});
+  Diagnostic& add(const Rule& rule, Severity case_severity, SourceLocation where,
                   std::string message, std::string help = {});
   std::size_t error_count() const;
 
@@ -48,10 +55,10 @@ class Checker {
 };
 
 // The checks, one family per file.
-void check_nodes(Checker& checker);            // node_checks.cpp: BT002-008, 017, 019-026
-void check_tree_graph(Checker& checker);       // tree_graph.cpp: BT009-016
-void check_blackboard_flow(Checker& checker);  // dataflow.cpp: BT018
-void check_with_task(Checker& checker);        // task_checks.cpp: BT027-031
+void check_nodes(TreeLintContext& context);            // node_checks.cpp: BT002-008, 017, 019-026
+void check_tree_graph(TreeLintContext& context);       // tree_graph.cpp: BT009-016
+void check_blackboard_flow(TreeLintContext& context);  // dataflow.cpp: BT018
+void check_with_task(TreeLintContext& context);        // task_checks.cpp: BT027-031
 // xml_wellformed.cpp: BT001 for what XML forbids but tinyxml2 accepts.
 void check_xml_wellformed(std::string_view text, const std::string& file,
                           std::vector<Diagnostic>& findings);
