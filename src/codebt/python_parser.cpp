@@ -1,5 +1,6 @@
 // Embedded CPython: start-up, parsing with PyCF_ONLY_AST, and conversion of Python's AST
 // objects to the project's model.
+#include "codebt/code_rules.hpp"
 #include "codebt/embedded_python.hpp"
 
 #include <algorithm>
@@ -352,15 +353,12 @@ class AstConverter {
 
 Diagnostic syntax_finding(const std::string& file, int line, int column, int end_line,
                           int end_column, std::string message) {
-  Diagnostic finding;
-  finding.rule_id = std::string(kSyntaxErrorRule);
-  finding.severity = Severity::error;
-  finding.message = std::move(message);
-  finding.begin = {file, std::max(line, 1), std::max(column, 1)};
+  Diagnostic finding = rules::python_syntax_error.finding(
+      {file, std::max(line, 1), std::max(column, 1)}, std::move(message),
+      "Python cannot parse this code; fix the syntax (the rest is checked after that)");
   if (end_line >= finding.begin.line && end_column > 0 &&
       (end_line > finding.begin.line || end_column > finding.begin.column))
     finding.end = {file, end_line, end_column};
-  finding.help = "Python cannot parse this code; fix the syntax (the rest is checked after that)";
   return finding;
 }
 

@@ -14,6 +14,7 @@
 #include <tuple>
 
 #include "btcheck/codebt/api_library.hpp"
+#include "codebt/code_rules.hpp"
 #include "json/located_json.hpp"
 
 namespace btcheck::codebt {
@@ -30,53 +31,6 @@ std::vector<std::string> ApiSelection::names() const {
 SourceLocation ExtractedCode::map_to_file(int code_line, int code_column) const {
   if (map_) return map_(code_line, code_column);
   return SourceLocation{file, code_line, code_column};
-}
-
-const std::vector<RuleInfo>& response_rules() {
-  // id, short description (the heading in docs/rules.md), full description, severity.
-  static const std::vector<RuleInfo> rules = [] {
-    const std::vector<std::tuple<const char*, const char*, const char*, Severity>> table = {
-        {"CB100", "Response is not valid JSON",
-         "The response cannot be read as JSON: a syntax error, a duplicate key, nesting deeper "
-         "than 64 levels, a NUL byte or a number out of range.",
-         Severity::error},
-        {"CB101", "Response is not a JSON object",
-         "The response holds no JSON object: another JSON value, plain text, or a Python code "
-         "block instead of JSON.",
-         Severity::error},
-        {"CB102", "Required key missing or empty",
-         "`code` is missing or empty, or an API selection has `conditions` without `actions` "
-         "(or the reverse).",
-         Severity::error},
-        {"CB103", "Wrong type",
-         "A field has the wrong JSON type: `code`, `function` and `explanation` are strings, "
-         "`conditions` and `actions` arrays of strings.",
-         Severity::error},
-        {"CB104", "Unknown key",
-         "The response has a key the format does not define (it is ignored): the keys are "
-         "`code`, `function`, `explanation`, `conditions` and `actions`.",
-         Severity::warning},
-        {"CB105", "Selected API not in the library",
-         "A name in `conditions` or `actions` is not an API of the domain.", Severity::error},
-        {"CB106", "Selected API of the wrong kind",
-         "A condition check listed under `actions`, an action execution under `conditions`, "
-         "or a query in either (queries are not selected).",
-         Severity::error},
-        {"CB107", "Fence or prose around the answer removed",
-         "The answer was wrapped in a markdown code fence or surrounded by text; btcheck "
-         "removed it and read what was inside. Answer with the bare JSON object only.",
-         Severity::warning},
-        {"CB108", "API selected twice", "A name appears twice in `conditions` or in `actions`.",
-         Severity::warning},
-    };
-    std::vector<RuleInfo> out;
-    for (const auto& [id, short_text, full_text, severity] : table) {
-      out.push_back({id, short_text, full_text,
-                     std::string(full_text) + " See docs/rules.md, rule " + id + ".", severity});
-    }
-    return out;
-  }();
-  return rules;
 }
 
 namespace {
@@ -179,7 +133,7 @@ class ResponseReader {
     try {
       parsed = json::parse_located_json(text_, out_.file);
     } catch (const InputError& e) {
-      add("CB100", e.where(), "the response is not valid JSON: " + e.message(),
+      add(rules::invalid_json, e.where(), "the response is not valid JSON: " + e.message(),
           e.help().empty() ? kAnswerFormat : e.help() + "; " + kAnswerFormat);
       return std::move(out_);
     }
@@ -189,15 +143,8 @@ class ResponseReader {
   }
 
  private:
-  void add(std::string rule, SourceLocation where, std::string message, std::string help,
-           Severity severity = Severity::error) {
-    Diagnostic d;
-    d.rule_id = std::move(rule);
-    d.severity = severity;
-    d.message = std::move(message);
-    d.begin = std::move(where);
-    d.help = std::move(help);
-    out_.findings.push_back(std::move(d));
+  void add(const Rule& rule, SourceLocation where, std::string message, std::string help) {
+    out_.findings.push_back(rule.finding(std::move(where), std::move(message), std::move(help)));
   }
 
   SourceLocation at_offset(std::size_t offset) const {
@@ -212,7 +159,8 @@ class ResponseReader {
     while (first < raw_.size() && is_space(raw_[first]))
       ++first;
     if (first == raw_.size()) {
-      add("CB101", SourceLocation{out_.file, 1, 1}, "the response is empty", kAnswerFormat);
+      add(rules::not_a_json_object, SourceLocation{out_.file, 1, 1}, "the response is empty",
+          kAnswerFormat);
       return false;
     }
     std::size_t begin = first, end = raw_.size();
@@ -233,22 +181,22 @@ class ResponseReader {
         }
         begin = fence->content_begin + brace;
         end = fence->content_end;
-        add("CB107", at_offset(fence->open),
+        add(rules::wrapper_removed, at_offset(fence->open),
             "the JSON answer was wrapped in a markdown code fence (```" + fence->info +
                 "), which was removed",
-            "answer with the bare JSON object only, without a ``` fence", Severity::warning);
+            "answer with the bare JSON object only, without a ``` fence");
       } else {
         begin = raw_.find('{');
         if (begin == std::string_view::npos) {
-          add("CB101", at_offset(first), "the response is not a JSON object: it holds no `{`",
-              kAnswerFormat);
+          add(rules::not_a_json_object, at_offset(first),
+              "the response is not a JSON object: it holds no `{`", kAnswerFormat);
           return false;
         }
         const SourceLocation object = at_offset(begin);
-        add("CB107", at_offset(first),
+        add(rules::wrapper_removed, at_offset(first),
             "text before the JSON object was ignored (the object starts at " +
                 std::to_string(object.line) + ":" + std::to_string(object.column) + ")",
-            "answer with the JSON object only, without text around it", Severity::warning);
+            "answer with the JSON object only, without text around it");
       }
     }
     // Text after the object: up to the last `}` is JSON; what follows must be blank.
@@ -256,8 +204,8 @@ class ResponseReader {
     if (last != std::string_view::npos && last >= begin) {
       const std::size_t after = raw_.substr(0, end).find_first_not_of(" \t\r\n", last + 1);
       if (after != std::string_view::npos) {
-        add("CB107", at_offset(after), "text after the JSON object was ignored",
-            "answer with the JSON object only, without text around it", Severity::warning);
+        add(rules::wrapper_removed, at_offset(after), "text after the JSON object was ignored",
+            "answer with the JSON object only, without text around it");
       }
       end = last + 1;
     }
@@ -270,20 +218,20 @@ class ResponseReader {
   void fenced_code(const Fence& fence, bool python) {
     const std::string shown = "```" + fence.info;
     if (!python) {
-      add("CB101", at_offset(fence.open),
+      add(rules::not_a_json_object, at_offset(fence.open),
           "the response is not a JSON object: it holds a " + shown + " block", kAnswerFormat);
       return;
     }
     out_.is_json = false;  // positions in the code are positions in the file
     out_.code = blank_outside(raw_, fence.content_begin, fence.content_end);
-    add("CB101", at_offset(fence.open),
+    add(rules::not_a_json_object, at_offset(fence.open),
         "the response is a " + shown +
             " code block, not a JSON object (its code was checked as it is)",
         kAnswerFormat);
   }
 
   void wrong_type(const json::Walker& w, const Node& node, const std::string& expected) {
-    add("CB103", w.at(node),
+    add(rules::wrong_type, w.at(node),
         "`" + node.label + "` must be " + expected + ", got " +
             std::string(json::type_name(*node.value)),
         kAnswerFormat);
@@ -292,7 +240,7 @@ class ResponseReader {
   void walk(const json::Walker& w) {
     const Node root = w.root();
     if (!root.value->is_object()) {
-      add("CB101", w.at(root),
+      add(rules::not_a_json_object, w.at(root),
           "the response must be a JSON object, got " + std::string(json::type_name(*root.value)),
           kAnswerFormat);
       return;
@@ -317,18 +265,17 @@ class ResponseReader {
       } else if (key == "actions") {
         actions = member;
       } else {
-        add("CB104", w.key_of(member),
+        add(rules::unknown_key, w.key_of(member),
             "unknown key `" + key + "` in the response" + did_you_mean(key, kKeys),
             "allowed keys: code, function, explanation, conditions, actions; unknown keys "
-            "are ignored",
-            Severity::warning);
+            "are ignored");
       }
     });
     if (conditions || actions) read_selection(w, root, conditions, actions);
     if (code) {
       read_code(w, *code);
     } else if (!conditions && !actions) {
-      add("CB102", w.at(root),
+      add(rules::missing_key, w.at(root),
           "missing key `code`: the response must hold the Python code in `code`", kAnswerFormat);
     }
   }
@@ -351,7 +298,8 @@ class ResponseReader {
       return embedded->map(reported);
     };
     if (out_.code.find_first_not_of(" \t\r\n") == std::string::npos) {
-      add("CB102", w.at(node), "`code` is empty: it must hold the Python code", kAnswerFormat);
+      add(rules::missing_key, w.at(node), "`code` is empty: it must hold the Python code",
+          kAnswerFormat);
       return;
     }
     strip_inner_fence(w, node);
@@ -373,10 +321,10 @@ class ResponseReader {
                 code.begin() + static_cast<std::ptrdiff_t>(last + 1), ' ');
     }
     // Blanked characters are ASCII spaces over ASCII backticks: columns do not move.
-    add("CB107", w.at(node),
+    add(rules::wrapper_removed, w.at(node),
         "the code in `code` was wrapped in a markdown code fence (```" + info +
             "), which was removed",
-        "put the bare Python code in `code`, without a ``` fence", Severity::warning);
+        "put the bare Python code in `code`, without a ``` fence");
   }
 
   void read_selection(const json::Walker& w, const Node& root,
@@ -389,7 +337,7 @@ class ResponseReader {
                                std::vector<SelectedApi>& into) {
       const char* const key = kind == ApiKind::condition ? "conditions" : "actions";
       if (!list) {
-        add("CB102", w.at(root),
+        add(rules::missing_key, w.at(root),
             std::string("missing key `") + key + "` in the API selection (it has `" +
                 (kind == ApiKind::condition ? "actions" : "conditions") + "`)",
             "give both lists, e.g. {\"conditions\": [\"is_holding\"], \"actions\": []}");
@@ -401,7 +349,7 @@ class ResponseReader {
       }
       w.for_each_child(*list, [&](const Node& entry) {
         if (!entry.value->is_string()) {
-          add("CB103", w.at(entry),
+          add(rules::wrong_type, w.at(entry),
               std::string("each entry of `") + key + "` must be a string (an API name), got " +
                   std::string(json::type_name(*entry.value)),
               kAnswerFormat);
@@ -410,8 +358,8 @@ class ResponseReader {
         SelectedApi api{entry.value->get<std::string>(), w.at(entry)};
         if (!resolve(api, kind, key, library)) return;
         if (!seen.insert(std::string(key) + ":" + api.name).second) {
-          add("CB108", api.where, "`" + api.name + "` is listed twice in `" + key + "`",
-              "list each API once", Severity::warning);
+          add(rules::api_selected_twice, api.where,
+              "`" + api.name + "` is listed twice in `" + key + "`", "list each API once");
           return;
         }
         into.push_back(std::move(api));
@@ -449,7 +397,7 @@ class ResponseReader {
           names.push_back(python_identifier(f.name));
         suggestion = did_you_mean(api.name, names);
       }
-      add("CB105", api.where,
+      add(rules::unknown_selected_api, api.where,
           "`" + api.name + "` is not an API of domain `" + domain_->name + "`" + suggestion,
           std::string("choose ") + key + " from the API library, named exactly as it lists them");
       return false;
@@ -457,13 +405,13 @@ class ResponseReader {
     if (found->kind != kind) {
       const std::string shown = python_identifier(found->name);
       if (found->kind == ApiKind::query) {
-        add("CB106", api.where,
+        add(rules::selected_api_wrong_kind, api.where,
             "`" + shown + "` is a query, not " +
                 (kind == ApiKind::condition ? "a condition check" : "an action execution"),
             "queries are not selected: leave them out of `conditions` and `actions`");
       } else {
         const bool is_action = found->kind == ApiKind::action;
-        add("CB106", api.where,
+        add(rules::selected_api_wrong_kind, api.where,
             "`" + shown + "` is " + (is_action ? "an action execution" : "a condition check") +
                 ", not " + (is_action ? "a condition check" : "an action execution"),
             std::string("list it under `") + (is_action ? "actions" : "conditions") + "`");

@@ -1,5 +1,6 @@
 // Encodings of Python source (source_encoding.hpp): the pure parts, then the decoding of a whole
 // text, which asks Python's codec registry for the encodings CPython does not know itself.
+#include "codebt/code_rules.hpp"
 #include "codebt/embedded_python.hpp"
 
 #include "codebt/source_encoding.hpp"
@@ -214,12 +215,8 @@ CodecOutcome decode_with_codec(std::string_view bytes, const std::string& encodi
 
 Diagnostic finding_at(const SourceLocation& where, int width, std::string message,
                       std::string help) {
-  Diagnostic finding;
-  finding.rule_id = std::string(kSyntaxErrorRule);
-  finding.severity = Severity::error;
-  finding.message = std::move(message);
-  finding.help = std::move(help);
-  finding.begin = where;
+  Diagnostic finding =
+      rules::python_syntax_error.finding(where, std::move(message), std::move(help));
   finding.end = {where.file, where.line, where.column + width};
   return finding;
 }

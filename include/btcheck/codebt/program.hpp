@@ -22,6 +22,7 @@
 
 #include "btcheck/codebt/ast.hpp"
 #include "btcheck/diagnostics/diagnostics.hpp"
+#include "btcheck/diagnostics/rule.hpp"
 #include "btcheck/domain/domain.hpp"
 #include "btcheck/tree/tree.hpp"
 
@@ -59,8 +60,9 @@ struct ProgramResult {
 ProgramResult check_program(const std::vector<ProgramUnit>& units, const domain::Domain& domain,
                             const ProgramOptions& options = {});
 
-// Every CB0xx rule: id, short and full description, help, default severity (for SARIF and
-// docs/rules.md, which a test keeps in step with this list).
+// Every CB0xx rule, registered by code (src/codebt/code_rules.hpp), and what reports list of
+// them (SARIF; docs/rules.md, which a test keeps in step with the catalogue).
+const RuleCatalogue& program_rule_catalogue();
 const std::vector<RuleInfo>& program_rules();
 
 }  // namespace btcheck::codebt

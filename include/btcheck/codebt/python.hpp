@@ -24,9 +24,6 @@
 
 namespace btcheck::codebt {
 
-// Rule id of a syntax error in the code under check (a finding, exit 1).
-inline constexpr std::string_view kSyntaxErrorRule = "CB001";
-
 struct ParseLimits {
   std::size_t max_bytes = 4u << 20;  // larger code is a finding, not parsed
   int max_depth = 400;               // AST nesting converted (Python itself stops near 100-200)

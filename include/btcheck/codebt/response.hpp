@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "btcheck/diagnostics/diagnostics.hpp"
+#include "btcheck/diagnostics/rule.hpp"
 #include "btcheck/domain/domain.hpp"
 
 namespace btcheck::codebt {
@@ -68,7 +69,8 @@ struct ExtractedCode {
 ExtractedCode extract_code(std::string_view text, const std::string& file_name,
                            const domain::Domain* domain);
 
-// Every CB1xx rule (for SARIF and docs/rules.md).
+// Every CB1xx rule, registered by code, and what reports list of them (SARIF, docs/rules.md).
+const RuleCatalogue& response_rule_catalogue();
 const std::vector<RuleInfo>& response_rules();
 
 }  // namespace btcheck::codebt

@@ -1,0 +1,303 @@
+// Calls and their arguments: unknown names (CB013), calls to functions not defined before
+// (CB014), argument counts and names (CB015), argument forms (CB016), a query or an action where
+// it cannot stand (CB017), objects and their types (CB018). A call that follows them becomes its
+// node: a Condition or Action leaf whose ports are the arguments, or a SubTree.
+#include <algorithm>
+
+#include <fmt/format.h>
+
+#include "btcheck/codebt/api_library.hpp"
+#include "codebt/program_passes.hpp"
+
+namespace btcheck::codebt::detail {
+
+using tree::CategoryTag;
+
+std::optional<tree::Node> CallRules::step(const Expr& call) {
+  const Expr& callee = call.callee();
+  if (call.name.empty() || callee.kind != Expr::Kind::name) {
+    std::string help = "call an API of the library or a function defined before, by its name";
+    if (callee.kind == Expr::Kind::attribute && context_.apis().find(callee.name))
+      help = fmt::format("call the API as `{}(...)`", callee.name);
+    context_.report(rules::unknown_function, callee.span,
+                    fmt::format("`{}` is not a function of the library",
+                                call.name.empty() ? "this call" : call.name),
+                    help);
+    return std::nullopt;
+  }
+  const std::string& name = call.name;
+  if (const Api* api = context_.apis().find(name)) {
+    if (api->kind == Api::Kind::query) {
+      context_.report(
+          rules::wrong_kind_of_call, call.span,
+          fmt::format("`{}` is a query: it names an object and can only be an argument", name),
+          fmt::format("pass it to an action or condition, e.g. `go_to({}(...))`", name));
+      return std::nullopt;
+    }
+    return api_call(call, *api);
+  }
+  if (name == "print") {
+    context_.report(rules::statement_not_allowed, call.span, "`print` is not allowed",
+                    "a behaviour tree does not print; remove the call");
+    return std::nullopt;
+  }
+  if (const std::size_t f = context_.function_index(name); f < context_.functions().size())
+    return subtree_call(call, callee, f);
+  report_unknown_call(call, callee);
+  return std::nullopt;
+}
+
+// A call of function `f` of the program.
+std::optional<tree::Node> CallRules::subtree_call(const Expr& call, const Expr& callee,
+                                                  std::size_t f) {
+  const std::string& name = call.name;
+  const std::size_t current = context_.current_function();
+  const std::string& caller = context_.function().name;
+  if (f >= current) {
+    context_.report(rules::call_before_definition, callee.span,
+                    f == current
+                        ? fmt::format("`{}` calls itself: recursion is not allowed", name)
+                        : fmt::format("`{}` is defined after `{}`; a function may call only "
+                                      "functions defined before it",
+                                      name, caller),
+                    f == current ? "a tree cannot contain itself; call the lower-level subtasks"
+                                 : fmt::format("define `{}` before `{}` (functions are written "
+                                               "bottom-up)",
+                                               name, caller));
+    return std::nullopt;
+  }
+  if (!call.args.empty() || !call.keywords.empty())
+    context_.report(rules::wrong_arguments, call.span,
+                    fmt::format("`{}` is a subtask function and takes no arguments", name),
+                    fmt::format("call it as `{}()`", name));
+  context_.functions()[current].callees.insert(name);
+  tree::Node node;
+  node.tag = node.type = "SubTree";
+  node.category = CategoryTag::subtree;
+  node.subtree_id = name;
+  node.where = context_.location(call.span.line, call.span.column);
+  return node;
+}
+
+void CallRules::report_unknown_call(const Expr& call, const Expr& callee) {
+  const std::string& name = call.name;
+  std::vector<std::string> candidates = context_.apis().names();
+  // Every unknown call weighs its name against the functions before it: the budget keeps a file
+  // of thousands of functions and typos linear. Past it, only API names are suggested.
+  const std::size_t current = context_.current_function();
+  const std::size_t considered = std::min(current, suggestion_budget_);
+  suggestion_budget_ -= considered;
+  for (std::size_t f = current - considered; f < current; ++f)
+    candidates.push_back(context_.functions()[f].name);
+  const std::vector<std::string> close = closest_names(name, candidates);
+  Diagnostic& finding = context_.report(
+      rules::unknown_function, callee.span,
+      fmt::format("`{}` is neither an API of the library nor a function defined before{}", name,
+                  did_you_mean(name, candidates)),
+      close.empty() ? "use only the APIs you were given" : fmt::format("call `{}`", close[0]));
+  if (close.size() == 1)
+    context_.attach_fix(finding, fmt::format("call `{}`", close[0]), callee.span, close[0]);
+}
+
+std::optional<tree::Node> CallRules::api_call(const Expr& call, const Api& api) {
+  tree::Node node;
+  node.type = api.domain_name;
+  node.tag = api.kind == Api::Kind::action ? "Action" : "Condition";
+  node.category = api.kind == Api::Kind::action ? CategoryTag::action : CategoryTag::condition;
+  node.where = context_.location(call.span.line, call.span.column);
+  std::optional<std::vector<tree::Port>> ports = arguments(call, api);
+  if (!ports) return std::nullopt;
+  node.ports = std::move(*ports);
+  return node;
+}
+
+// Binds a call's arguments to the API's parameters; the values are object names.
+std::optional<std::vector<tree::Port>> CallRules::arguments(const Expr& call, const Api& api) {
+  const std::vector<domain::Parameter>& params = *api.params;
+  std::vector<std::string> param_names;  // as the code writes them (`from` is `from_`)
+  for (const auto& p : params)
+    param_names.push_back(python_identifier(p.name));
+  const std::string signature = fmt::format("{}({})", api.name, fmt::join(param_names, ", "));
+  std::vector<const Expr*> bound(params.size(), nullptr);
+  bool ok = true;
+  for (std::size_t i = 0; i < call.args.size(); ++i) {
+    const Expr& arg = call.args[i];
+    if (arg.kind == Expr::Kind::starred) {
+      context_.report(rules::argument_not_literal, arg.span, "`*` arguments are not allowed",
+                      fmt::format("write each argument as a string: `{}`", signature));
+      ok = false;
+    } else if (i >= params.size()) {
+      context_.report(rules::wrong_arguments, arg.span,
+                      fmt::format("`{}` takes {} argument{}, {} given", api.name, params.size(),
+                                  params.size() == 1 ? "" : "s", call.args.size()),
+                      fmt::format("call it as `{}`", signature));
+      ok = false;
+      break;
+    } else {
+      bound[i] = &arg;
+    }
+  }
+  for (const Expr& keyword : call.keywords) {
+    if (keyword.name.empty()) {
+      context_.report(rules::argument_not_literal, keyword.span, "`**` arguments are not allowed",
+                      fmt::format("write each argument as a string: `{}`", signature));
+      ok = false;
+      continue;
+    }
+    const auto at = std::find(param_names.begin(), param_names.end(), keyword.name);
+    if (at == param_names.end()) {
+      context_.report(rules::wrong_arguments, keyword.span,
+                      fmt::format("`{}` has no parameter `{}`{}", api.name, keyword.name,
+                                  did_you_mean(keyword.name, param_names)),
+                      fmt::format("its parameters: `{}`", signature));
+      ok = false;
+      continue;
+    }
+    const std::size_t index = static_cast<std::size_t>(at - param_names.begin());
+    if (bound[index] != nullptr) {
+      context_.report(rules::wrong_arguments, keyword.span,
+                      fmt::format("parameter `{}` of `{}` is given twice", keyword.name, api.name),
+                      fmt::format("give each parameter one argument: `{}`", signature));
+      ok = false;
+      continue;
+    }
+    bound[index] = &keyword.operands.at(0);
+  }
+  for (std::size_t i = 0; i < params.size() && ok; ++i) {
+    if (bound[i] != nullptr) continue;
+    context_.report(rules::wrong_arguments, call.span,
+                    fmt::format("`{}` is missing its argument `{}`", api.name, params[i].name),
+                    fmt::format("call it as `{}`", signature));
+    ok = false;
+  }
+  if (!ok) return std::nullopt;
+  std::vector<tree::Port> ports;
+  for (std::size_t i = 0; i < params.size(); ++i) {
+    std::optional<std::string> object = argument_value(*bound[i], api, params[i]);
+    if (!object) {
+      ok = false;
+      continue;
+    }
+    ports.push_back(
+        {params[i].name, *object, context_.location(bound[i]->span.line, bound[i]->span.column)});
+  }
+  if (!ok) return std::nullopt;
+  return ports;
+}
+
+std::optional<std::string> CallRules::argument_value(const Expr& arg, const Api& api,
+                                                     const domain::Parameter& param) {
+  if (arg.kind == Expr::Kind::constant && arg.constant == Expr::Constant::string)
+    return checked_object(arg.string_value, arg.span, api.name, param);
+  if (arg.kind == Expr::Kind::call) {
+    const Api* inner = arg.name.empty() ? nullptr : context_.apis().find(arg.name);
+    if (inner != nullptr && inner->kind == Api::Kind::query)
+      return query_value(arg, *inner, api, param);
+    if (inner != nullptr) {
+      context_.report(
+          rules::wrong_kind_of_call, arg.span,
+          fmt::format("`{}` is {} {}; an argument must name an object", arg.name,
+                      inner->kind == Api::Kind::action ? "an" : "a", kind_name(inner->kind)),
+          "test it in its own `if` before this call, and pass the object as a string");
+      return std::nullopt;
+    }
+    context_.report(rules::argument_not_literal, arg.span,
+                    fmt::format("`{}` is not a query of the library; an argument is a string or a "
+                                "query call",
+                                arg.name.empty() ? "this call" : arg.name),
+                    "pass the object's name as a string");
+    return std::nullopt;
+  }
+  if (arg.kind == Expr::Kind::name) {
+    Diagnostic& finding = context_.report(
+        rules::argument_not_literal, arg.span,
+        fmt::format("the name `{}` is not a literal; Code-BT code has no variables", arg.name),
+        fmt::format("write the object as a string: `\"{}\"`", arg.name));
+    context_.attach_fix(finding, fmt::format("quote `{}`", arg.name), arg.span,
+                        fmt::format("\"{}\"", arg.name));
+    return std::nullopt;
+  }
+  const std::string what = arg.kind == Expr::Kind::constant
+                               ? fmt::format("the literal `{}`", arg.literal_text)
+                               : fmt::format("a `{}` expression", arg.python_kind);
+  context_.report(
+      rules::argument_not_literal, arg.span,
+      fmt::format("{} cannot be an argument of `{}`: parameter `{}` takes an object name", what,
+                  api.name, param.name),
+      "pass the object's name as a string, e.g. `\"table\"`, or a query call");
+  return std::nullopt;
+}
+
+std::optional<std::string> CallRules::query_value(const Expr& call, const Api& query,
+                                                  const Api& outer,
+                                                  const domain::Parameter& param) {
+  const std::vector<domain::Parameter>& params = *query.params;
+  if (!call.keywords.empty() || call.args.size() != params.size()) {
+    context_.report(
+        rules::wrong_arguments, call.span,
+        fmt::format("query `{}` takes {} argument{}, {} given", query.name, params.size(),
+                    params.size() == 1 ? "" : "s", call.args.size() + call.keywords.size()),
+        fmt::format("call it as `{}(\"...\")`", query.name));
+    return std::nullopt;
+  }
+  std::vector<std::string> values;
+  for (const Expr& arg : call.args) {
+    if (arg.kind != Expr::Kind::constant || arg.constant != Expr::Constant::string) {
+      context_.report(rules::argument_not_literal, arg.span,
+                      fmt::format("an argument of query `{}` must be a string", query.name),
+                      fmt::format("e.g. `{}(\"fridge\")`", query.name));
+      return std::nullopt;
+    }
+    values.push_back(arg.string_value);
+  }
+  if (values.empty()) {
+    context_.report(rules::argument_not_literal, call.span,
+                    fmt::format("query `{}` names no object", query.name),
+                    "a query takes the name of what it looks for");
+    return std::nullopt;
+  }
+  const auto answer = query.query->answers.find(values[0]);
+  const std::string object = answer != query.query->answers.end() ? answer->second : values[0];
+  const std::string& returns = query.query->returns;
+  if (!context_.domain().is_subtype(returns, param.type) &&
+      !context_.domain().is_subtype(param.type, returns)) {
+    context_.report(rules::wrong_object, call.span,
+                    fmt::format("`{}` gives a `{}`, but parameter `{}` of `{}` takes a `{}`",
+                                query.name, returns, param.name, outer.name, param.type),
+                    "pass an object of the parameter's type");
+    return std::nullopt;
+  }
+  return checked_object(object, call.span, outer.name, param);
+}
+
+std::optional<std::string> CallRules::checked_object(const std::string& object, const Span& span,
+                                                     const std::string& api,
+                                                     const domain::Parameter& param) {
+  const domain::Task* task = context_.options().task;
+  const std::string* known = context_.object_type(object);
+  const std::string type = known == nullptr ? std::string() : *known;
+  if (type.empty()) {
+    if (task == nullptr) return object;  // objects are known only with a task
+    // The candidates for the did-you-mean are collected only for the error.
+    std::vector<std::string> names;
+    for (const auto& c : context_.domain().constants)
+      names.push_back(c.name);
+    for (const auto& o : task->objects)
+      names.push_back(o.name);
+    context_.report(
+        rules::wrong_object, span,
+        fmt::format("`{}` is not an object of the task{}", object, did_you_mean(object, names)),
+        fmt::format("parameter `{}` of `{}` takes a `{}`", param.name, api, param.type));
+    return std::nullopt;
+  }
+  if (!context_.domain().is_subtype(type, param.type)) {
+    context_.report(rules::wrong_object, span,
+                    fmt::format("parameter `{}` of `{}` takes a `{}`, but `{}` is a `{}`",
+                                param.name, api, param.type, object, type),
+                    "pass an object of the parameter's type");
+    return std::nullopt;
+  }
+  return object;
+}
+
+}  // namespace btcheck::codebt::detail
