@@ -1,10 +1,13 @@
 // The tree verifier's rules, one fixture pair per rule (fixtures/verify/BTnnn_bad.xml triggers
-// the rule at the line given; BTnnn_good.xml must not), the catalogue against docs/rules.md,
-// and the lenient reader's guarantees.
+// the rule, BTnnn_good.xml does not; each file says what it gives), the catalogue against
+// docs/rules.md, and the lenient reader's guarantees.
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
+#include <optional>
 #include <regex>
 #include <set>
+#include <sstream>
 
 #include <gtest/gtest.h>
 
@@ -20,34 +23,97 @@ namespace {
 
 const std::string kDir = std::string(BTCHECK_SOURCE_DIR) + "/fixtures/verify/";
 
-struct RuleCase {
-  std::string rule;
-  int line;             // where the bad fixture triggers it
-  std::string in_file;  // the file the finding is in, when not the fixture itself
-  Severity severity = Severity::error;
+// Each fixture ends with what it must give, in the file (as the CB fixtures begin with it):
+//   <!-- expect: BT015@2 BT012@4 -->   rule and line of every finding, in any order; a finding
+//                                      in another file is BT016@lib/cycle_c.xml:2 (relative to
+//                                      fixtures/verify), one at a severity other than the rule's
+//                                      default BT009@1=warning
+//   <!-- options: domain task max-depth=3 -->   rooms.pddl, rooms_task.pddl, --max-depth
+struct FixtureExpectation {
+  bool stated = false;                // the file has an expect line
+  std::vector<std::string> findings;  // sorted
+  bool domain = false;
+  bool task = false;
+  std::optional<int> max_depth;
 };
 
-// What a fixture of rule `rule` is checked against.
+std::string read(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+std::vector<std::string> words_of(const std::string& text) {
+  std::istringstream in(text);
+  std::vector<std::string> out;
+  for (std::string word; in >> word;)
+    out.push_back(word);
+  return out;
+}
+
+FixtureExpectation expectation_of(const std::string& text) {
+  FixtureExpectation out;
+  static const std::regex comment("<!-- (expect|options):([^>]*)-->");
+  for (std::sregex_iterator it(text.begin(), text.end(), comment), end; it != end; ++it) {
+    const std::vector<std::string> words = words_of((*it)[2]);
+    if ((*it)[1] == "expect") {
+      out.stated = true;
+      out.findings.insert(out.findings.end(), words.begin(), words.end());
+      continue;
+    }
+    for (const std::string& word : words) {
+      if (word == "domain") out.domain = true;
+      if (word == "task") out.task = true;
+      if (word.starts_with("max-depth=")) out.max_depth = std::stoi(word.substr(10));
+    }
+  }
+  std::sort(out.findings.begin(), out.findings.end());
+  return out;
+}
+
+// What a fixture is checked against.
 struct Against {
   btcheck::domain::Domain domain;
   btcheck::domain::Task task;
   verify::VerifyOptions options;
 };
 
-std::unique_ptr<Against> options_for(const std::string& rule) {
+std::unique_ptr<Against> options_for(const FixtureExpectation& expectation) {
   auto a = std::make_unique<Against>();
-  const int number = std::stoi(rule.substr(2));
-  if (number >= 24) {
+  if (expectation.domain) {
     a->domain = btcheck::domain::load_domain(kDir + "rooms.pddl");
     a->options.domain = &a->domain;
   }
-  if (number >= 26) {
+  if (expectation.task) {
     a->task = btcheck::domain::load_task(kDir + "rooms_task.pddl", a->domain);
     a->options.task = &a->task;
     a->options.simulation.threads = 1;
   }
-  if (rule == "BT022") a->options.max_depth = 3;
+  if (expectation.max_depth) a->options.max_depth = *expectation.max_depth;
   return a;
+}
+
+// A finding as an expect line writes it.
+std::string expected_form(const Diagnostic& d, const std::string& fixture) {
+  namespace fs = std::filesystem;
+  std::string out = d.rule_id + "@";
+  const fs::path file = fs::path(d.begin.file).lexically_normal();
+  if (file != fs::path(fixture).lexically_normal())
+    out += file.lexically_relative(fs::path(kDir).lexically_normal()).generic_string() + ":";
+  out += std::to_string(d.begin.line);
+  const btcheck::Rule* rule = verify::tree_rule_catalogue().find(d.rule_id);
+  if (rule == nullptr || d.severity != rule->severity)
+    out += "=" + std::string(btcheck::to_string(d.severity));
+  return out;
+}
+
+std::vector<std::string> fixture_names() {
+  std::vector<std::string> out;
+  for (const auto& entry : std::filesystem::directory_iterator(kDir)) {
+    const std::string name = entry.path().filename().string();
+    if (std::regex_match(name, std::regex("BT[0-9]{3}_(bad|good)\\.xml"))) out.push_back(name);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
 }
 
 std::vector<Diagnostic> of_rule(const std::vector<Diagnostic>& findings, const std::string& rule) {
@@ -64,46 +130,47 @@ std::string listed(const std::vector<Diagnostic>& findings) {
   return out;
 }
 
-class VerifyRuleFixtures : public ::testing::TestWithParam<RuleCase> {};
+class VerifyRuleFixtures : public ::testing::TestWithParam<std::string> {};
 
 }  // namespace
 
-TEST_P(VerifyRuleFixtures, BadTriggersAtTheLineGoodDoesNot) {
-  const RuleCase& c = GetParam();
-  const auto against = options_for(c.rule);
-  const auto bad = verify::lint_tree_file(kDir + c.rule + "_bad.xml", against->options);
-  const auto found = of_rule(bad.findings, c.rule);
-  ASSERT_FALSE(found.empty()) << listed(bad.findings);
-  EXPECT_EQ(found.front().begin.line, c.line) << listed(bad.findings);
-  EXPECT_EQ(found.front().severity, c.severity);
-  const std::string file = c.in_file.empty() ? c.rule + "_bad.xml" : c.in_file;
-  EXPECT_TRUE(found.front().begin.file.ends_with("fixtures/verify/" + file))
-      << found.front().begin.file;
-  const auto good = verify::lint_tree_file(kDir + c.rule + "_good.xml", against->options);
-  EXPECT_EQ(listed(of_rule(good.findings, c.rule)), "");
+TEST_P(VerifyRuleFixtures, GiveExactlyTheirExpectedFindings) {
+  const std::string path = kDir + GetParam();
+  const FixtureExpectation expectation = expectation_of(read(path));
+  ASSERT_TRUE(expectation.stated) << GetParam() << " has no <!-- expect: ... --> line";
+  const auto against = options_for(expectation);
+  const auto lint = verify::lint_tree_file(path, against->options);
+  std::vector<std::string> found;
+  for (const Diagnostic& d : lint.findings)
+    found.push_back(expected_form(d, path));
+  std::sort(found.begin(), found.end());
+  EXPECT_EQ(found, expectation.findings) << listed(lint.findings);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    EveryRule, VerifyRuleFixtures,
-    ::testing::Values(
-        RuleCase{"BT001", 5, "", Severity::error}, RuleCase{"BT002", 3, "", Severity::error},
-        RuleCase{"BT003", 3, "", Severity::error}, RuleCase{"BT004", 3, "", Severity::error},
-        RuleCase{"BT005", 3, "", Severity::error}, RuleCase{"BT006", 3, "", Severity::error},
-        RuleCase{"BT007", 3, "", Severity::error}, RuleCase{"BT008", 3, "", Severity::warning},
-        RuleCase{"BT009", 1, "", Severity::warning}, RuleCase{"BT010", 1, "", Severity::error},
-        RuleCase{"BT011", 8, "", Severity::error}, RuleCase{"BT012", 3, "", Severity::error},
-        RuleCase{"BT013", 3, "", Severity::error}, RuleCase{"BT014", 5, "", Severity::warning},
-        RuleCase{"BT015", 2, "", Severity::error}, RuleCase{"BT016", 2, "lib/cycle_c.xml"},
-        RuleCase{"BT017", 11, "", Severity::error}, RuleCase{"BT018", 12, "", Severity::warning},
-        RuleCase{"BT019", 3, "", Severity::warning}, RuleCase{"BT020", 7, "", Severity::warning},
-        RuleCase{"BT021", 1, "", Severity::warning}, RuleCase{"BT022", 6, "", Severity::warning},
-        RuleCase{"BT023", 2, "", Severity::error}, RuleCase{"BT024", 3, "", Severity::error},
-        RuleCase{"BT025", 3, "", Severity::error}, RuleCase{"BT026", 3, "", Severity::error},
-        RuleCase{"BT027", 5, "", Severity::warning}, RuleCase{"BT028", 4, "", Severity::warning},
-        RuleCase{"BT029", 4, "", Severity::warning}, RuleCase{"BT030", 4, "", Severity::warning},
-        RuleCase{"BT031", 1, "", Severity::warning}, RuleCase{"BT032", 2, "", Severity::error},
-        RuleCase{"BT033", 2, "", Severity::warning}),
-    [](const ::testing::TestParamInfo<RuleCase>& info) { return info.param.rule; });
+INSTANTIATE_TEST_SUITE_P(EveryFixture, VerifyRuleFixtures, ::testing::ValuesIn(fixture_names()),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                           return info.param.substr(0, info.param.find('.'));
+                         });
+
+// BTnnn_bad.xml triggers rule BTnnn, BTnnn_good.xml (its fix) does not; every rule has a pair,
+// but for the BeSimulator task rules, whose input is a task file (test_besim_import.cpp).
+TEST(VerifyRules, EveryRuleHasAFixturePair) {
+  std::set<std::string> with_pair;
+  for (const std::string& name : fixture_names()) {
+    const std::string rule = name.substr(0, 5);
+    const FixtureExpectation expectation = expectation_of(read(kDir + name));
+    const bool triggered =
+        std::any_of(expectation.findings.begin(), expectation.findings.end(),
+                    [&](const std::string& f) { return f.starts_with(rule + "@"); });
+    const bool bad = name.ends_with("_bad.xml");
+    EXPECT_EQ(triggered, bad) << name;
+    if (bad && std::filesystem::exists(kDir + rule + "_good.xml")) with_pair.insert(rule);
+  }
+  for (const btcheck::Rule* rule : verify::tree_rule_catalogue().rules()) {
+    if (rule->code == "BT034" || rule->code == "BT035") continue;
+    EXPECT_EQ(with_pair.count(std::string(rule->code)), 1u) << rule->code << " has no fixture pair";
+  }
+}
 
 TEST(VerifyRules, MessagesNameTheFaultAndTheFix) {
   const auto bad = verify::lint_tree_file(kDir + "BT002_bad.xml");
