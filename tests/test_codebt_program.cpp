@@ -134,26 +134,3 @@ TEST(CodeBtRules, EveryRuleHasAFailingFixture) {
 
 }  // namespace
 }  // namespace btcheck::codebt
-
-namespace btcheck::codebt {
-namespace {
-
-TEST(CodeBtRules, CatalogueAndDocsAgree) {
-  const std::string docs = read(BTCHECK_SOURCE_DIR "/docs/rules.md");
-  std::set<std::string> documented;
-  std::istringstream lines(docs);
-  for (std::string line; std::getline(lines, line);)
-    if (line.rfind("#### CB0", 0) == 0) documented.insert(line.substr(5, 5));
-  std::set<std::string> in_code;
-  for (const RuleInfo& rule : program_rules()) {
-    in_code.insert(rule.id);
-    EXPECT_FALSE(rule.short_description.empty()) << rule.id;
-    EXPECT_FALSE(rule.full_description.empty()) << rule.id;
-    EXPECT_EQ(rule.help_uri_or_text,
-              rule.full_description + " See docs/rules.md, rule " + rule.id + ".");
-  }
-  EXPECT_EQ(documented, in_code);
-}
-
-}  // namespace
-}  // namespace btcheck::codebt

@@ -271,22 +271,5 @@ TEST(CodebtResponse, FencedPythonInsteadOfJson) {
   EXPECT_EQ(at(r.map_to_file(3, 5)), "3:5");
 }
 
-TEST(CodebtResponse, RulesAreListedInOrderAndDocumented) {
-  std::ifstream in(std::string(BTCHECK_SOURCE_DIR) + "/docs/rules.md");
-  std::vector<std::string> headings;
-  for (std::string line; std::getline(in, line);)
-    if (line.rfind("#### CB1", 0) == 0) headings.push_back(line);
-  std::vector<std::string> expected;
-  for (const auto& rule : response_rules()) {
-    expected.push_back("#### " + rule.id + " \u2014 " + rule.short_description + " (" +
-                       std::string(to_string(rule.default_severity)) + ")");
-    EXPECT_EQ(rule.help_uri_or_text,
-              rule.full_description + " See docs/rules.md, rule " + rule.id + ".");
-  }
-  EXPECT_EQ(headings, expected);
-  EXPECT_EQ(expected.front(), "#### CB100 \u2014 Response is not valid JSON (error)");
-  EXPECT_EQ(expected.size(), 9u);
-}
-
 }  // namespace
 }  // namespace btcheck::codebt

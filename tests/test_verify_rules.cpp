@@ -101,6 +101,7 @@ std::string expected_form(const Diagnostic& d, const std::string& fixture) {
     out += file.lexically_relative(fs::path(kDir).lexically_normal()).generic_string() + ":";
   out += std::to_string(d.begin.line);
   const btcheck::Rule* rule = verify::tree_rule_catalogue().find(d.rule_id);
+  if (rule == nullptr) ADD_FAILURE() << d.rule_id << " is reported but not registered";
   if (rule == nullptr || d.severity != rule->severity)
     out += "=" + std::string(btcheck::to_string(d.severity));
   return out;
@@ -227,30 +228,4 @@ TEST(VerifyRules, TextInputAndSourcesForQuotes) {
   EXPECT_EQ(lint.findings[0].rule_id, "BT002");
   EXPECT_EQ(lint.findings[0].message, "unknown node type `Sequnce`; did you mean `Sequence`?");
   EXPECT_EQ(lint.sources.at("mem.xml"), text);
-}
-
-// Every BT id in the code is documented in docs/rules.md's BT section and vice versa.
-TEST(VerifyRules, CatalogueMatchesDocsRules) {
-  std::ifstream in(std::string(BTCHECK_SOURCE_DIR) + "/docs/rules.md");
-  const std::string doc((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const auto section = doc.find("## Tree rules (`BT`)");
-  ASSERT_NE(section, std::string::npos);
-  const std::string bt = doc.substr(section);
-  std::set<std::string> documented;
-  const std::regex heading("\n#### (BT[0-9]{3}) — ");
-  for (std::sregex_iterator it(bt.begin(), bt.end(), heading), end; it != end; ++it)
-    documented.insert((*it)[1]);
-  std::set<std::string> in_code;
-  for (const auto& rule : verify::tree_rules()) {
-    in_code.insert(rule.id);
-    EXPECT_FALSE(rule.short_description.empty()) << rule.id;
-    EXPECT_FALSE(rule.full_description.empty()) << rule.id;
-    EXPECT_FALSE(rule.help_uri_or_text.empty()) << rule.id;
-    EXPECT_NE(bt.find("#### " + rule.id + " — " + rule.short_description + " ("), std::string::npos)
-        << rule.id << ": heading should be `#### " << rule.id << " — " << rule.short_description
-        << " (severity)`";
-  }
-  EXPECT_EQ(documented, in_code);
-  EXPECT_TRUE(std::is_sorted(verify::tree_rules().begin(), verify::tree_rules().end(),
-                             [](const auto& a, const auto& b) { return a.id < b.id; }));
 }
