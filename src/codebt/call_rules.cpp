@@ -111,75 +111,93 @@ std::optional<tree::Node> CallRules::api_call(const Expr& call, const Api& api) 
   return node;
 }
 
-// Binds a call's arguments to the API's parameters; the values are object names.
-std::optional<std::vector<tree::Port>> CallRules::arguments(const Expr& call, const Api& api) {
-  const std::vector<domain::Parameter>& params = *api.params;
-  std::vector<std::string> param_names;  // as the code writes them (`from` is `from_`)
+CallRules::Binding::Binding(const Api& api) : params(*api.params), bound(params.size(), nullptr) {
   for (const auto& p : params)
     param_names.push_back(python_identifier(p.name));
-  const std::string signature = fmt::format("{}({})", api.name, fmt::join(param_names, ", "));
-  std::vector<const Expr*> bound(params.size(), nullptr);
-  bool ok = true;
+  signature = fmt::format("{}({})", api.name, fmt::join(param_names, ", "));
+}
+
+// Binds a call's arguments to the API's parameters; the values are object names.
+std::optional<std::vector<tree::Port>> CallRules::arguments(const Expr& call, const Api& api) {
+  Binding binding(api);
+  bind_positional(call, api, binding);
+  bind_keywords(call, api, binding);
+  for (std::size_t i = 0; i < binding.params.size() && binding.ok; ++i) {
+    if (binding.bound[i] != nullptr) continue;
+    context_.report(
+        rules::wrong_arguments, call.span,
+        fmt::format("`{}` is missing its argument `{}`", api.name, binding.params[i].name),
+        fmt::format("call it as `{}`", binding.signature));
+    binding.ok = false;
+  }
+  if (!binding.ok) return std::nullopt;
+  return ports_of(api, binding);
+}
+
+void CallRules::bind_positional(const Expr& call, const Api& api, Binding& binding) {
   for (std::size_t i = 0; i < call.args.size(); ++i) {
     const Expr& arg = call.args[i];
     if (arg.kind == Expr::Kind::starred) {
       context_.report(rules::argument_not_literal, arg.span, "`*` arguments are not allowed",
-                      fmt::format("write each argument as a string: `{}`", signature));
-      ok = false;
-    } else if (i >= params.size()) {
+                      fmt::format("write each argument as a string: `{}`", binding.signature));
+      binding.ok = false;
+    } else if (i >= binding.params.size()) {
+      const std::size_t count = binding.params.size();
       context_.report(rules::wrong_arguments, arg.span,
-                      fmt::format("`{}` takes {} argument{}, {} given", api.name, params.size(),
-                                  params.size() == 1 ? "" : "s", call.args.size()),
-                      fmt::format("call it as `{}`", signature));
-      ok = false;
-      break;
+                      fmt::format("`{}` takes {} argument{}, {} given", api.name, count,
+                                  count == 1 ? "" : "s", call.args.size()),
+                      fmt::format("call it as `{}`", binding.signature));
+      binding.ok = false;
+      return;
     } else {
-      bound[i] = &arg;
+      binding.bound[i] = &arg;
     }
   }
+}
+
+void CallRules::bind_keywords(const Expr& call, const Api& api, Binding& binding) {
+  const std::vector<std::string>& names = binding.param_names;
   for (const Expr& keyword : call.keywords) {
     if (keyword.name.empty()) {
       context_.report(rules::argument_not_literal, keyword.span, "`**` arguments are not allowed",
-                      fmt::format("write each argument as a string: `{}`", signature));
-      ok = false;
+                      fmt::format("write each argument as a string: `{}`", binding.signature));
+      binding.ok = false;
       continue;
     }
-    const auto at = std::find(param_names.begin(), param_names.end(), keyword.name);
-    if (at == param_names.end()) {
+    const auto at = std::find(names.begin(), names.end(), keyword.name);
+    if (at == names.end()) {
       context_.report(rules::wrong_arguments, keyword.span,
                       fmt::format("`{}` has no parameter `{}`{}", api.name, keyword.name,
-                                  did_you_mean(keyword.name, param_names)),
-                      fmt::format("its parameters: `{}`", signature));
-      ok = false;
+                                  did_you_mean(keyword.name, names)),
+                      fmt::format("its parameters: `{}`", binding.signature));
+      binding.ok = false;
       continue;
     }
-    const std::size_t index = static_cast<std::size_t>(at - param_names.begin());
-    if (bound[index] != nullptr) {
+    const Expr*& slot = binding.bound[static_cast<std::size_t>(at - names.begin())];
+    if (slot != nullptr) {
       context_.report(rules::wrong_arguments, keyword.span,
                       fmt::format("parameter `{}` of `{}` is given twice", keyword.name, api.name),
-                      fmt::format("give each parameter one argument: `{}`", signature));
-      ok = false;
+                      fmt::format("give each parameter one argument: `{}`", binding.signature));
+      binding.ok = false;
       continue;
     }
-    bound[index] = &keyword.operands.at(0);
+    slot = &keyword.operands.at(0);
   }
-  for (std::size_t i = 0; i < params.size() && ok; ++i) {
-    if (bound[i] != nullptr) continue;
-    context_.report(rules::wrong_arguments, call.span,
-                    fmt::format("`{}` is missing its argument `{}`", api.name, params[i].name),
-                    fmt::format("call it as `{}`", signature));
-    ok = false;
-  }
-  if (!ok) return std::nullopt;
+}
+
+// Every parameter is bound: each argument's object, checked, is the port of its parameter.
+std::optional<std::vector<tree::Port>> CallRules::ports_of(const Api& api, const Binding& binding) {
+  bool ok = true;
   std::vector<tree::Port> ports;
-  for (std::size_t i = 0; i < params.size(); ++i) {
-    std::optional<std::string> object = argument_value(*bound[i], api, params[i]);
+  for (std::size_t i = 0; i < binding.params.size(); ++i) {
+    const Expr& arg = *binding.bound[i];
+    std::optional<std::string> object = argument_value(arg, api, binding.params[i]);
     if (!object) {
       ok = false;
       continue;
     }
     ports.push_back(
-        {params[i].name, *object, context_.location(bound[i]->span.line, bound[i]->span.column)});
+        {binding.params[i].name, *object, context_.location(arg.span.line, arg.span.column)});
   }
   if (!ok) return std::nullopt;
   return ports;

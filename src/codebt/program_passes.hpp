@@ -2,10 +2,11 @@
 // the converter that turns the blocks that follow them into nodes. They run as one walk over
 // the code, so findings keep the order in which the code is read:
 //   function_rules.cpp   CB019-CB021, CB023, CB024 and the main function: the top level
-//   statement_rules.cpp  CB002, CB004: statements Code-BT has no node for
+//   statement_rules.cpp  CB002, CB004, CB019 (a nested def): statements Code-BT has no node for
 //   structure_rules.cpp  CB003, CB005-CB012, CB017 (`not` of an action), CB022: the shape of
 //                        blocks and if-else structures
-//   call_rules.cpp       CB013-CB018: calls and their arguments; a good call becomes its leaf
+//   call_rules.cpp       CB013-CB018 (and CB002 for `print`): calls and their arguments; a
+//                        good call becomes its leaf
 //   block_converter.cpp  no rules: blocks -> Sequence / Fallback / SubTree nodes
 // Private to src/codebt.
 #pragma once
@@ -87,7 +88,19 @@ class CallRules {
   std::optional<tree::Node> subtree_call(const Expr& call, const Expr& callee, std::size_t f);
   void report_unknown_call(const Expr& call, const Expr& callee);
   std::optional<tree::Node> api_call(const Expr& call, const Api& api);
+  // A call's arguments as they are bound to the API's parameters.
+  struct Binding {
+    explicit Binding(const Api& api);
+    const std::vector<domain::Parameter>& params;
+    std::vector<std::string> param_names;  // as the code writes them (`from` is `from_`)
+    std::string signature;                 // "go_to(target)", for the help
+    std::vector<const Expr*> bound;        // per parameter; nullptr while unbound
+    bool ok = true;                        // false once a finding is reported
+  };
   std::optional<std::vector<tree::Port>> arguments(const Expr& call, const Api& api);
+  void bind_positional(const Expr& call, const Api& api, Binding& binding);
+  void bind_keywords(const Expr& call, const Api& api, Binding& binding);
+  std::optional<std::vector<tree::Port>> ports_of(const Api& api, const Binding& binding);
   std::optional<std::string> argument_value(const Expr& arg, const Api& api,
                                             const domain::Parameter& param);
   std::optional<std::string> query_value(const Expr& call, const Api& query, const Api& outer,
