@@ -226,3 +226,63 @@ TEST(CliCodeBt, ConvertRefusesCodeWithErrorsAndTreesItCannotWrite) {
 }
 
 }  // namespace
+
+namespace {
+
+// Code inside a one-line JSON answer: findings keep the file position (1:109) and say where in
+// the code they are, quoting the code line rather than the JSON line.
+TEST(CliCodeBt, FindingsInAJsonAnswerPointIntoTheCode) {
+  const std::vector<std::string> base{"lint", "fixtures/codebt/responses/two_elifs.json",
+                                      "--domain", "fixtures/codebt/api/house.domain.json"};
+  const CliRun text = run_cli(base);
+  EXPECT_EQ(text.exit_code, 1) << text.err;
+  EXPECT_NE(text.out.find("fixtures/codebt/responses/two_elifs.json:1:180: error[CB010]: `elif` "
+                          "is not allowed in Code-BT code\n"
+                          "  --> line 6, column 5 of the code, in `fetch_cup`\n"
+                          "    elif grasp(\"cup1\", locate(\"the shelf\")):\n"
+                          "    ^~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~~\n"),
+            std::string::npos)
+      << text.out;
+
+  std::vector<std::string> feedback_args = base;
+  feedback_args.insert(feedback_args.end(), {"--format", "feedback"});
+  const CliRun feedback = run_cli(feedback_args);
+  EXPECT_NE(feedback.out.find("2. line 4 of the code (in `fetch_cup`), error CB010: `elif` is not "
+                              "allowed in Code-BT code\n"
+                              "   at: elif grasp(\"cup1\", locate(\"the table\")):\n"),
+            std::string::npos)
+      << feedback.out;
+  EXPECT_NE(feedback.out.find("Answer format: answer with one JSON object only"),
+            std::string::npos);
+
+  std::vector<std::string> json_args = base;
+  json_args.insert(json_args.end(), {"--format", "json"});
+  const nlohmann::json findings = nlohmann::json::parse(run_cli(json_args).out);
+  ASSERT_EQ(findings.size(), 3u);
+  EXPECT_EQ(findings[2]["code"], "CB010");
+  EXPECT_EQ(findings[2]["location"]["row"], 1);
+  EXPECT_EQ(findings[2]["location"]["column"], 180);
+  EXPECT_EQ(findings[2]["code_row"], 6);
+  EXPECT_EQ(findings[2]["code_column"], 5);
+  EXPECT_EQ(findings[2]["code_function"], "fetch_cup");
+
+  std::vector<std::string> sarif_args = base;
+  sarif_args.insert(sarif_args.end(), {"--format", "sarif"});
+  const nlohmann::json sarif = nlohmann::json::parse(run_cli(sarif_args).out);
+  const nlohmann::json& result = sarif["runs"][0]["results"][2];
+  EXPECT_EQ(result["locations"][0]["physicalLocation"]["region"]["startColumn"], 180);
+  EXPECT_EQ(result["properties"]["codeRow"], 6);
+  EXPECT_EQ(result["properties"]["codeFunction"], "fetch_cup");
+}
+
+// A raw .py file has no second position: its findings are where they are.
+TEST(CliCodeBt, FindingsInAPythonFileHaveNoCodePosition) {
+  const CliRun json = run_cli(
+      {"lint", "fixtures/codebt/rules/CB010_elif.py", "--domain", kDomain, "--format", "json"});
+  const nlohmann::json findings = nlohmann::json::parse(json.out);
+  ASSERT_FALSE(findings.empty());
+  for (const auto& finding : findings)
+    EXPECT_FALSE(finding.contains("code_row")) << finding.dump();
+}
+
+}  // namespace

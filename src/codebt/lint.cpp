@@ -51,6 +51,9 @@ CodeLintResult lint_code(const std::vector<CodeFile>& rounds, const domain::Doma
       round.code = round.response->code;
       round_findings = round.response->findings;
     }
+    // The decoded code of an answer, for reports that quote the code rather than the JSON.
+    if (round.response && round.response->is_json && !round.code.empty())
+      result.sources.emplace_back(code_source_name(file.path), round.code);
     const bool extracted = !round.code.empty() || is_raw_python(file.path);
     if (extracted) {
       // A .py file is a source file (its BOM and coding cookie apply); a response's code is a
@@ -66,6 +69,13 @@ CodeLintResult lint_code(const std::vector<CodeFile>& rounds, const domain::Doma
       }
       if (parse.syntax_error) {
         Diagnostic error = *parse.syntax_error;
+        if (round.response && round.response->is_json)
+          error.in_code = CodePosition{code_source_name(file.path),
+                                       error.begin.line,
+                                       error.begin.column,
+                                       error.end.line,
+                                       error.end.column,
+                                       ""};
         if (round.response) {
           error.begin = round.response->map_to_file(error.begin.line, error.begin.column);
           if (error.end.known())
@@ -104,6 +114,7 @@ CodeLintResult lint_code(const std::vector<CodeFile>& rounds, const domain::Doma
       unit.locate = [response](int line, int column) {
         return response->map_to_file(line, column);
       };
+      if (response->is_json) unit.code_source = code_source_name(unit.file);
     }
     units.push_back(std::move(unit));
   }

@@ -89,6 +89,7 @@ void ProgramContext::add_function(FunctionEntry function) {
 
 void ProgramContext::enter_function(std::size_t function) {
   function_ = function;
+  in_function_ = true;
   unit_ = functions_[function].unit;
 }
 
@@ -124,6 +125,7 @@ Diagnostic& ProgramContext::report(const Rule& rule, Severity case_severity, con
                    std::move(message), std::move(help));
   if (span.end_line > 0 && (span.end_line > span.line || span.end_column > span.column))
     finding.end = location(span.end_line, span.end_column);
+  if (!units_[unit_].code_source.empty()) finding.in_code = code_position(span);
   if (!units_[unit_].under_check) {
     // Earlier rounds were accepted before; their problems are still reported (the assembled
     // program is what converts) but do not fail this round.
@@ -132,6 +134,19 @@ Diagnostic& ProgramContext::report(const Rule& rule, Severity case_severity, con
   }
   findings_.push_back(std::move(finding));
   return findings_.back();
+}
+
+CodePosition ProgramContext::code_position(const Span& span) const {
+  CodePosition at;
+  at.source = units_[unit_].code_source;
+  at.line = std::max(span.line, 1);
+  at.column = std::max(span.column, 1);
+  if (span.end_line > 0 && (span.end_line > span.line || span.end_column > span.column)) {
+    at.end_line = span.end_line;
+    at.end_column = span.end_column;
+  }
+  if (in_function_) at.function = functions_[function_].name;
+  return at;
 }
 
 // Edits are made on the file's text; inside a JSON string they would need escaping.

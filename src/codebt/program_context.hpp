@@ -74,7 +74,10 @@ class ProgramContext {
   void add_function(FunctionEntry function);
 
   // --- where the passes are ------------------------------------------------------------------
-  void enter_unit(std::size_t unit) { unit_ = unit; }
+  void enter_unit(std::size_t unit) {
+    unit_ = unit;
+    in_function_ = false;
+  }
   void enter_function(std::size_t function);  // also enters its unit
   std::size_t current_function() const { return function_; }
   const FunctionEntry& function() const { return functions_[function_]; }
@@ -102,6 +105,8 @@ class ProgramContext {
 
  private:
   bool fixes_allowed() const;
+  // Where `span` is in the current unit's code, for a unit embedded in a JSON answer.
+  CodePosition code_position(const Span& span) const;
 
   const std::vector<ProgramUnit>& units_;
   const domain::Domain& domain_;
@@ -113,6 +118,7 @@ class ProgramContext {
   std::vector<FunctionEntry> functions_;
   std::unordered_map<std::string, std::size_t> function_index_;  // name -> functions_ index
   std::size_t function_ = 0;
+  bool in_function_ = false;  // function_ is the function the passes are in
   std::size_t unit_ = 0;
   mutable std::vector<std::unique_ptr<TextLines>> unit_lines_;  // see source_text
   std::vector<Diagnostic> findings_;

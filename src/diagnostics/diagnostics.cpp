@@ -5,6 +5,10 @@
 
 namespace btcheck {
 
+std::string code_source_name(std::string_view file) {
+  return std::string(file) + "#code";
+}
+
 std::string to_string(const SourceLocation& where) {
   std::string out = where.file.empty() ? std::string("<input>") : where.file;
   if (where.line > 0) {

@@ -37,23 +37,42 @@ int characters_in(std::string_view s) {
 
 // The line under `source_line` that marks the span: tabs before the span are copied so the
 // caret lines up whatever the tab width, every other character becomes a space.
-std::string caret_line(std::string_view source_line, const Diagnostic& d) {
+std::string caret_line(std::string_view source_line, int begin_column, int end_line_offset,
+                       int end_column) {
   std::string out;
   int column = 1;
-  for (std::size_t i = 0; i < source_line.size() && column < d.begin.column; ++i) {
+  for (std::size_t i = 0; i < source_line.size() && column < begin_column; ++i) {
     if (is_continuation(source_line[i])) continue;
     out += source_line[i] == '\t' ? '\t' : ' ';
     ++column;
   }
-  for (; column < d.begin.column; ++column)
+  for (; column < begin_column; ++column)
     out += ' ';
   int width = 1;
-  if (d.end.known() && d.end.line == d.begin.line && d.end.column > d.begin.column)
-    width = d.end.column - d.begin.column;
-  else if (d.end.known() && d.end.line > d.begin.line)  // to the end of the first line
-    width = std::max(1, characters_in(source_line) + 1 - d.begin.column);
+  if (end_line_offset == 0 && end_column > begin_column)
+    width = end_column - begin_column;
+  else if (end_line_offset > 0)  // to the end of the first line
+    width = std::max(1, characters_in(source_line) + 1 - begin_column);
   out += '^';
   out.append(static_cast<std::size_t>(width - 1), '~');
+  return out;
+}
+
+std::string caret_line(std::string_view source_line, const Diagnostic& d) {
+  if (!d.end.known()) return caret_line(source_line, d.begin.column, -1, 0);
+  return caret_line(source_line, d.begin.column, d.end.line - d.begin.line, d.end.column);
+}
+
+// The code line a finding in an answer's code points at, with its caret, or nothing when the
+// code is not among the sources.
+std::string quoted_code(const CodePosition& at, detail::SourceLines<SourceMap>& lines) {
+  const auto line = lines.line(at.source, at.line);
+  if (!line) return {};
+  std::string out = fmt::format("  --> line {}, column {} of the code", at.line, at.column);
+  if (!at.function.empty()) out += fmt::format(", in `{}`", at.function);
+  out += "\n" + std::string(*line) + "\n";
+  const int end_offset = at.end_line > 0 ? at.end_line - at.line : -1;
+  if (at.column > 0) out += caret_line(*line, at.column, end_offset, at.end_column) + "\n";
   return out;
 }
 
@@ -193,7 +212,10 @@ std::string render_text(const std::vector<Diagnostic>& findings, const SourceMap
     (d.severity == Severity::error ? errors : d.severity == Severity::warning ? warnings : notes)++;
     out += fmt::format("{}: {}[{}]: {}\n", to_string(d.begin), to_string(d.severity), d.rule_id,
                        d.message);
-    if (d.begin.known()) {
+    const std::string code = d.in_code ? quoted_code(*d.in_code, lines) : std::string();
+    if (!code.empty()) {
+      out += code;
+    } else if (d.begin.known()) {
       if (const auto line = lines.line(d.begin.file, d.begin.line)) {
         out += *line;
         out += '\n';
@@ -233,6 +255,12 @@ nlohmann::ordered_json diagnostics_json(const std::vector<Diagnostic>& findings)
     }
     j["help"] = d.help.empty() ? Json(nullptr) : Json(d.help);
     j["url"] = nullptr;
+    if (d.in_code) {
+      // The place in the code of a JSON answer (`location` is the place in the file).
+      j["code_row"] = d.in_code->line;
+      j["code_column"] = d.in_code->column;
+      j["code_function"] = d.in_code->function.empty() ? Json(nullptr) : Json(d.in_code->function);
+    }
     out.push_back(std::move(j));
   }
   return out;
@@ -283,6 +311,13 @@ nlohmann::ordered_json diagnostics_sarif(const std::vector<Diagnostic>& findings
       locations.push_back({{"physicalLocation", std::move(physical)}});
     }
     r["locations"] = std::move(locations);
+    if (d.in_code) {
+      Json properties;
+      properties["codeRow"] = d.in_code->line;
+      properties["codeColumn"] = d.in_code->column;
+      if (!d.in_code->function.empty()) properties["codeFunction"] = d.in_code->function;
+      r["properties"] = std::move(properties);
+    }
     results.push_back(std::move(r));
   }
 

@@ -38,7 +38,11 @@ std::string counted(std::size_t n, std::string_view word) {
 std::string where_text(const Diagnostic& d, bool with_file) {
   std::string out;
   if (with_file && !d.begin.file.empty()) out = d.begin.file + ", ";
-  if (d.begin.known())
+  if (d.in_code) {
+    // The model wrote the code, not the JSON around it: its line in the code.
+    out += fmt::format("line {} of the code", d.in_code->line);
+    if (!d.in_code->function.empty()) out += fmt::format(" (in `{}`)", d.in_code->function);
+  } else if (d.begin.known())
     out += fmt::format("line {}", d.begin.line);
   else
     out += with_file ? "whole file" : "the whole input";
@@ -81,7 +85,12 @@ std::string render_feedback(const std::vector<Diagnostic>& findings, const Sourc
   for (const Diagnostic& d : sorted) {
     out += fmt::format("{}. {}, {} {}: {}\n", ++number, where_text(d, with_file),
                        to_string(d.severity), d.rule_id, d.message);
-    if (d.begin.known()) {
+    const auto code_line =
+        d.in_code ? lines.line(d.in_code->source, d.in_code->line) : std::nullopt;
+    if (code_line) {
+      const std::string quote = trimmed(*code_line);
+      if (!quote.empty()) out += "   at: " + cut(quote, kMaxQuoteCharacters) + "\n";
+    } else if (d.begin.known()) {
       if (const auto line = lines.line(d.begin.file, d.begin.line)) {
         const std::string quote = trimmed(*line);
         if (!quote.empty()) out += "   at: " + cut(quote, kMaxQuoteCharacters) + "\n";

@@ -36,6 +36,9 @@ struct ProgramUnit {
   // Maps a position in the code (line, column, from 1) to the file: the identity for a .py
   // file, through the JSON string for an LLM response. Empty: the identity.
   std::function<SourceLocation(int line, int column)> locate;
+  // For code inside a JSON string: the key of its decoded text among the reports' sources
+  // (code_source_name(file)); findings then also carry their place in the code (in_code).
+  std::string code_source;
   bool under_check = true;  // false for earlier rounds given as context
 };
 

@@ -49,6 +49,23 @@ struct RuleInfo {
   Severity default_severity = Severity::error;
 };
 
+// Where a finding is inside code that came embedded in another file — the `code` string of a
+// JSON answer, with its escapes — as the model wrote the code: an LLM cannot act on "line 1,
+// column 1790" of a one-line JSON answer, but it can on "line 4 of the code". Lines and columns
+// count from 1 (columns in code points), 0 when not known.
+struct CodePosition {
+  std::string source;  // the decoded code's key in a report's sources (code_source_name())
+  int line = 0;
+  int column = 0;
+  int end_line = 0;
+  int end_column = 0;
+  std::string function;  // the function it is in, when there is one
+};
+
+// The key under which the decoded code of `file` (a JSON answer) is kept among the sources a
+// report quotes from: "answer.json#code".
+std::string code_source_name(std::string_view file);
+
 // One finding of a check, with the span it points at and how to fix it.
 struct Diagnostic {
   std::string rule_id;
@@ -58,6 +75,7 @@ struct Diagnostic {
   SourceLocation end;  // may be unknown; then the span is the single position `begin`
   std::string help;
   std::optional<Fix> fix;
+  std::optional<CodePosition> in_code;  // set when `begin` is in a file that embeds the code
 };
 
 // Thrown by readers and compilers when the input is unusable. The CLI prints
