@@ -69,10 +69,7 @@ class CodeWriter {
  public:
   CodeWriter(const tree::TreeDocument& document, const domain::Domain* domain,
              const CodeWriterOptions& options)
-      : doc_(document),
-        domain_(domain),
-        options_(options),
-        registry_(sim::NodeKindRegistry::builtin()) {}
+      : doc_(document), domain_(domain), options_(options), kinds_(sim::builtin_node_kinds()) {}
 
   std::string write() {
     const tree::BehaviorTree* main = main_tree();
@@ -225,7 +222,8 @@ class CodeWriter {
                           node.category == CategoryTag::condition ||
                           node.category == CategoryTag::none;
     const bool is_api = domain_ != nullptr && api_kind(node).has_value();
-    if (leaf_tag && node.children.empty() && (is_api || registry_.find(node.type) == nullptr))
+    if (leaf_tag && node.children.empty() &&
+        (is_api || kinds_.find_simulated(node.type) == nullptr))
       return Shape::call;
     fail(node.where, "node " + quoted(node.type) +
                          " cannot be written as Code-BT code: only Sequence, Fallback, SubTree, "
@@ -463,8 +461,8 @@ class CodeWriter {
   const tree::TreeDocument& doc_;
   const domain::Domain* domain_;
   const CodeWriterOptions& options_;
-  const sim::NodeKindRegistry registry_;
-  std::set<std::string> taken_;                     // function names and the APIs' Python names
+  const sim::NodeKindRegistry& kinds_;  // a leaf that is a simulated kind is not an API call
+  std::set<std::string> taken_;         // function names and the APIs' Python names
   std::map<std::string, std::string> function_of_;  // tree ID -> function name
   int helper_count_ = 0;
   std::string out_;

@@ -215,7 +215,7 @@ class Compiler {
     info.tree_id = tree_id;
     info.where = node.where;
 
-    if (const NodeKind* kind = registry_.find(node.type); kind && node.type[0] != '@') {
+    if (const NodeKind* kind = registry_.find_simulated(node.type); kind && node.type[0] != '@') {
       check_child_count(node, *kind);
       const int32_t index = new_node(kind, parent, info);
       configure(node, *kind, index, scope);
@@ -233,7 +233,7 @@ class Compiler {
 
   void check_child_count(const tree::Node& node, const NodeKind& kind) {
     const int n = static_cast<int>(node.children.size());
-    if (kind.category == NodeCategory::leaf && n > 0)
+    if (is_leaf(kind.category) && n > 0)
       throw InputError(node.where,
                        fmt::format("`{}` is a leaf and takes no children, has {}", kind.name, n));
     if (kind.category == NodeCategory::decorator && n != 1)
@@ -253,8 +253,8 @@ class Compiler {
   class Configurator final : public ConfigureContext {
    public:
     Configurator(Compiler& c, const tree::Node& node, const NodeKind& kind, int32_t index,
-                 Scope& scope)
-        : c_(c), node_(node), kind_(kind), index_(index), scope_(scope) {}
+                 Scope& scope, BoundCall call = {})
+        : c_(c), node_(node), kind_(kind), index_(index), scope_(scope), call_(call) {}
     const tree::Node& node() const override { return node_; }
     const NodeKind& kind() const override { return kind_; }
     int child_count() const override { return static_cast<int>(node_.children.size()); }
@@ -270,6 +270,8 @@ class Compiler {
       return node_.where;
     }
     int tick_period_ms() const override { return c_.options_.tick_period_ms; }
+    const GroundProblem& problem() const override { return c_.problem_; }
+    BoundCall bound_call() const override { return call_; }
     int32_t blackboard_slot(const std::string& key) override { return c_.slot_in(scope_, key); }
     int32_t value_id(const std::string& literal) override { return c_.intern_value(literal); }
     void set_params(std::vector<int32_t> params) override {
@@ -296,6 +298,7 @@ class Compiler {
     const NodeKind& kind_;
     int32_t index_;
     Scope& scope_;
+    BoundCall call_;
   };
 
   void configure(const tree::Node& node, const NodeKind& kind, int32_t index, Scope& scope) {
@@ -338,7 +341,7 @@ class Compiler {
         cycle += t + " -> ";
       throw InputError(node.where, fmt::format("SubTree recursion: {}{}", cycle, id));
     }
-    const NodeKind* kind = registry_.find("SubTree");
+    const NodeKind* kind = registry_.find_simulated("SubTree");
     NodeInfo info;
     info.type = "SubTree";
     info.label = "SubTree " + id;
@@ -479,21 +482,13 @@ class Compiler {
       if (is_predicate) return problem_.ground_predicate_condition(api, a);
       return problem_.ground_condition(api, a);
     };
-    const NodeKind* kind = registry_.find(is_action ? "@action" : "@condition");
-    std::vector<int32_t> leaf_params;
+    const NodeKind* kind = registry_.find_simulated(is_action ? "@action" : "@condition");
+    ConfigureContext::BoundCall bound;
     if (!dynamic) {
       const int g = ground(args);
       info.ground = g;
       info.label = is_action ? problem_.actions()[g].label : problem_.conditions()[g].label;
-      leaf_params = {g, -1, -1, 0};
-      if (!is_action) {
-        // A condition that tests one literal gets it as a parameter: no formula evaluation.
-        const auto& nodes = problem_.formula_nodes();
-        const FormulaId f = problem_.conditions()[g].formula;
-        if (nodes[f].op == FormulaNode::Op::atom) leaf_params = {g, -1, nodes[f].arg, 0};
-        if (nodes[f].op == FormulaNode::Op::negation && nodes[f + 1].op == FormulaNode::Op::atom)
-          leaf_params = {g, -1, nodes[f + 1].arg, 1};
-      }
+      bound.ground = g;
     } else {
       // Ground every combination of objects the blackboard arguments could name.
       std::vector<std::vector<int>> choices;
@@ -514,20 +509,13 @@ class Compiler {
         shown.push_back(call.arg_slot[i] < 0 ? problem_.object_name(args[i])
                                              : node.find_port((*params)[i].name)->value);
       info.label = fmt::format("{}({})", node.type, fmt::join(shown, ", "));
-      leaf_params = {-1, static_cast<int32_t>(out_.dynamic_calls.size()), -1, 0};
+      bound.dynamic_call = static_cast<int32_t>(out_.dynamic_calls.size());
       out_.dynamic_calls.push_back(std::move(call));
     }
     const int32_t index = new_node(kind, parent, std::move(info));
-    CompiledNode& n = out_.nodes[index];
-    n.params_begin = static_cast<int32_t>(out_.params.size());
-    n.param_count = static_cast<int32_t>(leaf_params.size());
-    out_.params.insert(out_.params.end(), leaf_params.begin(), leaf_params.end());
-    if (is_action) {
-      n.slots_begin = out_.slot_count;
-      n.slot_count = 2;
-      out_.timer_slots.push_back(out_.slot_count);  // slot 0 counts down the duration
-      out_.slot_count += 2;
-    }
+    // The leaf's parameters and memory are the kind's to lay out (leaves.cpp).
+    Configurator ctx(*this, node, *kind, index, scope, bound);
+    kind->configure(ctx);
     finish_children(index, {});
     return index;
   }

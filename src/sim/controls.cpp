@@ -412,7 +412,7 @@ NodeKind control(std::string name, std::string description) {
   kind.category = NodeCategory::control;
   kind.min_children = 1;
   kind.max_children = -1;
-  kind.marks_running_on_tick = true;
+  kind.traits.marks_running_on_tick = true;
   kind.description = std::move(description);
   return kind;
 }
@@ -420,6 +420,10 @@ NodeKind control(std::string name, std::string description) {
 template <int32_t Flags>
 NodeKind sequence_like(std::string name, std::string description) {
   NodeKind kind = control(std::move(name), std::move(description));
+  kind.traits.result = (Flags & kFallback) ? ResultRule::fallback : ResultRule::sequence;
+  kind.traits.memory = (Flags & kMemory) != 0;
+  kind.traits.may_return_running = (Flags & kAsync) != 0;
+  if (Flags & kAsync) kind.formats.v3 = false;
   kind.configure = configure_three_slots;
   kind.tick = seq_tick<Flags>;
   kind.resume = seq_resume<Flags>;
@@ -430,6 +434,8 @@ NodeKind sequence_like(std::string name, std::string description) {
 template <bool Fallback>
 NodeKind reactive(std::string name, std::string description) {
   NodeKind kind = control(std::move(name), std::move(description));
+  kind.traits.result = Fallback ? ResultRule::fallback : ResultRule::sequence;
+  kind.traits.reactive = true;
   kind.configure = configure_two_slots;
   kind.tick = reactive_tick<Fallback>;
   kind.resume = reactive_resume<Fallback>;
@@ -437,12 +443,63 @@ NodeKind reactive(std::string name, std::string description) {
   return kind;
 }
 
+PortSpec threshold_port(std::string name, std::string default_value, std::string description) {
+  return {.name = std::move(name),
+          .type = PortType::integer,
+          .direction = PortDirection::input,
+          .required = false,
+          .default_value = std::move(default_value),
+          .description = std::move(description)};
+}
+
+// Kinds of BT.CPP 4.10 that the verifier checks but the simulator does not run.
+void register_unsimulated_controls(NodeKindRegistry& registry) {
+  NodeKind try_catch =
+      control("TryCatch",
+              "ticks its children but the last like a Sequence; if one fails, ticks "
+              "the last (the catch) and returns FAILURE");
+  try_catch.min_children = 2;
+  try_catch.ports = {{.name = "catch_on_halt",
+                      .type = PortType::boolean,
+                      .direction = PortDirection::input,
+                      .required = false,
+                      .default_value = "",
+                      .description = "also run the catch child when halted"}};
+  try_catch.formats.v3 = false;
+  registry.add(try_catch);
+
+  // Switch2..Switch6: `variable`, case_1..case_N, exactly N+1 children (the last the default).
+  for (int cases = 2; cases <= 6; ++cases) {
+    NodeKind switch_node = control(
+        fmt::format("Switch{}", cases),
+        fmt::format("ticks the child of the first case_i equal to `variable`, else child {}",
+                    cases + 1));
+    switch_node.min_children = switch_node.max_children = cases + 1;
+    switch_node.ports.push_back({.name = "variable",
+                                 .type = PortType::text,
+                                 .direction = PortDirection::input,
+                                 .required = true,
+                                 .default_value = "",
+                                 .description = "the value compared with the cases"});
+    for (int i = 1; i <= cases; ++i)
+      switch_node.ports.push_back({.name = fmt::format("case_{}", i),
+                                   .type = PortType::text,
+                                   .direction = PortDirection::input,
+                                   .required = false,
+                                   .default_value = "",
+                                   .description = fmt::format("the value of child {}", i)});
+    registry.add(switch_node);
+  }
+}
+
 }  // namespace
 
 void register_control_nodes(NodeKindRegistry& registry) {
   registry.add(sequence_like<0>("Sequence", "ticks children in order until one fails"));
-  registry.add(sequence_like<kMemory>(
-      "SequenceWithMemory", "a Sequence that resumes at the failed child instead of restarting"));
+  NodeKind with_memory = sequence_like<kMemory>(
+      "SequenceWithMemory", "a Sequence that resumes at the failed child instead of restarting");
+  with_memory.formats.v3_names = {{"SequenceStar", "`SequenceStar` is the format-3 name", true}};
+  registry.add(with_memory);
   registry.add(sequence_like<kAsync>(
       "AsyncSequence", "a Sequence that yields (RUNNING) after each synchronous child"));
   registry.add(sequence_like<kFallback>("Fallback", "ticks children in order until one succeeds"));
@@ -454,10 +511,11 @@ void register_control_nodes(NodeKindRegistry& registry) {
                               "a Fallback that re-ticks its children from the first every tick"));
 
   NodeKind parallel = control("Parallel", "ticks all children; thresholds decide the result");
-  parallel.ports = {{"success_count", PortType::integer, false, "-1",
-                     "successes needed (negative: relative to the child count)", false},
-                    {"failure_count", PortType::integer, false, "1",
-                     "failures that make it fail (negative: relative to the child count)", false}};
+  parallel.ports = {
+      threshold_port("success_count", "-1",
+                     "successes needed (negative: relative to the child count)"),
+      threshold_port("failure_count", "1",
+                     "failures that make it fail (negative: relative to the child count)")};
   parallel.configure = configure_parallel;
   parallel.tick = parallel_tick;
   parallel.resume = parallel_resume;
@@ -465,9 +523,9 @@ void register_control_nodes(NodeKindRegistry& registry) {
   registry.add(parallel);
 
   NodeKind parallel_all = control("ParallelAll", "ticks all children until all have finished");
-  parallel_all.ports = {{"max_failures", PortType::integer, false, "1",
-                         "failures that make it fail (negative: relative to the child count)",
-                         false}};
+  parallel_all.ports = {threshold_port(
+      "max_failures", "1", "failures that make it fail (negative: relative to the child count)")};
+  parallel_all.formats.v3 = false;
   parallel_all.configure = configure_parallel_all;
   parallel_all.tick = parallel_all_tick;
   parallel_all.resume = parallel_all_resume;
@@ -492,6 +550,8 @@ void register_control_nodes(NodeKindRegistry& registry) {
   while_do_else.resume = while_do_else_resume;
   while_do_else.halt = while_do_else_halt;
   registry.add(while_do_else);
+
+  register_unsimulated_controls(registry);
 }
 
 }  // namespace btcheck::sim

@@ -211,7 +211,7 @@ NodeKind decorator(std::string name, Step (*resume)(NodeContext&, Status),
   kind.category = NodeCategory::decorator;
   kind.min_children = 1;
   kind.max_children = 1;
-  kind.marks_running_on_tick = true;
+  kind.traits.marks_running_on_tick = true;
   kind.tick = tick_only_child;
   kind.resume = resume;
   kind.halt = halt_child;
@@ -219,22 +219,106 @@ NodeKind decorator(std::string name, Step (*resume)(NodeContext&, Status),
   return kind;
 }
 
+PortSpec input_port(std::string name, PortType type, bool required, std::string default_value,
+                    std::string description) {
+  return {.name = std::move(name),
+          .type = type,
+          .direction = PortDirection::input,
+          .required = required,
+          .default_value = std::move(default_value),
+          .description = std::move(description)};
+}
+
+// A decorator of BT.CPP that the verifier checks but the simulator does not run.
+NodeKind unsimulated_decorator(std::string name, std::string description,
+                               std::vector<PortSpec> ports) {
+  NodeKind kind;
+  kind.name = std::move(name);
+  kind.category = NodeCategory::decorator;
+  kind.min_children = 1;
+  kind.max_children = 1;
+  kind.description = std::move(description);
+  kind.ports = std::move(ports);
+  kind.formats.v3 = false;
+  return kind;
+}
+
+void register_unsimulated_decorators(NodeKindRegistry& registry) {
+  registry.add(unsimulated_decorator(
+      "Precondition", "ticks its child while the script `if` holds, else returns `else`",
+      {input_port("if", PortType::text, true, "", "a script condition"),
+       input_port("else", PortType::status, false, "", "the status when `if` is false")}));
+  registry.add(unsimulated_decorator(
+      "SkipUnlessUpdated", "ticks its child only when the entry `entry` was updated, else SKIPPED",
+      {input_port("entry", PortType::key, true, "", "the entry watched")}));
+  NodeKind wait = unsimulated_decorator(
+      "WaitValueUpdate", "RUNNING until the entry `entry` is updated, then ticks its child",
+      {input_port("entry", PortType::key, true, "", "the entry watched")});
+  wait.traits.may_return_running = true;
+  registry.add(wait);
+  for (const char* type : {"Int", "Double", "String", "Bool"}) {
+    NodeKind loop = unsimulated_decorator(
+        fmt::format("Loop{}", type),
+        "pops each element of `queue` into `value` and ticks its child with it",
+        {input_port("queue", PortType::text, true, "", "the elements (a list or an entry)"),
+         input_port("if_empty", PortType::status, false, "", "the status of an empty queue")});
+    loop.ports.push_back({.name = "value",
+                          .type = PortType::text,
+                          .direction = PortDirection::output,
+                          .required = false,
+                          .default_value = "",
+                          .description = "the current element"});
+    registry.add(loop);
+  }
+  // Format 3 only (docs/bt-semantics.md section 5: not registered in 4.10).
+  for (const char* type : {"Int", "Double", "String", "Bool"}) {
+    NodeKind check = unsimulated_decorator(
+        fmt::format("BlackboardCheck{}", type),
+        "ticks its child when `value_A` equals `value_B`, else returns `return_on_mismatch`",
+        {input_port("value_A", PortType::text, true, "", "the first value"),
+         input_port("value_B", PortType::text, true, "", "the second value"),
+         input_port("return_on_mismatch", PortType::status, false, "",
+                    "the status when they differ")});
+    check.formats = {.v3 = true,
+                     .v4 = false,
+                     .v3_names = {},
+                     .v4_instead = "Precondition",
+                     .why_not_v4 = "the BlackboardCheck nodes were removed in BT.CPP 4"};
+    registry.add(check);
+  }
+}
+
 }  // namespace
 
 void register_decorator_nodes(NodeKindRegistry& registry) {
-  registry.add(decorator("Inverter", map_resume<Status::failure, Status::success>,
-                         "swaps SUCCESS and FAILURE"));
-  registry.add(decorator("ForceSuccess", map_resume<Status::success, Status::success>,
-                         "a finished child's result becomes SUCCESS"));
-  registry.add(decorator("ForceFailure", map_resume<Status::failure, Status::failure>,
-                         "a finished child's result becomes FAILURE"));
-  registry.add(decorator("KeepRunningUntilFailure", keep_running_resume,
-                         "RUNNING while the child succeeds; FAILURE when it fails"));
-  registry.add(decorator("SubTree", subtree_resume, "runs another BehaviorTree"));
+  NodeKind inverter = decorator("Inverter", map_resume<Status::failure, Status::success>,
+                                "swaps SUCCESS and FAILURE");
+  inverter.traits.result = ResultRule::inverts_child;
+  registry.add(inverter);
+  NodeKind force_success = decorator("ForceSuccess", map_resume<Status::success, Status::success>,
+                                     "a finished child's result becomes SUCCESS");
+  force_success.traits.result = ResultRule::always_success;
+  registry.add(force_success);
+  NodeKind force_failure = decorator("ForceFailure", map_resume<Status::failure, Status::failure>,
+                                     "a finished child's result becomes FAILURE");
+  force_failure.traits.result = ResultRule::always_failure;
+  registry.add(force_failure);
+  NodeKind keep_running = decorator("KeepRunningUntilFailure", keep_running_resume,
+                                    "RUNNING while the child succeeds; FAILURE when it fails");
+  keep_running.traits.may_return_running = true;
+  registry.add(keep_running);
+
+  // Written without children: the compiler expands the tree it names as its one child.
+  NodeKind subtree = decorator("SubTree", subtree_resume, "runs another BehaviorTree");
+  subtree.category = NodeCategory::subtree;
+  subtree.min_children = subtree.max_children = 0;
+  subtree.formats.v3_names = {
+      {"SubTreePlus", "`SubTreePlus` is the format-3 name (use `_autoremap`)", true}};
+  registry.add(subtree);
 
   NodeKind repeat = decorator("Repeat", loop_resume<false>,
                               "repeats a successful child `num_cycles` times (-1: forever)");
-  repeat.ports = {{"num_cycles", PortType::integer, true, "", "cycles (-1: forever)", false}};
+  repeat.ports = {input_port("num_cycles", PortType::integer, true, "", "cycles (-1: forever)")};
   repeat.configure = configure_loop<false>;
   repeat.tick = loop_tick<false>;
   repeat.halt = loop_halt;
@@ -242,7 +326,12 @@ void register_decorator_nodes(NodeKindRegistry& registry) {
 
   NodeKind retry = decorator("RetryUntilSuccessful", loop_resume<true>,
                              "ticks a failing child again, up to `num_attempts` times");
-  retry.ports = {{"num_attempts", PortType::integer, true, "", "attempts (-1: forever)", false}};
+  retry.ports = {input_port("num_attempts", PortType::integer, true, "", "attempts (-1: forever)")};
+  // Format 3 registered the typo besides the correct name, which its writer keeps.
+  retry.formats.v3_names = {{"RetryUntilSuccesful",
+                             "`RetryUntilSuccesful` is format 3's misspelt name; BT.CPP 4 "
+                             "registers only the correct spelling",
+                             false}};
   retry.configure = configure_loop<true>;
   retry.tick = loop_tick<true>;
   retry.halt = loop_halt;
@@ -251,16 +340,18 @@ void register_decorator_nodes(NodeKindRegistry& registry) {
   NodeKind run_once = decorator("RunOnce", run_once_resume,
                                 "ticks its child until it finishes once, then returns SKIPPED (or "
                                 "the same result, with then_skip=false)");
-  run_once.ports = {{"then_skip", PortType::boolean, false, "true",
-                     "after the first run: SKIPPED (true) or the first result (false)", false}};
+  run_once.ports = {input_port("then_skip", PortType::boolean, false, "true",
+                               "after the first run: SKIPPED (true) or the first result (false)")};
+  run_once.formats.v3 = false;
   run_once.configure = configure_run_once;
-  run_once.marks_running_on_tick = false;
+  run_once.traits.marks_running_on_tick = false;
   run_once.tick = run_once_tick;
   registry.add(run_once);
 
   NodeKind timeout = decorator("Timeout", timer_decorator_resume,
                                "halts a child still RUNNING after `msec` and fails");
-  timeout.ports = {{"msec", PortType::integer, true, "", "milliseconds allowed", false}};
+  timeout.ports = {
+      input_port("msec", PortType::unsigned_integer, true, "", "milliseconds allowed")};
   timeout.configure = configure_timer_decorator<kMsec>;
   timeout.tick = timeout_tick;
   timeout.halt = timer_decorator_halt;
@@ -268,36 +359,15 @@ void register_decorator_nodes(NodeKindRegistry& registry) {
 
   NodeKind delay =
       decorator("Delay", timer_decorator_resume, "waits `delay_msec`, then ticks its child");
-  delay.ports = {{"delay_msec", PortType::integer, true, "", "milliseconds to wait", false}};
+  delay.ports = {
+      input_port("delay_msec", PortType::unsigned_integer, true, "", "milliseconds to wait")};
+  delay.traits.may_return_running = true;
   delay.configure = configure_timer_decorator<kDelayMsec>;
   delay.tick = delay_tick;
   delay.halt = timer_decorator_halt;
   registry.add(delay);
-}
 
-NodeKindRegistry NodeKindRegistry::builtin() {
-  NodeKindRegistry registry;
-  register_control_nodes(registry);
-  register_decorator_nodes(registry);
-  register_leaf_nodes(registry);
-  return registry;
-}
-
-void NodeKindRegistry::add(NodeKind kind) {
-  std::string name = kind.name;
-  kinds_[name] = std::make_shared<const NodeKind>(std::move(kind));
-}
-
-const NodeKind* NodeKindRegistry::find(const std::string& name) const {
-  auto it = kinds_.find(name);
-  return it == kinds_.end() ? nullptr : it->second.get();
-}
-
-std::vector<std::string> NodeKindRegistry::names() const {
-  std::vector<std::string> out;
-  for (const auto& [name, kind] : kinds_)
-    if (name[0] != '@') out.push_back(name);
-  return out;
+  register_unsimulated_decorators(registry);
 }
 
 }  // namespace btcheck::sim

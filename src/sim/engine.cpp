@@ -99,8 +99,14 @@ Step Engine::tick_node(int32_t node) {
   NodeContext ctx(*this, node);
   const NodeKind* kind = nodes_[node].kind;
   const Step step = kind->tick(ctx);
-  if (kind->marks_running_on_tick) status_[node] = static_cast<int8_t>(Status::running);
+  if (kind->traits.marks_running_on_tick) status_[node] = static_cast<int8_t>(Status::running);
   return step;
+}
+
+std::string Engine::describe_pending_choice(int32_t option) {
+  const int32_t node = stack_top();
+  NodeContext ctx(*this, node);
+  return nodes_[node].kind->describe_choice(ctx, option);
 }
 
 EngineStop Engine::run() {

@@ -137,12 +137,11 @@ class Explorer {
   // Runs from `c` until a fork or the end of the run. `ticks` counts tickOnce calls.
   Stop advance(Config& c, int& ticks, CycleDetector& cycles) {
     engine_.attach(c);
-    int32_t* misc = engine_.misc();
     const GroundProblem& problem = engine_.problem();
     for (;;) {
-      if (misc[kFinished] != 0) {
+      if (engine_.run_finished()) {
         Stop stop;
-        stop.root_status = static_cast<Status>(misc[kFinished]);
+        stop.root_status = engine_.final_status();
         if (stop.root_status == Status::failure) {
           stop.verdict = Verdict::bad_logic;
           return stop;
@@ -161,11 +160,11 @@ class Explorer {
             return stop;
         }
       }
-      if (misc[kPhase] == 1) {
+      if (engine_.events_pending()) {
         int32_t enabled = 0;
         for (std::size_t e = 0; e < problem.events().size(); ++e) {
           const GroundEvent& event = problem.events()[e];
-          if (engine_.event_counts()[e] >= event.max_occurrences) continue;
+          if (engine_.event_count(e) >= event.max_occurrences) continue;
           AtomId unknown = -1;
           const Truth t = engine_.evaluate(event.guard, &unknown);
           if (t == Truth::unknown) {
@@ -182,7 +181,7 @@ class Explorer {
           stop.value = enabled + 1;
           return stop;
         }
-        misc[kPhase] = 0;
+        engine_.set_events_pending(false);
       }
       ++stats_.root_ticks;
       const EngineStop s = engine_.run();
@@ -208,11 +207,10 @@ class Explorer {
         case EngineStop::Kind::root_returned:
           break;
       }
-      const bool woken = misc[kWakeUp] != 0;
-      misc[kWakeUp] = 0;
+      const bool woken = engine_.take_wake_up();
       if (s.status != Status::running) {
         // The root finished: BT.CPP resets the root's status; the run is over.
-        misc[kFinished] = static_cast<int32_t>(s.status);
+        engine_.finish_run(s.status);
         engine_.reset_status(tree_.root);
         continue;
       }
@@ -225,7 +223,7 @@ class Explorer {
           return stop;
         }
         engine_.advance_clock();
-        if (!problem.events().empty()) misc[kPhase] = 1;
+        if (!problem.events().empty()) engine_.set_events_pending(true);
       }
       // Ticks are numbered from 1: a configuration between two tickOnces belongs to the one
       // that just ended, one between two root ticks of a tickOnce to the one under way.
@@ -243,27 +241,17 @@ class Explorer {
   // Makes option `option` of the fork `stop` (at configuration c) happen.
   void apply(Config& c, const Stop& stop, int32_t option, std::string* description = nullptr) {
     engine_.attach(c);
-    int32_t* misc = engine_.misc();
     const GroundProblem& problem = engine_.problem();
     switch (stop.kind) {
       case Stop::Kind::split:
         engine_.assign(stop.value, option);
         break;
       case Stop::Kind::choose:
-        misc[kPendingChoice] = option;
-        if (description) {
-          // The action waiting for the choice is at the top of the engine's stack, and it
-          // keeps the ground action it calls in its slot 1 (see leaves.cpp).
-          const int32_t leaf = engine_.stack_top();
-          const NodeInfo& info = tree_.info[leaf];
-          const GroundAction& action = problem.actions()[engine_.slots(leaf)[1] - 1];
-          *description = option == 0 ? fmt::format("`{}` succeeds", info.label)
-                                     : fmt::format("`{}` fails with outcome `{}`", info.label,
-                                                   action.failure_outcomes[option - 1].name);
-        }
+        engine_.set_pending_choice(option);
+        if (description) *description = engine_.describe_pending_choice(option);
         break;
       case Stop::Kind::events: {
-        misc[kPhase] = 0;
+        engine_.set_events_pending(false);
         if (option == 0) {
           if (description) *description = "no event";
           break;
@@ -271,11 +259,11 @@ class Explorer {
         int32_t seen = 0;
         for (std::size_t e = 0; e < problem.events().size(); ++e) {
           const GroundEvent& event = problem.events()[e];
-          if (engine_.event_counts()[e] >= event.max_occurrences) continue;
+          if (engine_.event_count(e) >= event.max_occurrences) continue;
           AtomId unknown = -1;
           if (engine_.evaluate(event.guard, &unknown) != Truth::true_) continue;
           if (++seen == option) {
-            ++engine_.event_counts()[e];
+            engine_.count_event(e);
             if (description) *description = fmt::format("event `{}`", event.label);
             if (engine_.explaining()) engine_.observer->on_outcome(-1, event.label);
             engine_.apply_effects(-1, event.effects);

@@ -143,6 +143,40 @@ Step action_tick(NodeContext& ctx) {
   return Step::finish(Status::failure);
 }
 
+// The outcome the environment chooses for an action at a Step::choose (slot 1 names it).
+std::string describe_action_outcome(NodeContext& ctx, int32_t option) {
+  const std::string& label = ctx.engine().tree().info[ctx.node()].label;
+  const GroundAction& action = ctx.engine().problem().actions()[ctx.slots()[1] - 1];
+  if (option == 0) return fmt::format("`{}` succeeds", label);
+  return fmt::format("`{}` fails with outcome `{}`", label,
+                     action.failure_outcomes[option - 1].name);
+}
+
+// Domain leaves get the call the compiler bound them to (see the parameters above).
+void configure_action(ConfigureContext& ctx) {
+  const ConfigureContext::BoundCall call = ctx.bound_call();
+  ctx.set_params({call.ground, call.dynamic_call, -1, 0});
+  ctx.declare_slots(2, {0});  // slot 0 counts down the duration
+}
+
+void configure_condition(ConfigureContext& ctx) {
+  const ConfigureContext::BoundCall call = ctx.bound_call();
+  if (call.ground < 0) {
+    ctx.set_params({-1, call.dynamic_call, -1, 0});
+    return;
+  }
+  // A condition that tests one literal gets it as a parameter: no formula evaluation.
+  const auto& nodes = ctx.problem().formula_nodes();
+  const FormulaId f = ctx.problem().conditions()[call.ground].formula;
+  if (nodes[f].op == FormulaNode::Op::atom) {
+    ctx.set_params({call.ground, -1, nodes[f].arg, 0});
+  } else if (nodes[f].op == FormulaNode::Op::negation && nodes[f + 1].op == FormulaNode::Op::atom) {
+    ctx.set_params({call.ground, -1, nodes[f + 1].arg, 1});
+  } else {
+    ctx.set_params({call.ground, -1, -1, 0});
+  }
+}
+
 void action_halt(NodeContext& ctx) {
   // Halting a running action applies none of its effects.
   ctx.slots()[0] = 0;
@@ -153,10 +187,10 @@ Step no_resume(NodeContext&, Status) {
   return Step::finish(Status::failure);
 }
 
-Step always_success(NodeContext&) {
+Step always_success_tick(NodeContext&) {
   return Step::finish(Status::success);
 }
-Step always_failure(NodeContext&) {
+Step always_failure_tick(NodeContext&) {
   return Step::finish(Status::failure);
 }
 
@@ -229,40 +263,89 @@ Step unset_blackboard_tick(NodeContext& ctx) {
 NodeKind leaf(std::string name, Step (*tick)(NodeContext&), std::string description) {
   NodeKind kind;
   kind.name = std::move(name);
-  kind.category = NodeCategory::leaf;
+  kind.category = NodeCategory::action;
   kind.tick = tick;
   kind.resume = no_resume;
   kind.description = std::move(description);
   return kind;
 }
 
+PortSpec port(std::string name, PortType type, PortDirection direction, std::string description) {
+  return {.name = std::move(name),
+          .type = type,
+          .direction = direction,
+          .required = true,
+          .default_value = "",
+          .description = std::move(description)};
+}
+
+// Leaves of BT.CPP 4.10 that the verifier checks but the simulator does not run.
+void register_unsimulated_leaves(NodeKindRegistry& registry) {
+  const auto unsimulated = [&](std::string name, NodeCategory category, std::string description,
+                               PortSpec only_port) {
+    NodeKind kind;
+    kind.name = std::move(name);
+    kind.category = category;
+    kind.description = std::move(description);
+    kind.ports = {std::move(only_port)};
+    kind.formats.v3 = false;
+    registry.add(std::move(kind));
+  };
+  unsimulated("Script", NodeCategory::action, "runs the script `code`, then returns SUCCESS",
+              port("code", PortType::text, PortDirection::input, "the script"));
+  unsimulated("ScriptCondition", NodeCategory::condition,
+              "SUCCESS when the script `code` is true, else FAILURE",
+              port("code", PortType::text, PortDirection::input, "the script"));
+  unsimulated("WasEntryUpdated", NodeCategory::condition,
+              "SUCCESS when the entry `entry` was updated since the last tick",
+              port("entry", PortType::key, PortDirection::input, "the entry watched"));
+}
+
 }  // namespace
 
 void register_leaf_nodes(NodeKindRegistry& registry) {
   NodeKind action = leaf("@action", action_tick, "an action of the domain");
+  action.configure = configure_action;
   action.halt = action_halt;
+  action.describe_choice = describe_action_outcome;
   registry.add(action);
-  registry.add(leaf("@condition", condition_tick, "a condition of the domain"));
-  registry.add(leaf("AlwaysSuccess", always_success, "returns SUCCESS"));
-  registry.add(leaf("AlwaysFailure", always_failure, "returns FAILURE"));
+  NodeKind condition = leaf("@condition", condition_tick, "a condition of the domain");
+  condition.category = NodeCategory::condition;
+  condition.configure = configure_condition;
+  registry.add(condition);
+
+  NodeKind always_success = leaf("AlwaysSuccess", always_success_tick, "returns SUCCESS");
+  always_success.traits.result = ResultRule::always_success;
+  registry.add(always_success);
+  NodeKind always_failure = leaf("AlwaysFailure", always_failure_tick, "returns FAILURE");
+  always_failure.traits.result = ResultRule::always_failure;
+  registry.add(always_failure);
 
   NodeKind sleep = leaf("Sleep", sleep_tick, "RUNNING for `msec` milliseconds, then SUCCESS");
-  sleep.ports = {{"msec", PortType::integer, true, "", "milliseconds to wait", false}};
+  sleep.ports = {
+      port("msec", PortType::unsigned_integer, PortDirection::input, "milliseconds to wait")};
+  sleep.traits.result = ResultRule::always_success;
+  sleep.traits.may_return_running = true;
   sleep.configure = configure_sleep;
   sleep.halt = sleep_halt;
   registry.add(sleep);
 
   NodeKind set = leaf("SetBlackboard", set_blackboard_tick,
                       "writes `value` (a literal or {key}) into the entry `output_key`");
-  set.ports = {{"value", PortType::string, true, "", "the value to write", false},
-               {"output_key", PortType::key, true, "", "the entry to write", true}};
+  set.ports = {port("value", PortType::text, PortDirection::input, "the value to write"),
+               port("output_key", PortType::key, PortDirection::inout, "the entry to write")};
+  set.traits.result = ResultRule::always_success;
   set.configure = configure_set_blackboard;
   registry.add(set);
 
   NodeKind unset = leaf("UnsetBlackboard", unset_blackboard_tick, "removes the entry `key`");
-  unset.ports = {{"key", PortType::key, true, "", "the entry to remove", false}};
+  unset.ports = {port("key", PortType::key, PortDirection::input, "the entry to remove")};
+  unset.traits.result = ResultRule::always_success;
+  unset.formats.v3 = false;
   unset.configure = configure_unset_blackboard;
   registry.add(unset);
+
+  register_unsimulated_leaves(registry);
 }
 
 }  // namespace btcheck::sim

@@ -33,7 +33,6 @@ Status TickRunner::tick(bool exactly_once) {
   Recorder recorder(returned_);
   engine_.observer = &recorder;
   engine_.attach(config_);
-  int32_t* misc = engine_.misc();
   Status status = Status::idle;
   for (int guard = 0;; ++guard) {
     if (guard > 1000000) throw std::runtime_error("tickOnce does not return (wake-up loop)");
@@ -51,14 +50,13 @@ Status TickRunner::tick(bool exactly_once) {
         choice = choices_.front();
         choices_.erase(choices_.begin());
       }
-      misc[kPendingChoice] = choice;
+      engine_.set_pending_choice(choice);
       stop = engine_.run();
     }
     status = stop.status;
     // BT.CPP's wake-up signal is a latched flag, cleared only when tickOnce waits on it: a
     // signal from a tick that ended the tree (or from tickExactlyOnce) stays set.
-    if (status != Status::running || exactly_once || misc[kWakeUp] == 0) break;
-    misc[kWakeUp] = 0;
+    if (status != Status::running || exactly_once || !engine_.take_wake_up()) break;
   }
   // tickRoot resets the root after SUCCESS or FAILURE; a SKIPPED root keeps its status.
   if (status == Status::success || status == Status::failure) engine_.reset_status(tree_.root);
@@ -107,7 +105,7 @@ void TickRunner::fire_event(const std::string& label) {
   const auto& events = engine_.problem().events();
   for (std::size_t e = 0; e < events.size(); ++e)
     if (events[e].label == label) {
-      ++engine_.event_counts()[e];
+      engine_.count_event(e);
       engine_.apply_effects(-1, events[e].effects);
       return;
     }

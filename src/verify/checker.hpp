@@ -6,14 +6,14 @@
 #include <string>
 #include <vector>
 
+#include "btcheck/sim/node_kind.hpp"
 #include "btcheck/verify/verify.hpp"
-#include "verify/builtin_nodes.hpp"
 
 namespace btcheck::verify::detail {
 
 // What a node's type resolves to, most specific first: built-in, node model, domain API.
 struct ResolvedNode {
-  const BuiltinNode* builtin = nullptr;
+  const sim::NodeKind* builtin = nullptr;  // a built-in kind of the file's format
   const tree::NodeModel* model = nullptr;
   const domain::Action* action = nullptr;
   const domain::Condition* condition = nullptr;

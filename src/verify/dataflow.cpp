@@ -87,9 +87,7 @@ class Flow {
     for (const tree::Port& port : node.ports) {
       const std::string key = blackboard_key_of(port.value);
       if (r.builtin) {
-        const BuiltinPort* spec = nullptr;
-        for (const BuiltinPort& p : r.builtin->ports)
-          if (p.name == port.name) spec = &p;
+        const sim::PortSpec* spec = r.builtin->find_port(port.name);
         if (!spec) continue;
         if (node.type == "SetBlackboard" && port.name == "output_key") {
           if (key.empty()) add(node, port, port.value, true);  // the literal is the key's name
@@ -100,7 +98,7 @@ class Flow {
             add(node, port, std::move(assigned), true);
           continue;
         }
-        if (!key.empty() && spec->type != ValueType::key) add(node, port, key, spec->output);
+        if (!key.empty() && spec->type != sim::PortType::key) add(node, port, key, spec->writes());
       } else if (r.model) {
         const tree::PortModel* spec = nullptr;
         for (const tree::PortModel& p : r.model->ports)

@@ -2,6 +2,7 @@
 // BT006 and BT017 (ports), BT007 (Parallel thresholds), BT008 (category tag), BT019 (Reactive
 // controls), BT020 (dead children), BT022 (depth), BT024-BT026 (domain APIs and objects).
 #include <algorithm>
+#include <array>
 #include <map>
 #include <optional>
 #include <set>
@@ -14,64 +15,57 @@
 namespace btcheck::verify::detail {
 namespace {
 
+using sim::NodeCategory;
+using sim::NodeKind;
+using sim::PortSpec;
+using sim::PortType;
+using sim::ResultRule;
 using tree::CategoryTag;
 using tree::Node;
 
 constexpr int kMaxSubtreeFollow = 64;  // how deep outcome analyses follow SubTree nodes
 
-std::string_view class_name(NodeClass c) {
-  switch (c) {
-    case NodeClass::control:
-      return "control";
-    case NodeClass::decorator:
-      return "decorator";
-    case NodeClass::action:
-      return "action";
-    case NodeClass::condition:
-      return "condition";
-    case NodeClass::subtree:
-      return "subtree";
-  }
-  return "node";
+std::string_view class_name(NodeCategory c) {
+  return sim::to_string(c);
 }
 
-std::optional<NodeClass> class_of_tag(CategoryTag tag) {
+std::optional<NodeCategory> class_of_tag(CategoryTag tag) {
   switch (tag) {
     case CategoryTag::action:
-      return NodeClass::action;
+      return NodeCategory::action;
     case CategoryTag::condition:
-      return NodeClass::condition;
+      return NodeCategory::condition;
     case CategoryTag::control:
-      return NodeClass::control;
+      return NodeCategory::control;
     case CategoryTag::decorator:
-      return NodeClass::decorator;
+      return NodeCategory::decorator;
     case CategoryTag::subtree:
-      return NodeClass::subtree;
+      return NodeCategory::subtree;
     case CategoryTag::none:
       return std::nullopt;
   }
   return std::nullopt;
 }
 
-std::optional<NodeClass> class_of_model(const tree::NodeModel& model) {
-  if (model.category == "Action") return NodeClass::action;
-  if (model.category == "Condition") return NodeClass::condition;
-  if (model.category == "Control") return NodeClass::control;
-  if (model.category == "Decorator") return NodeClass::decorator;
-  if (model.category == "SubTree") return NodeClass::subtree;
+std::optional<NodeCategory> class_of_model(const tree::NodeModel& model) {
+  if (model.category == "Action") return NodeCategory::action;
+  if (model.category == "Condition") return NodeCategory::condition;
+  if (model.category == "Control") return NodeCategory::control;
+  if (model.category == "Decorator") return NodeCategory::decorator;
+  if (model.category == "SubTree") return NodeCategory::subtree;
   return std::nullopt;
 }
 
-std::optional<NodeClass> class_of(const ResolvedNode& r) {
-  if (r.builtin) return r.builtin->node_class;
-  if (r.action) return NodeClass::action;
-  if (r.condition || r.predicate) return NodeClass::condition;
+std::optional<NodeCategory> class_of(const ResolvedNode& r) {
+  if (r.builtin) return r.builtin->category;
+  if (r.action) return NodeCategory::action;
+  if (r.condition || r.predicate) return NodeCategory::condition;
   if (r.model) return class_of_model(*r.model);
   return std::nullopt;
 }
 
 // The value type of a <TreeNodesModel> port type name, for conversion checks.
-ValueType value_type_of_model(std::string_view type) {
+PortType value_type_of_model(std::string_view type) {
   for (std::string_view prefix : {"std::", "chrono::"})
     if (type.starts_with(prefix)) type.remove_prefix(prefix.size());
   if (type.starts_with("chrono::")) type.remove_prefix(8);
@@ -81,12 +75,12 @@ ValueType value_type_of_model(std::string_view type) {
   static const std::set<std::string_view> naturals{
       "unsigned", "unsigned int", "unsigned long", "size_t", "uint8_t", "uint16_t",      "uint32_t",
       "uint64_t", "uint8",        "uint16",        "uint32", "uint64",  "unsigned short"};
-  if (integers.count(type) != 0) return ValueType::integer;
-  if (naturals.count(type) != 0) return ValueType::unsigned_integer;
-  if (type == "double" || type == "float") return ValueType::number;
-  if (type == "bool") return ValueType::boolean;
-  if (type == "NodeStatus" || type == "BT::NodeStatus") return ValueType::status;
-  return ValueType::text;
+  if (integers.count(type) != 0) return PortType::integer;
+  if (naturals.count(type) != 0) return PortType::unsigned_integer;
+  if (type == "double" || type == "float") return PortType::number;
+  if (type == "bool") return PortType::boolean;
+  if (type == "NodeStatus" || type == "BT::NodeStatus") return PortType::status;
+  return PortType::text;
 }
 
 std::string with_article(std::string_view noun) {
@@ -118,12 +112,40 @@ bool has_script_conditions(const Node& node) {
   return false;
 }
 
-bool is_sequence_like(std::string_view type) {
-  return type == "Sequence" || type == "SequenceWithMemory" || type == "ReactiveSequence" ||
-         type == "AsyncSequence";
+// Attributes BT.CPP 4 accepts on every node (scripting pre/post conditions, Groot metadata).
+bool is_reserved_attribute(std::string_view name) {
+  static constexpr std::array<std::string_view, 11> reserved{
+      "_skipIf",   "_successIf", "_failureIf",   "_while", "_onSuccess", "_onFailure",
+      "_onHalted", "_post",      "_description", "_uid",   "_fullpath"};
+  return std::find(reserved.begin(), reserved.end(), name) != reserved.end();
 }
-bool is_fallback_like(std::string_view type) {
-  return type == "Fallback" || type == "ReactiveFallback" || type == "AsyncFallback";
+
+// "SequenceStar" in a format-4 file and the like: the other format's name of a kind, or a
+// kind format 4 dropped, and what to write instead.
+struct OtherFormatName {
+  std::string_view instead;
+  std::string_view why;
+};
+
+std::optional<OtherFormatName> other_format_name(std::string_view type, bool v3_file) {
+  // A BT.CPP 2 name that no format of the manifest has.
+  if (type == "FallbackStar")
+    return OtherFormatName{"Fallback", "`FallbackStar` was removed in BT.CPP 3"};
+  if (v3_file) return std::nullopt;
+  for (const auto& kind : sim::builtin_node_kinds().kinds()) {
+    for (const sim::V3Name& v3 : kind->formats.v3_names)
+      if (v3.name == type) return OtherFormatName{kind->name, v3.why_not_v4};
+    if (kind->name == type && !kind->formats.v4 && !kind->formats.v4_instead.empty())
+      return OtherFormatName{kind->formats.v4_instead, kind->formats.why_not_v4};
+  }
+  return std::nullopt;
+}
+
+bool is_sequence_like(const NodeKind& kind) {
+  return kind.traits.result == ResultRule::sequence;
+}
+bool is_fallback_like(const NodeKind& kind) {
+  return kind.traits.result == ResultRule::fallback;
 }
 
 class NodeChecks {
@@ -152,7 +174,7 @@ class NodeChecks {
   }
 
   void check(const Node& node) {
-    if (const OtherFormatName* other = other_format_name(node.type, c_.v3())) {
+    if (const std::optional<OtherFormatName> other = other_format_name(node.type, c_.v3())) {
       c_.add(
           "BT002", Severity::error, node.where,
           fmt::format("{} is not a node type of BehaviorTree.CPP {}: {}", ticked(node.type),
@@ -168,7 +190,7 @@ class NodeChecks {
     }
     if (c_.options().domain && !r.builtin && !is_leaf_api && r.model) {
       const auto cls = class_of_model(*r.model);
-      if (cls == NodeClass::action || cls == NodeClass::condition) {
+      if (cls == NodeCategory::action || cls == NodeCategory::condition) {
         c_.add("BT024", Severity::error, node.where,
                fmt::format("{} is declared in the node model but is not an API of the domain{}",
                            ticked(node.type), did_you_mean(node.type, api_names())),
@@ -186,8 +208,8 @@ class NodeChecks {
       check_model_ports(node, *r.model);
     if (r.builtin) {
       if (node.type == "Parallel") check_parallel(node);
-      if (node.type == "ReactiveSequence" || node.type == "ReactiveFallback") check_reactive(node);
-      check_dead_children(node);
+      if (r.builtin->traits.reactive) check_reactive(node);
+      check_dead_children(node, *r.builtin);
     }
   }
 
@@ -200,7 +222,7 @@ class NodeChecks {
   void check_unknown(const Node& node) {
     const bool leaf = node.children.empty();
     const auto tagged = class_of_tag(node.category);
-    const bool leaf_tag = tagged == NodeClass::action || tagged == NodeClass::condition;
+    const bool leaf_tag = tagged == NodeCategory::action || tagged == NodeCategory::condition;
     if (c_.options().domain && (leaf_tag || (leaf && !tagged))) {
       c_.add("BT024", Severity::error, node.where,
              fmt::format("unknown API {}: neither a built-in node nor a condition or action of "
@@ -213,8 +235,9 @@ class NodeChecks {
     bool report = c_.has_models() || c_.options().domain != nullptr;
     if (!report) {
       std::vector<std::string> builtins;
-      for (const BuiltinNode& b : builtin_nodes())
-        if (c_.v3() ? b.in_v3 : b.in_v4) builtins.emplace_back(b.name);
+      for (const auto& kind : sim::builtin_node_kinds().kinds())
+        if (!kind->name.starts_with('@') && kind->in_format(c_.v3()))
+          builtins.push_back(kind->name);
       const auto close = closest_names(node.type, builtins, 1);
       report = !close.empty() && (!leaf || lowered_equal(close.front(), node.type));
     }
@@ -239,31 +262,31 @@ class NodeChecks {
   void check_category(const Node& node, const ResolvedNode& r) {
     const auto tagged = class_of_tag(node.category);
     const auto real = class_of(r);
-    if (!tagged || !real || *tagged == NodeClass::subtree || *tagged == *real) return;
+    if (!tagged || !real || *tagged == NodeCategory::subtree || *tagged == *real) return;
     c_.add("BT008", Severity::warning, node.where,
            fmt::format("<{} ID=\"{}\"> names a{} {}, not a{} {}", node.tag, node.type,
-                       *real == NodeClass::action ? "n" : "", class_name(*real),
-                       *tagged == NodeClass::action ? "n" : "", class_name(*tagged)),
+                       *real == NodeCategory::action ? "n" : "", class_name(*real),
+                       *tagged == NodeCategory::action ? "n" : "", class_name(*tagged)),
            fmt::format("write <{}/> (the compact form) or the tag of its category", node.type));
   }
 
   void check_children(const Node& node, const ResolvedNode& r) {
     if (r.builtin) {
-      check_child_count(node, r.builtin->node_class, r.builtin);
+      check_child_count(node, r.builtin->category, r.builtin);
     } else if (const auto cls = class_of(r)) {
       check_child_count(node, *cls, nullptr);
     }
   }
 
-  void check_child_count(const Node& node, NodeClass cls, const BuiltinNode* builtin) {
+  void check_child_count(const Node& node, NodeCategory cls, const NodeKind* builtin) {
     int low = 0, high = 0;
     if (builtin) {
       low = builtin->min_children;
       high = builtin->max_children;
-    } else if (cls == NodeClass::control) {
+    } else if (cls == NodeCategory::control) {
       low = 1;
       high = -1;
-    } else if (cls == NodeClass::decorator) {
+    } else if (cls == NodeCategory::decorator) {
       low = high = 1;
     }
     const int n = static_cast<int>(node.children.size());
@@ -276,15 +299,15 @@ class NodeChecks {
     else
       wants = fmt::format("{} to {} children", low, high);
     std::string help = "add or remove children";
-    if (cls == NodeClass::decorator && n > 1)
+    if (cls == NodeCategory::decorator && n > 1)
       help = "wrap the children in a <Sequence> (or another control node)";
-    else if (cls == NodeClass::action || cls == NodeClass::condition)
+    else if (cls == NodeCategory::action || cls == NodeCategory::condition)
       help = "a leaf has no children; move them under a control node";
-    else if (cls == NodeClass::subtree)
+    else if (cls == NodeCategory::subtree)
       help = "<SubTree> takes no children: the tree it names is its content";
     c_.add("BT003", Severity::error, node.where,
            fmt::format("{} is a{} {} and takes {}, has {}", ticked(node.type),
-                       cls == NodeClass::action ? "n" : "", class_name(cls), wants, n),
+                       cls == NodeCategory::action ? "n" : "", class_name(cls), wants, n),
            help);
   }
 
@@ -298,7 +321,7 @@ class NodeChecks {
                          : fmt::format("its ports: {}", fmt::join(names, ", ")));
   }
 
-  void check_value(const Node& node, const tree::Port& port, ValueType type, bool output,
+  void check_value(const Node& node, const tree::Port& port, PortType type, bool output,
                    bool key_port) {
     if (!is_literal(port)) return;
     // Format 3 took a literal output value as the entry's name; format 4 needs {key}.
@@ -312,18 +335,18 @@ class NodeChecks {
                          ticked(port.value.empty() ? port.name : port.value)));
       return;
     }
-    if (output || is_indirect(port.value) || converts_to(port.value, type)) return;
+    if (output || is_indirect(port.value) || sim::converts_to(port.value, type)) return;
     c_.add("BT006", Severity::error, port_location(node, port),
            fmt::format("port {} of {} takes {}; {} does not convert", ticked(port.name),
-                       ticked(node.type), with_article(to_string(type)),
+                       ticked(node.type), with_article(sim::to_string(type)),
                        port.value.empty() ? std::string("an empty value") : ticked(port.value)),
            "write a value of that type, or a blackboard entry {key}");
   }
 
-  void check_builtin_ports(const Node& node, const BuiltinNode& builtin) {
-    if (builtin.node_class == NodeClass::subtree) {
+  void check_builtin_ports(const Node& node, const NodeKind& builtin) {
+    if (builtin.category == NodeCategory::subtree) {
       if (const tree::Port* remap = node.find_port("_autoremap"))
-        check_value(node, *remap, ValueType::boolean, false, false);
+        check_value(node, *remap, PortType::boolean, false, false);
       return;
     }
     std::vector<std::string> names;
@@ -331,9 +354,8 @@ class NodeChecks {
       names.emplace_back(p.name);
     for (const tree::Port& port : node.ports) {
       if (is_reserved_attribute(port.name)) continue;
-      const auto spec = std::find_if(builtin.ports.begin(), builtin.ports.end(),
-                                     [&](const BuiltinPort& p) { return p.name == port.name; });
-      if (spec == builtin.ports.end()) {
+      const PortSpec* spec = builtin.find_port(port.name);
+      if (!spec) {
         const std::string_view renamed = tree::detail::v4_parallel_port_of_v3(port.name);
         if (node.type == "Parallel" && renamed != port.name) {
           c_.add("BT005", Severity::error, port_location(node, port),
@@ -345,13 +367,13 @@ class NodeChecks {
         check_unknown_port(node, port, names, "BT005");
         continue;
       }
-      check_value(node, port, spec->type, spec->output, spec->type == ValueType::key);
+      check_value(node, port, spec->type, spec->writes(), spec->type == PortType::key);
     }
-    for (const BuiltinPort& spec : builtin.ports)
+    for (const PortSpec& spec : builtin.ports)
       if (spec.required && !node.find_port(std::string(spec.name)))
         c_.add("BT004", Severity::error, node.where,
                fmt::format("{} needs the port {} ({})", ticked(node.type), ticked(spec.name),
-                           to_string(spec.type)),
+                           sim::to_string(spec.type)),
                fmt::format("add {}=\"...\"", spec.name));
   }
 
@@ -427,7 +449,7 @@ class NodeChecks {
     const int n = static_cast<int>(node.children.size());
     for (const char* name : {"success_count", "failure_count"}) {
       const tree::Port* port = node.find_port(name);
-      if (!port || !converts_to(port->value, ValueType::integer)) continue;
+      if (!port || !sim::converts_to(port->value, PortType::integer)) continue;
       const long long t = std::stoll(port->value);
       const long long needed = t < 0 ? n + 1 + t : t;
       if (needed <= n && needed >= 0) continue;
@@ -449,10 +471,7 @@ class NodeChecks {
     }
     const ResolvedNode r = c_.resolve(node);
     if (r.builtin) {
-      const std::string_view t = r.builtin->name;
-      if (t == "Sleep" || t == "Delay" || t == "KeepRunningUntilFailure" ||
-          t == "WaitValueUpdate" || t == "AsyncSequence" || t == "AsyncFallback")
-        return true;
+      if (r.builtin->traits.may_return_running) return true;
     } else if (r.action) {
       return r.action->duration_ticks > 0;
     } else if (r.condition || r.predicate) {
@@ -498,20 +517,21 @@ class NodeChecks {
     }
     const ResolvedNode r = c_.resolve(node);
     if (!r.builtin) return Outcome::varies;
-    const std::string_view t = r.builtin->name;
-    if (t == "AlwaysSuccess" || t == "SetBlackboard" || t == "UnsetBlackboard" || t == "Sleep")
-      return Outcome::always_success;
-    if (t == "AlwaysFailure") return Outcome::always_failure;
+    const ResultRule rule = r.builtin->traits.result;
+    // A leaf's fixed result holds whatever is written under it; a decorator's needs its child.
+    const bool leaf = sim::is_leaf(r.builtin->category);
+    if (leaf && rule == ResultRule::always_success) return Outcome::always_success;
+    if (leaf && rule == ResultRule::always_failure) return Outcome::always_failure;
     if (node.children.empty()) return Outcome::varies;
-    if (t == "ForceSuccess") return Outcome::always_success;
-    if (t == "ForceFailure") return Outcome::always_failure;
-    if (t == "Inverter") {
+    if (rule == ResultRule::always_success) return Outcome::always_success;
+    if (rule == ResultRule::always_failure) return Outcome::always_failure;
+    if (rule == ResultRule::inverts_child) {
       const Outcome o = outcome(node.children.front(), follow);
       return o == Outcome::always_success   ? Outcome::always_failure
              : o == Outcome::always_failure ? Outcome::always_success
                                             : Outcome::varies;
     }
-    const bool sequence = is_sequence_like(t), fallback = is_fallback_like(t);
+    const bool sequence = is_sequence_like(*r.builtin), fallback = is_fallback_like(*r.builtin);
     if (!sequence && !fallback) return Outcome::varies;
     // A sequence fails if any child always fails and succeeds if all always succeed; a fallback
     // the other way round.
@@ -526,7 +546,7 @@ class NodeChecks {
                      : Outcome::varies;
   }
 
-  void check_dead_children(const Node& node) {
+  void check_dead_children(const Node& node, const NodeKind& kind) {
     const std::string_view t = node.type;
     if (t == "IfThenElse" && node.children.size() >= 2) {
       const Outcome o = outcome(node.children[0], 0);
@@ -542,7 +562,7 @@ class NodeChecks {
                "remove the dead branch, or use a real condition");
       return;
     }
-    const bool sequence = is_sequence_like(t), fallback = is_fallback_like(t);
+    const bool sequence = is_sequence_like(kind), fallback = is_fallback_like(kind);
     if (!sequence && !fallback) return;
     const Outcome ends = sequence ? Outcome::always_failure : Outcome::always_success;
     for (std::size_t i = 0; i + 1 < node.children.size(); ++i) {

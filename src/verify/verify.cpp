@@ -22,8 +22,8 @@ Checker::Checker(const tree::TreeDocument& document, const VerifyOptions& option
     models_[model.id] = &model;
   for (const tree::NodeModel& model : document.models)
     models_[model.id] = &model;
-  for (const BuiltinNode& node : builtin_nodes())
-    if (v3() ? node.in_v3 : node.in_v4) known_types_.emplace_back(node.name);
+  for (const auto& kind : sim::builtin_node_kinds().kinds())
+    if (!kind->name.starts_with('@') && kind->in_format(v3())) known_types_.push_back(kind->name);
   for (const auto& [id, model] : models_)
     known_types_.push_back(id);
   if (options.domain)
@@ -39,10 +39,10 @@ const tree::NodeModel* Checker::find_model(const std::string& id) const {
 ResolvedNode Checker::resolve(const tree::Node& node) const {
   ResolvedNode out;
   if (node.category == tree::CategoryTag::subtree) {
-    out.builtin = find_builtin("SubTree", v3());
+    out.builtin = sim::builtin_node_kinds().find_in_format("SubTree", v3());
     return out;
   }
-  if ((out.builtin = find_builtin(node.type, v3()))) return out;
+  if ((out.builtin = sim::builtin_node_kinds().find_in_format(node.type, v3()))) return out;
   out.model = find_model(node.type);
   if (const domain::Domain* d = options_.domain) {
     out.action = d->find_action(node.type);

@@ -101,6 +101,14 @@ class ConfigureContext {
   virtual const std::string* port(const std::string& name) const = 0;
   virtual SourceLocation port_location(const std::string& name) const = 0;
   virtual int tick_period_ms() const = 0;
+  virtual const GroundProblem& problem() const = 0;
+  // A domain leaf (@action, @condition): the ground action or condition it calls, or (with
+  // blackboard arguments) its index in CompiledTree::dynamic_calls; both -1 for other kinds.
+  struct BoundCall {
+    int32_t ground = -1;
+    int32_t dynamic_call = -1;
+  };
+  virtual BoundCall bound_call() const = 0;
   // Blackboard slot of `key` in this node's scope (created on first use).
   virtual int32_t blackboard_slot(const std::string& key) = 0;
   virtual int32_t value_id(const std::string& literal) = 0;

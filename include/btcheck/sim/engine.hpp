@@ -134,15 +134,37 @@ class Engine {
   void halt(int32_t node);
   void reset_status(int32_t node) { status_[node] = static_cast<int8_t>(Status::idle); }
   void set_running(int32_t node) { status_[node] = static_cast<int8_t>(Status::running); }
+  int32_t* blackboard() { return bb_; }
+
+  // --- the run's registers, for the explorer and the runner ---
+  // A node emitted a wake-up signal during this root tick (BT.CPP's latched flag).
   void wake_up() { misc_[kWakeUp] = 1; }
+  bool woken() const { return misc_[kWakeUp] != 0; }
+  bool take_wake_up() {
+    const bool woken = misc_[kWakeUp] != 0;
+    misc_[kWakeUp] = 0;
+    return woken;
+  }
+  // The environment's choice for the leaf that stopped with Step::choose; the leaf takes it
+  // (-1: none yet) when the engine runs on.
+  void set_pending_choice(int32_t option) { misc_[kPendingChoice] = option; }
   int32_t take_pending_choice() {
     const int32_t choice = misc_[kPendingChoice];
     misc_[kPendingChoice] = -1;
     return choice;
   }
-  int32_t* blackboard() { return bb_; }
-  int32_t* event_counts() { return events_; }
-  int32_t* misc() { return misc_; }
+  // What option `option` of that choice means, as the leaf's kind words it.
+  std::string describe_pending_choice(int32_t option);
+  // Between two tickOnces: whether the environment's events are still to be decided.
+  bool events_pending() const { return misc_[kPhase] == 1; }
+  void set_events_pending(bool pending) { misc_[kPhase] = pending ? 1 : 0; }
+  // How often event `e` happened in this run; count_event adds one.
+  int32_t event_count(std::size_t e) const { return events_[e]; }
+  void count_event(std::size_t e) { ++events_[e]; }
+  // The root's final status once the run is over (then no more ticks), else IDLE.
+  bool run_finished() const { return misc_[kFinished] != 0; }
+  Status final_status() const { return static_cast<Status>(misc_[kFinished]); }
+  void finish_run(Status root_status) { misc_[kFinished] = static_cast<int32_t>(root_status); }
   // The node the engine stopped at (a leaf asking for a split or a choice).
   int32_t stack_top() const { return stack_[misc_[kStackLen] - 1]; }
 
