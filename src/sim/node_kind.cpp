@@ -165,10 +165,8 @@ std::string formats_cell(const NodeKind& kind) {
   std::vector<std::string> formats;
   if (kind.formats.v3) {
     std::string v3 = "3";
-    std::vector<std::string> names;
     for (const V3Name& name : kind.formats.v3_names)
-      names.push_back(fmt::format("`{}`", name.name));
-    if (!names.empty()) v3 += fmt::format(" (as {})", fmt::join(names, ", "));
+      v3 += fmt::format(" ({} `{}`)", name.written ? "as" : "also", name.name);
     formats.push_back(std::move(v3));
   }
   if (kind.formats.v4) formats.emplace_back("4");
@@ -199,7 +197,7 @@ std::string traits_cell(const NodeKind& kind) {
     case ResultRule::varies:
       break;
   }
-  return fmt::format("{}", fmt::join(traits, ", "));
+  return traits.empty() ? std::string("—") : fmt::format("{}", fmt::join(traits, ", "));
 }
 
 }  // namespace
@@ -213,6 +211,7 @@ std::string node_kinds_markdown(const NodeKindRegistry& registry) {
     std::vector<std::string> ports;
     for (const PortSpec& port : kind->ports)
       ports.push_back(port_cell(port));
+    if (ports.empty()) ports.emplace_back("—");
     out += fmt::format("| `{}` | {} | {} | {} | {} | {} | {} | {} |\n", kind->name,
                        to_string(kind->category), children_cell(*kind), fmt::join(ports, "; "),
                        formats_cell(*kind), traits_cell(*kind), kind->simulated() ? "yes" : "no",

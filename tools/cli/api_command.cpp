@@ -1,4 +1,5 @@
-// `btcheck api`: print a domain's API library as Code-BT's phase 1 shows it to the LLM.
+// `btcheck api`: print a domain's API library as Code-BT's phase 1 shows it to the LLM, or
+// (--nodes) the built-in node kinds a tree can use besides the domain's APIs.
 #include <algorithm>
 #include <iostream>
 #include <memory>
@@ -11,6 +12,7 @@
 #include "btcheck/diagnostics/files.hpp"
 #include "btcheck/domain/domain.hpp"
 #include "btcheck/domain/load.hpp"
+#include "btcheck/sim/node_kind.hpp"
 #include "cli/cli.hpp"
 #include "cli/domain_input.hpp"
 
@@ -23,6 +25,7 @@ struct ApiArgs {
   std::string format = "python";
   std::vector<std::string> only;
   std::string selection;
+  bool nodes = false;
   domain::DomainOptions domain_options;
 };
 
@@ -49,6 +52,10 @@ std::vector<std::string> selected_names(const std::string& path, const domain::D
 }
 
 int run_api(const ApiArgs& args) {
+  if (args.nodes) {
+    std::cout << sim::node_kinds_markdown(sim::builtin_node_kinds());
+    return kExitGood;
+  }
   domain::Domain domain;
   std::optional<domain::Task> task;
   if (args.task.empty()) {
@@ -91,7 +98,16 @@ Command add_api_command(CLI::App& app) {
   auto args = std::make_shared<ApiArgs>();
   CLI::App* api = app.add_subcommand(
       "api", "print a domain's API library as Python stubs or markdown (Code-BT prompt material)");
-  api->add_option("domain", args->domain, "domain: .json or .pddl")->required();
+  CLI::Option* domain = api->add_option("domain", args->domain, "domain: .json or .pddl");
+  CLI::Option* nodes = api->add_flag(
+      "--nodes", args->nodes,
+      "print the built-in node kinds (BehaviorTree.CPP's and which the simulator runs) as a "
+      "markdown table, instead of a domain's APIs");
+  nodes->excludes(domain);
+  // The domain is required unless --nodes is given (CLI11's own wording for a missing one).
+  api->parse_complete_callback([args, domain] {
+    if (!args->nodes && domain->count() == 0) throw CLI::RequiredError(domain->get_name());
+  });
   api->add_option("--format,-f", args->format, "python stubs or a markdown reference")
       ->check(CLI::IsMember({"python", "markdown"}));
   api->add_option("--task,-t", args->task,
