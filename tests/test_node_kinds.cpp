@@ -848,6 +848,64 @@ TEST(NodeKindWhileDoElse, ASkippedConditionThrows) {
 }
 
 // ---------------------------------------------------------------------------------------------
+// TryCatch (§2.11)
+
+TEST(NodeKindTryCatch, TryChildrenRunAsASequenceAndTheCatchIsNotTicked) {
+  Bench b({{{"a"}, {"b", 1}, {"c"}}, "<TryCatch><a/><b/><c/></TryCatch>"});
+  EXPECT_EQ(b.tick(), running);
+  EXPECT_EQ(b.of("a()"), Statuses{success});
+  EXPECT_EQ(b.of("b()"), Statuses{running});
+  EXPECT_EQ(b.tick(), success);
+  EXPECT_EQ(b.of("a()"), Statuses{});  // resumes at the RUNNING try child
+  EXPECT_EQ(b.of("b()"), Statuses{success});
+  EXPECT_EQ(b.of("c()"), Statuses{});
+  EXPECT_FALSE(b.holds("(done-c)"));
+  EXPECT_EQ(b.stored("a()"), idle);
+  EXPECT_EQ(b.stored("TryCatch"), idle);
+}
+
+TEST(NodeKindTryCatch, AFailingTryChildTicksTheCatchAtOnceAndTheNodeFails) {
+  Bench b({{{"a", 0, "", "", {"slip"}}, {"b"}, {"c"}}, "<TryCatch><a/><b/><c/></TryCatch>"});
+  b.runner().script_choices({1});
+  EXPECT_EQ(b.tick_exactly_once(), failure);
+  EXPECT_EQ(b.of("a()"), Statuses{failure});
+  EXPECT_EQ(b.of("b()"), Statuses{});
+  EXPECT_EQ(b.of("c()"), Statuses{success});
+  EXPECT_TRUE(b.holds("(done-c)"));
+  EXPECT_EQ(b.stored("c()"), idle);
+  // The next tick starts the try block afresh.
+  EXPECT_EQ(b.tick(), success);
+  EXPECT_EQ(b.of("a()"), Statuses{success});
+  EXPECT_EQ(b.of("b()"), Statuses{success});
+}
+
+TEST(NodeKindTryCatch, ARunningCatchKeepsTheNodeInTheCatchUntilItFinishes) {
+  Bench b(
+      {{{"a", 0, "", "", {"slip"}}, {"c", 1, "", "", {"stuck"}}}, "<TryCatch><a/><c/></TryCatch>"});
+  b.runner().script_choices({1, 1});
+  EXPECT_EQ(b.tick(), running);
+  EXPECT_EQ(b.of("c()"), Statuses{running});
+  EXPECT_EQ(b.tick(), failure);  // a failing catch fails the node too
+  EXPECT_EQ(b.of("a()"), Statuses{});
+  EXPECT_EQ(b.of("c()"), Statuses{failure});
+}
+
+TEST(NodeKindTryCatch, AllTryChildrenSkippedIsSkipped) {
+  Bench b({kSync, "<TryCatch><RunOnce><a/></RunOnce><b/></TryCatch>"});
+  EXPECT_EQ(b.tick(), success);
+  EXPECT_EQ(b.of("b()"), Statuses{});
+  EXPECT_EQ(b.tick(), skipped);
+  EXPECT_EQ(b.stored("TryCatch"), running);  // §1.6: SKIPPED is never stored
+}
+
+TEST(NodeKindTryCatch, NeedsTwoChildrenAndNoCatchOnHalt) {
+  EXPECT_THROW(Bench({kSync, "<TryCatch><a/></TryCatch>"}), InputError);
+  EXPECT_THROW(Bench({kSync, R"(<TryCatch catch_on_halt="true"><a/><b/></TryCatch>)"}), InputError);
+  Bench b({kSync, R"(<TryCatch catch_on_halt="false"><a/><b/></TryCatch>)"});
+  EXPECT_EQ(b.tick(), success);
+}
+
+// ---------------------------------------------------------------------------------------------
 // Inverter, ForceSuccess, ForceFailure (§3.1, §3.2)
 
 TEST(NodeKindInverter, SwapsResultsAndPassesRunningAndSkippedThrough) {

@@ -406,6 +406,74 @@ void while_do_else_halt(NodeContext& ctx) {
   ctx.halt_children();
 }
 
+// ---- TryCatch (BT.CPP 4.9+) ----
+// Children 0..n-2 are the try block, a Sequence that resumes at its RUNNING child; the last
+// child is the catch, ticked at once when a try child fails, after which the node fails.
+// Slots: [0] the current try child, [1] try children skipped, [2] in the catch (1/0).
+int32_t catch_child(const NodeContext& ctx) {
+  return ctx.child_count() - 1;
+}
+
+Step try_next(NodeContext& ctx) {
+  int32_t* m = ctx.slots();
+  const int32_t try_children = catch_child(ctx);
+  if (m[0] < try_children) return Step::tick_child(m[0]);
+  const bool all_skipped = m[1] == try_children;
+  ctx.halt_children();
+  m[0] = 0;
+  m[1] = 0;
+  return finish(all_skipped ? Status::skipped : Status::success);
+}
+
+Step try_catch_tick(NodeContext& ctx) {
+  int32_t* m = ctx.slots();
+  if (!active(ctx.status())) {
+    m[1] = 0;
+    m[2] = 0;
+  }
+  if (m[2]) return Step::tick_child(catch_child(ctx));
+  return try_next(ctx);
+}
+
+Step try_catch_resume(NodeContext& ctx, Status child) {
+  int32_t* m = ctx.slots();
+  if (child == Status::running) return finish(Status::running);
+  if (m[2]) {
+    // The catch finished, whatever it returned: the node fails.
+    ctx.halt_children();
+    m[0] = 0;
+    m[2] = 0;
+    return finish(Status::failure);
+  }
+  if (child == Status::failure) {
+    ctx.halt_children();
+    m[0] = 0;
+    m[2] = 1;
+    return Step::tick_child(catch_child(ctx));
+  }
+  ++m[0];
+  if (child == Status::skipped) ++m[1];
+  return try_next(ctx);
+}
+
+void try_catch_halt(NodeContext& ctx) {
+  int32_t* m = ctx.slots();
+  m[0] = 0;
+  m[1] = 0;
+  m[2] = 0;
+  ctx.halt_children();
+}
+
+void configure_try_catch(ConfigureContext& ctx) {
+  // With catch_on_halt BT.CPP ticks the catch child inside halt(), where the engine cannot
+  // stop (halts are not resumable steps).
+  if (ctx.boolean_port("catch_on_halt"))
+    ctx.fail(ctx.port_location("catch_on_halt"),
+             "TryCatch: catch_on_halt=\"true\" ticks the catch child while the node is halted, "
+             "which the simulator does not support");
+  ctx.declare_slots(3);
+}
+
 NodeKind control(std::string name, std::string description) {
   NodeKind kind;
   kind.name = std::move(name);
@@ -454,20 +522,6 @@ PortSpec threshold_port(std::string name, std::string default_value, std::string
 
 // Kinds of BT.CPP 4.10 that the verifier checks but the simulator does not run.
 void register_unsimulated_controls(NodeKindRegistry& registry) {
-  NodeKind try_catch =
-      control("TryCatch",
-              "ticks its children but the last like a Sequence; if one fails, ticks "
-              "the last (the catch) and returns FAILURE");
-  try_catch.min_children = 2;
-  try_catch.ports = {{.name = "catch_on_halt",
-                      .type = PortType::boolean,
-                      .direction = PortDirection::input,
-                      .required = false,
-                      .default_value = "",
-                      .description = "also run the catch child when halted"}};
-  try_catch.formats.v3 = false;
-  registry.add(try_catch);
-
   // Switch2..Switch6: `variable`, case_1..case_N, exactly N+1 children (the last the default).
   for (int cases = 2; cases <= 6; ++cases) {
     NodeKind switch_node = control(
@@ -550,6 +604,24 @@ void register_control_nodes(NodeKindRegistry& registry) {
   while_do_else.resume = while_do_else_resume;
   while_do_else.halt = while_do_else_halt;
   registry.add(while_do_else);
+
+  NodeKind try_catch =
+      control("TryCatch",
+              "ticks its children but the last like a Sequence; if one fails, ticks "
+              "the last (the catch) and returns FAILURE");
+  try_catch.min_children = 2;
+  try_catch.ports = {{.name = "catch_on_halt",
+                      .type = PortType::boolean,
+                      .direction = PortDirection::input,
+                      .required = false,
+                      .default_value = "false",
+                      .description = "also run the catch child when halted"}};
+  try_catch.formats.v3 = false;
+  try_catch.configure = configure_try_catch;
+  try_catch.tick = try_catch_tick;
+  try_catch.resume = try_catch_resume;
+  try_catch.halt = try_catch_halt;
+  registry.add(try_catch);
 
   register_unsimulated_controls(registry);
 }
