@@ -391,6 +391,12 @@ TEST(CodeWriterErrors, NodesCodeBtCannotExpress) {
                   "ID=\"m\">\n<ReactiveSequence><hand_empty/></ReactiveSequence></BehaviorTree>")),
       "t.xml:3:1: node `ReactiveSequence` cannot be written as Code-BT code: only "
       "Sequence, Fallback, SubTree, conditions and actions can");
+  // A built-in leaf the simulator does not run is still a built-in, not an API call.
+  EXPECT_EQ(error_of(v4("<BehaviorTree ID=\"m\"><Sequence>\n  "
+                        "<Script code=\"x := 1\"/><hand_empty/></Sequence></BehaviorTree>"),
+                     nullptr),
+            "t.xml:3:3: node `Script` cannot be written as Code-BT code: only Sequence, "
+            "Fallback, SubTree, conditions and actions can");
   EXPECT_EQ(error_of(v4("<BehaviorTree ID=\"m\">\n<Sequence/></BehaviorTree>")),
             "t.xml:3:1: `Sequence` has no children: it needs at least one");
 }

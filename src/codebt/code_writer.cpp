@@ -222,8 +222,7 @@ class CodeWriter {
                           node.category == CategoryTag::condition ||
                           node.category == CategoryTag::none;
     const bool is_api = domain_ != nullptr && api_kind(node).has_value();
-    if (leaf_tag && node.children.empty() &&
-        (is_api || kinds_.find_simulated(node.type) == nullptr))
+    if (leaf_tag && node.children.empty() && (is_api || kinds_.find(node.type) == nullptr))
       return Shape::call;
     fail(node.where, "node " + quoted(node.type) +
                          " cannot be written as Code-BT code: only Sequence, Fallback, SubTree, "
@@ -461,7 +460,7 @@ class CodeWriter {
   const tree::TreeDocument& doc_;
   const domain::Domain* domain_;
   const CodeWriterOptions& options_;
-  const sim::NodeKindRegistry& kinds_;  // a leaf that is a simulated kind is not an API call
+  const sim::NodeKindRegistry& kinds_;  // a leaf that is a built-in kind is not an API call
   std::set<std::string> taken_;         // function names and the APIs' Python names
   std::map<std::string, std::string> function_of_;  // tree ID -> function name
   int helper_count_ = 0;
