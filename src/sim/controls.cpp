@@ -485,6 +485,15 @@ NodeKind control(std::string name, std::string description) {
   return kind;
 }
 
+// The four functions of a simulated control, each of its own type.
+void set_behaviour(NodeKind& kind, void (*configure)(ConfigureContext&), Step (*tick)(NodeContext&),
+                   Step (*resume)(NodeContext&, Status), void (*halt)(NodeContext&)) {
+  kind.configure = configure;
+  kind.tick = tick;
+  kind.resume = resume;
+  kind.halt = halt;
+}
+
 template <int32_t Flags>
 NodeKind sequence_like(std::string name, std::string description) {
   NodeKind kind = control(std::move(name), std::move(description));
@@ -492,10 +501,7 @@ NodeKind sequence_like(std::string name, std::string description) {
   kind.traits.memory = (Flags & kMemory) != 0;
   kind.traits.may_return_running = (Flags & kAsync) != 0;
   if (Flags & kAsync) kind.formats.v3 = false;
-  kind.configure = configure_three_slots;
-  kind.tick = seq_tick<Flags>;
-  kind.resume = seq_resume<Flags>;
-  kind.halt = seq_halt<Flags>;
+  set_behaviour(kind, configure_three_slots, seq_tick<Flags>, seq_resume<Flags>, seq_halt<Flags>);
   return kind;
 }
 
@@ -504,10 +510,8 @@ NodeKind reactive(std::string name, std::string description) {
   NodeKind kind = control(std::move(name), std::move(description));
   kind.traits.result = Fallback ? ResultRule::fallback : ResultRule::sequence;
   kind.traits.reactive = true;
-  kind.configure = configure_two_slots;
-  kind.tick = reactive_tick<Fallback>;
-  kind.resume = reactive_resume<Fallback>;
-  kind.halt = reactive_halt;
+  set_behaviour(kind, configure_two_slots, reactive_tick<Fallback>, reactive_resume<Fallback>,
+                reactive_halt);
   return kind;
 }
 
@@ -570,39 +574,30 @@ void register_control_nodes(NodeKindRegistry& registry) {
                      "successes needed (negative: relative to the child count)"),
       threshold_port("failure_count", "1",
                      "failures that make it fail (negative: relative to the child count)")};
-  parallel.configure = configure_parallel;
-  parallel.tick = parallel_tick;
-  parallel.resume = parallel_resume;
-  parallel.halt = parallel_halt;
+  set_behaviour(parallel, configure_parallel, parallel_tick, parallel_resume, parallel_halt);
   registry.add(parallel);
 
   NodeKind parallel_all = control("ParallelAll", "ticks all children until all have finished");
   parallel_all.ports = {threshold_port(
       "max_failures", "1", "failures that make it fail (negative: relative to the child count)")};
   parallel_all.formats.v3 = false;
-  parallel_all.configure = configure_parallel_all;
-  parallel_all.tick = parallel_all_tick;
-  parallel_all.resume = parallel_all_resume;
-  parallel_all.halt = parallel_halt;
+  set_behaviour(parallel_all, configure_parallel_all, parallel_all_tick, parallel_all_resume,
+                parallel_halt);
   registry.add(parallel_all);
 
   NodeKind if_then_else = control("IfThenElse", "if child 1 succeeds tick child 2, else child 3");
   if_then_else.min_children = 2;
   if_then_else.max_children = 3;
-  if_then_else.configure = configure_one_slot;
-  if_then_else.tick = if_then_else_tick;
-  if_then_else.resume = if_then_else_resume;
-  if_then_else.halt = if_then_else_halt;
+  set_behaviour(if_then_else, configure_one_slot, if_then_else_tick, if_then_else_resume,
+                if_then_else_halt);
   registry.add(if_then_else);
 
   NodeKind while_do_else =
       control("WhileDoElse", "a reactive IfThenElse: the condition is re-checked every tick");
   while_do_else.min_children = 2;
   while_do_else.max_children = 3;
-  while_do_else.configure = configure_one_slot;
-  while_do_else.tick = while_do_else_tick;
-  while_do_else.resume = while_do_else_resume;
-  while_do_else.halt = while_do_else_halt;
+  set_behaviour(while_do_else, configure_one_slot, while_do_else_tick, while_do_else_resume,
+                while_do_else_halt);
   registry.add(while_do_else);
 
   NodeKind try_catch =
@@ -617,10 +612,7 @@ void register_control_nodes(NodeKindRegistry& registry) {
                       .default_value = "false",
                       .description = "also run the catch child when halted"}};
   try_catch.formats.v3 = false;
-  try_catch.configure = configure_try_catch;
-  try_catch.tick = try_catch_tick;
-  try_catch.resume = try_catch_resume;
-  try_catch.halt = try_catch_halt;
+  set_behaviour(try_catch, configure_try_catch, try_catch_tick, try_catch_resume, try_catch_halt);
   registry.add(try_catch);
 
   register_unsimulated_controls(registry);

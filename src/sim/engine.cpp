@@ -105,8 +105,11 @@ Step Engine::tick_node(int32_t node) {
 
 std::string Engine::describe_pending_choice(int32_t option) {
   const int32_t node = stack_top();
+  const NodeKind& kind = *nodes_[node].kind;
+  // A kind that chooses should word its options; a new one that does not still gets a trace.
+  if (!kind.describe_choice) return fmt::format("`{}`: option {}", tree_->info[node].label, option);
   NodeContext ctx(*this, node);
-  return nodes_[node].kind->describe_choice(ctx, option);
+  return kind.describe_choice(ctx, option);
 }
 
 EngineStop Engine::run() {
