@@ -406,43 +406,158 @@ void while_do_else_halt(NodeContext& ctx) {
   ctx.halt_children();
 }
 
+// ---- TryCatch (BT.CPP 4.9+) ----
+// Children 0..n-2 are the try block, a Sequence that resumes at its RUNNING child; the last
+// child is the catch, ticked at once when a try child fails, after which the node fails.
+// Slots: [0] the current try child, [1] try children skipped, [2] in the catch (1/0).
+int32_t catch_child(const NodeContext& ctx) {
+  return ctx.child_count() - 1;
+}
+
+Step try_next(NodeContext& ctx) {
+  int32_t* m = ctx.slots();
+  const int32_t try_children = catch_child(ctx);
+  if (m[0] < try_children) return Step::tick_child(m[0]);
+  const bool all_skipped = m[1] == try_children;
+  ctx.halt_children();
+  m[0] = 0;
+  m[1] = 0;
+  return finish(all_skipped ? Status::skipped : Status::success);
+}
+
+Step try_catch_tick(NodeContext& ctx) {
+  int32_t* m = ctx.slots();
+  if (!active(ctx.status())) {
+    m[1] = 0;
+    m[2] = 0;
+  }
+  if (m[2]) return Step::tick_child(catch_child(ctx));
+  return try_next(ctx);
+}
+
+Step try_catch_resume(NodeContext& ctx, Status child) {
+  int32_t* m = ctx.slots();
+  if (child == Status::running) return finish(Status::running);
+  if (m[2]) {
+    // The catch finished, whatever it returned: the node fails.
+    ctx.halt_children();
+    m[0] = 0;
+    m[2] = 0;
+    return finish(Status::failure);
+  }
+  if (child == Status::failure) {
+    ctx.halt_children();
+    m[0] = 0;
+    m[2] = 1;
+    return Step::tick_child(catch_child(ctx));
+  }
+  ++m[0];
+  if (child == Status::skipped) ++m[1];
+  return try_next(ctx);
+}
+
+void try_catch_halt(NodeContext& ctx) {
+  int32_t* m = ctx.slots();
+  m[0] = 0;
+  m[1] = 0;
+  m[2] = 0;
+  ctx.halt_children();
+}
+
+void configure_try_catch(ConfigureContext& ctx) {
+  // With catch_on_halt BT.CPP ticks the catch child inside halt(), where the engine cannot
+  // stop (halts are not resumable steps).
+  if (ctx.boolean_port("catch_on_halt"))
+    ctx.fail(ctx.port_location("catch_on_halt"),
+             "TryCatch: catch_on_halt=\"true\" ticks the catch child while the node is halted, "
+             "which the simulator does not support");
+  ctx.declare_slots(3);
+}
+
 NodeKind control(std::string name, std::string description) {
   NodeKind kind;
   kind.name = std::move(name);
   kind.category = NodeCategory::control;
   kind.min_children = 1;
   kind.max_children = -1;
-  kind.marks_running_on_tick = true;
+  kind.traits.marks_running_on_tick = true;
   kind.description = std::move(description);
   return kind;
+}
+
+// The four functions of a simulated control, each of its own type.
+void set_behaviour(NodeKind& kind, void (*configure)(ConfigureContext&), Step (*tick)(NodeContext&),
+                   Step (*resume)(NodeContext&, Status), void (*halt)(NodeContext&)) {
+  kind.configure = configure;
+  kind.tick = tick;
+  kind.resume = resume;
+  kind.halt = halt;
 }
 
 template <int32_t Flags>
 NodeKind sequence_like(std::string name, std::string description) {
   NodeKind kind = control(std::move(name), std::move(description));
-  kind.configure = configure_three_slots;
-  kind.tick = seq_tick<Flags>;
-  kind.resume = seq_resume<Flags>;
-  kind.halt = seq_halt<Flags>;
+  kind.traits.result = (Flags & kFallback) ? ResultRule::fallback : ResultRule::sequence;
+  kind.traits.memory = (Flags & kMemory) != 0;
+  kind.traits.may_return_running = (Flags & kAsync) != 0;
+  if (Flags & kAsync) kind.formats.v3 = false;
+  set_behaviour(kind, configure_three_slots, seq_tick<Flags>, seq_resume<Flags>, seq_halt<Flags>);
   return kind;
 }
 
 template <bool Fallback>
 NodeKind reactive(std::string name, std::string description) {
   NodeKind kind = control(std::move(name), std::move(description));
-  kind.configure = configure_two_slots;
-  kind.tick = reactive_tick<Fallback>;
-  kind.resume = reactive_resume<Fallback>;
-  kind.halt = reactive_halt;
+  kind.traits.result = Fallback ? ResultRule::fallback : ResultRule::sequence;
+  kind.traits.reactive = true;
+  set_behaviour(kind, configure_two_slots, reactive_tick<Fallback>, reactive_resume<Fallback>,
+                reactive_halt);
   return kind;
+}
+
+PortSpec threshold_port(std::string name, std::string default_value, std::string description) {
+  return {.name = std::move(name),
+          .type = PortType::integer,
+          .direction = PortDirection::input,
+          .required = false,
+          .default_value = std::move(default_value),
+          .description = std::move(description)};
+}
+
+// Kinds of BT.CPP 4.10 that the verifier checks but the simulator does not run.
+void register_unsimulated_controls(NodeKindRegistry& registry) {
+  // Switch2..Switch6: `variable`, case_1..case_N, exactly N+1 children (the last the default).
+  for (int cases = 2; cases <= 6; ++cases) {
+    NodeKind switch_node = control(
+        fmt::format("Switch{}", cases),
+        fmt::format("ticks the child of the first case_i equal to `variable`, else child {}",
+                    cases + 1));
+    switch_node.min_children = switch_node.max_children = cases + 1;
+    switch_node.ports.push_back({.name = "variable",
+                                 .type = PortType::text,
+                                 .direction = PortDirection::input,
+                                 .required = true,
+                                 .default_value = "",
+                                 .description = "the value compared with the cases"});
+    for (int i = 1; i <= cases; ++i)
+      switch_node.ports.push_back({.name = fmt::format("case_{}", i),
+                                   .type = PortType::text,
+                                   .direction = PortDirection::input,
+                                   .required = false,
+                                   .default_value = "",
+                                   .description = fmt::format("the value of child {}", i)});
+    registry.add(switch_node);
+  }
 }
 
 }  // namespace
 
 void register_control_nodes(NodeKindRegistry& registry) {
   registry.add(sequence_like<0>("Sequence", "ticks children in order until one fails"));
-  registry.add(sequence_like<kMemory>(
-      "SequenceWithMemory", "a Sequence that resumes at the failed child instead of restarting"));
+  NodeKind with_memory = sequence_like<kMemory>(
+      "SequenceWithMemory", "a Sequence that resumes at the failed child instead of restarting");
+  with_memory.formats.v3_names = {{"SequenceStar", "`SequenceStar` is the format-3 name", true}};
+  registry.add(with_memory);
   registry.add(sequence_like<kAsync>(
       "AsyncSequence", "a Sequence that yields (RUNNING) after each synchronous child"));
   registry.add(sequence_like<kFallback>("Fallback", "ticks children in order until one succeeds"));
@@ -454,44 +569,53 @@ void register_control_nodes(NodeKindRegistry& registry) {
                               "a Fallback that re-ticks its children from the first every tick"));
 
   NodeKind parallel = control("Parallel", "ticks all children; thresholds decide the result");
-  parallel.ports = {{"success_count", PortType::integer, false, "-1",
-                     "successes needed (negative: relative to the child count)", false},
-                    {"failure_count", PortType::integer, false, "1",
-                     "failures that make it fail (negative: relative to the child count)", false}};
-  parallel.configure = configure_parallel;
-  parallel.tick = parallel_tick;
-  parallel.resume = parallel_resume;
-  parallel.halt = parallel_halt;
+  parallel.ports = {
+      threshold_port("success_count", "-1",
+                     "successes needed (negative: relative to the child count)"),
+      threshold_port("failure_count", "1",
+                     "failures that make it fail (negative: relative to the child count)")};
+  set_behaviour(parallel, configure_parallel, parallel_tick, parallel_resume, parallel_halt);
   registry.add(parallel);
 
   NodeKind parallel_all = control("ParallelAll", "ticks all children until all have finished");
-  parallel_all.ports = {{"max_failures", PortType::integer, false, "1",
-                         "failures that make it fail (negative: relative to the child count)",
-                         false}};
-  parallel_all.configure = configure_parallel_all;
-  parallel_all.tick = parallel_all_tick;
-  parallel_all.resume = parallel_all_resume;
-  parallel_all.halt = parallel_halt;
+  parallel_all.ports = {threshold_port(
+      "max_failures", "1", "failures that make it fail (negative: relative to the child count)")};
+  parallel_all.formats.v3 = false;
+  set_behaviour(parallel_all, configure_parallel_all, parallel_all_tick, parallel_all_resume,
+                parallel_halt);
   registry.add(parallel_all);
 
   NodeKind if_then_else = control("IfThenElse", "if child 1 succeeds tick child 2, else child 3");
   if_then_else.min_children = 2;
   if_then_else.max_children = 3;
-  if_then_else.configure = configure_one_slot;
-  if_then_else.tick = if_then_else_tick;
-  if_then_else.resume = if_then_else_resume;
-  if_then_else.halt = if_then_else_halt;
+  set_behaviour(if_then_else, configure_one_slot, if_then_else_tick, if_then_else_resume,
+                if_then_else_halt);
   registry.add(if_then_else);
 
   NodeKind while_do_else =
       control("WhileDoElse", "a reactive IfThenElse: the condition is re-checked every tick");
   while_do_else.min_children = 2;
   while_do_else.max_children = 3;
-  while_do_else.configure = configure_one_slot;
-  while_do_else.tick = while_do_else_tick;
-  while_do_else.resume = while_do_else_resume;
-  while_do_else.halt = while_do_else_halt;
+  set_behaviour(while_do_else, configure_one_slot, while_do_else_tick, while_do_else_resume,
+                while_do_else_halt);
   registry.add(while_do_else);
+
+  NodeKind try_catch =
+      control("TryCatch",
+              "ticks its children but the last like a Sequence; if one fails, ticks "
+              "the last (the catch) and returns FAILURE");
+  try_catch.min_children = 2;
+  try_catch.ports = {{.name = "catch_on_halt",
+                      .type = PortType::boolean,
+                      .direction = PortDirection::input,
+                      .required = false,
+                      .default_value = "false",
+                      .description = "also run the catch child when halted"}};
+  try_catch.formats.v3 = false;
+  set_behaviour(try_catch, configure_try_catch, try_catch_tick, try_catch_resume, try_catch_halt);
+  registry.add(try_catch);
+
+  register_unsimulated_controls(registry);
 }
 
 }  // namespace btcheck::sim

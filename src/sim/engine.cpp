@@ -99,8 +99,17 @@ Step Engine::tick_node(int32_t node) {
   NodeContext ctx(*this, node);
   const NodeKind* kind = nodes_[node].kind;
   const Step step = kind->tick(ctx);
-  if (kind->marks_running_on_tick) status_[node] = static_cast<int8_t>(Status::running);
+  if (kind->traits.marks_running_on_tick) status_[node] = static_cast<int8_t>(Status::running);
   return step;
+}
+
+std::string Engine::describe_pending_choice(int32_t option) {
+  const int32_t node = stack_top();
+  const NodeKind& kind = *nodes_[node].kind;
+  // A kind that chooses should word its options; a new one that does not still gets a trace.
+  if (!kind.describe_choice) return fmt::format("`{}`: option {}", tree_->info[node].label, option);
+  NodeContext ctx(*this, node);
+  return kind.describe_choice(ctx, option);
 }
 
 EngineStop Engine::run() {
