@@ -2,7 +2,6 @@
 #include <charconv>
 #include <functional>
 #include <map>
-#include <set>
 #include <unordered_map>
 
 #include <fmt/format.h>
@@ -32,14 +31,11 @@ int64_t ConfigureContext::integer_port(const std::string& name) {
 bool ConfigureContext::boolean_port(const std::string& name) {
   const std::string* text = port(name);
   if (!text) fail(node().where, fmt::format("`{}` needs port `{}`", kind().name, name));
-  // BehaviorTree.CPP's convertFromString<bool> accepts these spellings.
-  static const std::set<std::string> yes{"true", "True", "TRUE", "1"};
-  static const std::set<std::string> no{"false", "False", "FALSE", "0"};
-  if (yes.count(*text)) return true;
-  if (!no.count(*text))
+  const std::optional<bool> value = tree::parse_btcpp_bool(*text);
+  if (!value)
     fail(port_location(name), fmt::format("port `{}` of `{}` must be true or false, got `{}`", name,
                                           kind().name, *text));
-  return false;
+  return *value;
 }
 
 int32_t ConfigureContext::ticks_of_ms(int64_t ms) const {
@@ -357,11 +353,11 @@ class Compiler {
     owned_scopes_.push_back(std::move(scope_owner));
     for (const auto& port : node.ports) {
       if (port.name == "_autoremap") {
-        if (port.value == "true" || port.value == "1" || port.value == "True")
-          child_scope.autoremap = true;
-        else if (!(port.value == "false" || port.value == "0" || port.value == "False"))
+        const std::optional<bool> autoremap = tree::parse_btcpp_bool(port.value);
+        if (!autoremap)
           throw InputError(port.where.known() ? port.where : node.where,
                            fmt::format("`_autoremap` must be true or false, got `{}`", port.value));
+        child_scope.autoremap = *autoremap;
         continue;
       }
       if (ignored_port(port.name)) continue;

@@ -8,6 +8,8 @@
 
 #include <fmt/format.h>
 
+#include "btcheck/tree/tree.hpp"
+
 namespace btcheck::sim {
 
 std::string_view to_string(NodeCategory category) {
@@ -28,13 +30,6 @@ std::string_view to_string(NodeCategory category) {
 
 namespace {
 
-bool equals_ignoring_case(std::string_view a, std::string_view b) {
-  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
-           return std::tolower(static_cast<unsigned char>(x)) ==
-                  std::tolower(static_cast<unsigned char>(y));
-         });
-}
-
 template <typename Value>
 bool is_whole(std::string_view text) {
   Value value{};
@@ -54,8 +49,7 @@ bool converts_to(std::string_view text, PortType type) {
     case PortType::number:
       return is_whole<double>(text);
     case PortType::boolean:
-      return equals_ignoring_case(text, "true") || equals_ignoring_case(text, "false") ||
-             text == "1" || text == "0";
+      return tree::parse_btcpp_bool(text).has_value();
     case PortType::status:
       for (std::string_view s : {"SUCCESS", "FAILURE", "RUNNING", "SKIPPED", "IDLE"})
         if (text == s) return true;

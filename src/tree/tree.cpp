@@ -80,4 +80,12 @@ ExpandedSize expanded_size(const TreeDocument& document, const BehaviorTree& tre
   return Expander(document).of(tree);
 }
 
+std::optional<bool> parse_btcpp_bool(std::string_view text) {
+  for (std::string_view yes : {"true", "True", "TRUE", "1"})
+    if (text == yes) return true;
+  for (std::string_view no : {"false", "False", "FALSE", "0"})
+    if (text == no) return false;
+  return std::nullopt;
+}
+
 }  // namespace btcheck::tree

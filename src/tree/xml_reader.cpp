@@ -76,7 +76,7 @@ bool is_name_char(char c) {
 }
 
 bool is_true(std::string_view value) {
-  return value == "true" || value == "True" || value == "TRUE" || value == "1";
+  return parse_btcpp_bool(value) == true;
 }
 
 std::string trimmed(std::string_view s) {

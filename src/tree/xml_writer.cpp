@@ -346,7 +346,7 @@ class BesimWriter {
   void inline_subtree(const Node& node, int indent, bool isolated) {
     bool shares = false;
     for (const Port& port : node.ports) {
-      if (port.name == "_autoremap" && (port.value == "true" || port.value == "1")) {
+      if (port.name == "_autoremap" && parse_btcpp_bool(port.value) == true) {
         shares = true;
         continue;
       }

@@ -14,6 +14,7 @@
 
 #include <fmt/format.h>
 
+#include "btcheck/tree/tree.hpp"
 #include "verify/lint_context.hpp"
 
 namespace btcheck::verify::detail {
@@ -76,7 +77,7 @@ class Flow {
   bool node_accesses(const tree::Node& node) {
     if (node.category == tree::CategoryTag::subtree) {
       for (const tree::Port& port : node.ports) {
-        if (port.name == "_autoremap" && (port.value == "true" || port.value == "1")) return false;
+        if (port.name == "_autoremap" && tree::parse_btcpp_bool(port.value) == true) return false;
         std::string key = blackboard_key_of(port.value);
         if (key == "=") key = port.name;
         if (!key.empty()) add(node, port, key, true);

@@ -5,7 +5,9 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "btcheck/diagnostics/diagnostics.hpp"
@@ -152,6 +154,10 @@ struct ReadOptions {
 TreeDocument load_tree_file(const std::string& path, const ReadOptions& options = {});
 TreeDocument parse_tree_string(const std::string& text, const std::string& file_name,
                                const ReadOptions& options = {});
+
+// A port value as BehaviorTree.CPP's convertFromString<bool> reads it: "true", "True", "TRUE",
+// "1" and "false", "False", "FALSE", "0"; any other spelling (BT.CPP throws) is nullopt.
+std::optional<bool> parse_btcpp_bool(std::string_view text);
 
 // Writes `document` as BehaviorTree.CPP XML: `btcpp_v4`, or `btcpp_v3` with the format-4 names
 // translated back (SequenceWithMemory -> SequenceStar, SubTree -> SubTreePlus, Parallel's
