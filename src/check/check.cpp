@@ -1,5 +1,6 @@
 #include "btcheck/check/check.hpp"
 
+#include <algorithm>
 #include <utility>
 
 #include "btcheck/report/diagnostics_report.hpp"
@@ -33,9 +34,16 @@ Candidate Candidate::code(std::vector<codebt::CodeFile> rounds, AnswerKind answe
 
 namespace {
 
-// The tree a tree candidate names, with the verifier's findings first when asked for.
-tree::TreeDocument read_tree(const domain::Domain& domain, const Candidate& candidate,
-                             const CheckOptions& options, CheckResult& out) {
+bool has_error(const std::vector<Diagnostic>& findings) {
+  return std::any_of(findings.begin(), findings.end(),
+                     [](const Diagnostic& d) { return d.severity == Severity::error; });
+}
+
+// The tree a tree candidate names, with the verifier's findings first when asked for (none
+// when they hold an error and only clean trees are simulated).
+std::optional<tree::TreeDocument> read_tree(const domain::Domain& domain,
+                                            const Candidate& candidate, const CheckOptions& options,
+                                            CheckResult& out) {
   const bool text = candidate.kind == Candidate::Kind::tree_text;
   if (options.lint_trees) {
     verify::VerifyOptions verify_options;
@@ -46,6 +54,8 @@ tree::TreeDocument read_tree(const domain::Domain& domain, const Candidate& cand
              : verify::lint_tree_file(candidate.tree, verify_options);
     out.findings = report::sorted_findings(lint.findings);
     out.sources.insert(lint.sources.begin(), lint.sources.end());
+    // Malformed XML and the like are the answer's findings: the tree is not read further.
+    if (options.simulate_only_clean_trees && has_error(out.findings)) return std::nullopt;
   }
   return text ? tree::parse_tree_string(candidate.tree, candidate.name)
               : tree::load_tree_file(candidate.tree, candidate.read);
@@ -83,6 +93,49 @@ CheckResult run_check(const domain::DomainAndTask& task, const Scenario& scenari
   if (document)
     out.simulation =
         sim::simulate_tree(*document, *out.problem, options.compile, options.simulation);
+  return out;
+}
+
+std::string_view to_string(Stage stage) {
+  switch (stage) {
+    case Stage::format:
+      return "format";
+    case Stage::syntax:
+      return "syntax";
+    case Stage::rules:
+      return "rules";
+    case Stage::simulate:
+      break;
+  }
+  return "simulate";
+}
+
+// The earliest stage an error finding belongs to: answer-format rules (CB1xx) and malformed XML
+// (BT001) are the format, Python's own errors (CB001) the syntax, the rest the rules.
+Stage stage_of(const CheckResult& result) {
+  if (result.simulated()) return Stage::simulate;
+  Stage stage = Stage::rules;
+  for (const Diagnostic& d : result.findings) {
+    if (d.severity != Severity::error) continue;
+    if (d.rule_id == "BT001" || d.rule_id.rfind("CB1", 0) == 0) return Stage::format;
+    if (d.rule_id == "CB001") stage = Stage::syntax;
+  }
+  return stage;
+}
+
+nlohmann::ordered_json check_json(const CheckResult& result,
+                                  const report::SimulationReportOptions& options) {
+  nlohmann::ordered_json out;
+  out["answer"] = options.tree_file;
+  out["stage"] = to_string(stage_of(result));
+  out["verdict"] = result.simulated() ? std::string(to_string(result.simulation->result.verdict))
+                                      : std::string("lint_error");
+  out["findings"] = report::diagnostics_json(result.findings);
+  out["simulation"] =
+      result.simulated()
+          ? report::simulation_json(result.simulation->compiled, result.simulation->result, options)
+          : nlohmann::ordered_json(nullptr);
+  out["feedback"] = render(result, OutputFormat::feedback, options);
   return out;
 }
 

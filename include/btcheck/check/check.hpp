@@ -51,6 +51,9 @@ struct CheckOptions {
   sim::SimulationOptions simulation;
   codebt::ProgramOptions program;  // Code-BT rules; its `task` is set to the checked task
   bool lint_trees = false;         // a tree candidate also goes through the tree verifier
+  // With lint_trees: a tree with an error finding is not simulated (an LLM loop's check: the
+  // answer goes back with its findings first).
+  bool simulate_only_clean_trees = false;
 };
 
 struct CheckResult {
@@ -70,11 +73,23 @@ struct CheckResult {
 CheckResult run_check(const domain::DomainAndTask& task, const Scenario& scenario,
                       const Candidate& candidate, const CheckOptions& options = {});
 
+// How far a candidate got: its format (a JSON answer's shape, XML well-formedness), its
+// syntax (Python), the rules (Code-BT's, the tree verifier's), or the simulation.
+enum class Stage { format, syntax, rules, simulate };
+std::string_view to_string(Stage stage);
+Stage stage_of(const CheckResult& result);
+
 enum class OutputFormat { text, json, feedback };
 
 // The outcome as `btcheck simulate --format ...` prints it. Code that was not simulated gives
 // its findings (as JSON, an object with "simulated": false and the findings).
 std::string render(const CheckResult& result, OutputFormat format,
                    const report::SimulationReportOptions& options);
+
+// One JSON document for an LLM loop, whatever the stage: `answer`, `stage`, `verdict`
+// (`lint_error` when not simulated), `findings`, `simulation` (the simulate JSON, or null) and
+// `feedback`, the text to put in the next prompt.
+nlohmann::ordered_json check_json(const CheckResult& result,
+                                  const report::SimulationReportOptions& options);
 
 }  // namespace btcheck::check

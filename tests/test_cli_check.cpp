@@ -1,0 +1,110 @@
+// `btcheck check`: one JSON document per answer, whatever the stage it stopped at, and exit
+// codes that tell the stages apart (0 good, 1 simulated but not good, 2 unusable, 3 errors).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_test_support.hpp"
+
+namespace btcheck {
+namespace {
+
+using testing::CliRun;
+using testing::run_cli;
+
+const std::string kServeDomain = "fixtures/codebt/serve/domain.json";
+const std::string kServeTask = "fixtures/codebt/serve/task.json";
+
+nlohmann::json checked(const std::string& answer, const std::string& domain,
+                       const std::string& task, int expected_exit) {
+  const CliRun run = run_cli({"check", answer, "--domain", domain, "--task", task});
+  EXPECT_EQ(run.exit_code, expected_exit) << answer << "\n" << run.err;
+  EXPECT_EQ(run.err, "") << answer;
+  return nlohmann::json::parse(run.out);
+}
+
+TEST(CliCheck, AGoodAnswerIsSimulated) {
+  const nlohmann::json out = checked("fixtures/codebt/serve/serve.py", kServeDomain, kServeTask, 0);
+  EXPECT_EQ(out["stage"], "simulate");
+  EXPECT_EQ(out["verdict"], "good");
+  EXPECT_EQ(out["simulation"]["verdict"], "good");
+  EXPECT_TRUE(out["findings"].is_array());
+  EXPECT_TRUE(out["feedback"].is_string());
+}
+
+TEST(CliCheck, ABadLogicAnswerHasItsCounterexampleAndFeedback) {
+  const nlohmann::json out =
+      checked("fixtures/codebt/sessions/wrong_place.py", kServeDomain, kServeTask, 1);
+  EXPECT_EQ(out["stage"], "simulate");
+  EXPECT_EQ(out["verdict"], "bad_logic");
+  ASSERT_EQ(out["simulation"]["counterexamples"].size(), 1u);
+  const std::string feedback = out["feedback"];
+  EXPECT_NE(feedback.find("1. bad_logic, line 4: `grasp(cup)`"), std::string::npos) << feedback;
+}
+
+TEST(CliCheck, RuleErrorsStopBeforeTheSimulation) {
+  const nlohmann::json out =
+      checked("fixtures/codebt/rules/CB010_elif.py", kServeDomain, kServeTask, 3);
+  EXPECT_EQ(out["stage"], "rules");
+  EXPECT_EQ(out["verdict"], "lint_error");
+  EXPECT_TRUE(out["simulation"].is_null());
+  EXPECT_EQ(out["findings"][0]["code"], "CB010");
+  const std::string feedback = out["feedback"];
+  EXPECT_EQ(feedback.rfind("Your code has ", 0), 0u) << feedback;
+}
+
+TEST(CliCheck, SyntaxAndFormatStages) {
+  const std::string domain = "fixtures/codebt/api/house.domain.json";
+  const std::string task = "fixtures/codebt/api/house.task.json";
+  EXPECT_EQ(checked("fixtures/codebt/rules/CB001_syntax.py", domain, task, 3)["stage"], "syntax");
+  // Not valid JSON: the answer's format, before any Python.
+  EXPECT_EQ(checked("fixtures/codebt/responses/syntax_error.json", domain, task, 3)["stage"],
+            "format");
+  EXPECT_EQ(checked("fixtures/codebt/responses/missing_code.json", domain, task, 3)["stage"],
+            "format");
+}
+
+TEST(CliCheck, AMalformedTreeIsAFormatFindingNotUnusableInput) {
+  const nlohmann::json out = checked("fixtures/verify/BT001_bad.xml",
+                                     "fixtures/sim/kitchen/domain.pddl",
+                                     "fixtures/sim/kitchen/task.pddl", 3);
+  EXPECT_EQ(out["stage"], "format");
+  EXPECT_EQ(out["findings"][0]["code"], "BT001");
+}
+
+TEST(CliCheck, AMissingDomainIsUnusable) {
+  const CliRun run = run_cli({"check", "fixtures/codebt/serve/serve.py", "--domain", "nope.json",
+                              "--task", kServeTask});
+  EXPECT_EQ(run.exit_code, 2);
+}
+
+// Every answer fixture gives one JSON document with a stage, whatever it holds.
+TEST(CliCheck, EveryCodeFixtureGivesOneJsonDocument) {
+  const std::string domain = "fixtures/codebt/api/house.domain.json";
+  const std::string task = "fixtures/codebt/api/house.task.json";
+  int checked_files = 0;
+  for (const char* folder : {"fixtures/codebt/responses", "fixtures/codebt/rules"}) {
+    for (const auto& entry :
+         std::filesystem::directory_iterator(std::string(BTCHECK_SOURCE_DIR) + "/" + folder)) {
+      const std::string name = std::string(folder) + "/" + entry.path().filename().string();
+      const std::string ext = entry.path().extension().string();
+      if (ext != ".py" && ext != ".json") continue;
+      const CliRun run = run_cli({"check", name, "--domain", domain, "--task", task});
+      SCOPED_TRACE(name);
+      if (run.exit_code == 2) continue;  // a fixture naming APIs of another domain
+      const nlohmann::json out = nlohmann::json::parse(run.out);
+      EXPECT_TRUE(out["stage"].is_string());
+      EXPECT_TRUE(out["feedback"].is_string());
+      EXPECT_EQ(out["verdict"] == "lint_error", run.exit_code == 3);
+      ++checked_files;
+    }
+  }
+  EXPECT_GT(checked_files, 20);
+}
+
+}  // namespace
+}  // namespace btcheck
