@@ -18,8 +18,18 @@ find_package(tinyxml2 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
-# The Code-BT linter parses Python with CPython's own parser (embedded, isolated).
+# The Code-BT linter parses Python with CPython's own parser (embedded, isolated). The library
+# is compiled against CPython's headers but not linked with libpython: it opens the library the
+# first time it reads code (src/codebt/embedded_python.cpp, docs/codebt.md "Loading Python"), so
+# that commands on XML trees never load it.
 find_package(Python3 3.11 REQUIRED COMPONENTS Development.Embed)
+get_filename_component(BTCHECK_LIBPYTHON_FILE "${Python3_LIBRARIES}" REALPATH)
+get_filename_component(BTCHECK_LIBPYTHON_NAME "${BTCHECK_LIBPYTHON_FILE}" NAME)
+add_library(btcheck_python_headers INTERFACE)
+target_include_directories(btcheck_python_headers SYSTEM INTERFACE ${Python3_INCLUDE_DIRS})
+target_compile_definitions(btcheck_python_headers INTERFACE
+                           BTCHECK_LIBPYTHON_NAME="${BTCHECK_LIBPYTHON_NAME}")
+target_link_libraries(btcheck_python_headers INTERFACE ${CMAKE_DL_LIBS})
 
 # Warnings are errors on project code only (not on third-party headers).
 set(BTCHECK_WARNINGS -Wall -Wextra -Werror)
@@ -54,7 +64,7 @@ set(BTCHECK_THIRD_PARTY_tree tinyxml2::tinyxml2)
 set(BTCHECK_THIRD_PARTY_sim fmt::fmt Threads::Threads)
 set(BTCHECK_THIRD_PARTY_verify fmt::fmt Boost::headers tinyxml2::tinyxml2)
 set(BTCHECK_THIRD_PARTY_codebt fmt::fmt nlohmann_json::nlohmann_json)
-set(BTCHECK_PRIVATE_THIRD_PARTY_codebt Python3::Python)
+set(BTCHECK_PRIVATE_THIRD_PARTY_codebt btcheck_python_headers)
 set(BTCHECK_THIRD_PARTY_report fmt::fmt nlohmann_json::nlohmann_json tinyxml2::tinyxml2)
 set(BTCHECK_THIRD_PARTY_check nlohmann_json::nlohmann_json)
 set(BTCHECK_THIRD_PARTY_score fmt::fmt nlohmann_json::nlohmann_json Threads::Threads)
@@ -122,6 +132,8 @@ if(BTCHECK_BUILD_TESTS)
   target_compile_definitions(btcheck_tests PRIVATE
     BTCHECK_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
     BTCHECK_BINARY="$<TARGET_FILE:btcheck>")
+  # The equivalence test runs Code-BT code in Python itself, so the tests link libpython; the
+  # parser then finds its symbols in the process and opens nothing.
   target_link_libraries(btcheck_tests PRIVATE btcheck_lib GTest::gtest GTest::gtest_main rapidcheck
                                         Python3::Python)
   add_dependencies(btcheck_tests btcheck)

@@ -39,16 +39,18 @@ inline std::string slurp(const fs::path& path) {
   return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
-// Runs `btcheck <args>` with the source directory as working directory.
-inline CliRun run_cli(const std::vector<std::string>& args) {
+// Runs `btcheck <args>` with the source directory as working directory, and `environment`
+// ("NAME=value", as env(1) takes it) added to its environment.
+inline CliRun run_cli(const std::vector<std::string>& args, const std::string& environment = {}) {
   static std::atomic<int> counter{0};
   const fs::path dir = fs::temp_directory_path();
   const std::string stem =
       "btcheck_cli_" + std::to_string(::getpid()) + "_" + std::to_string(counter++);
   const fs::path out = dir / (stem + ".out");
   const fs::path err = dir / (stem + ".err");
-  std::string command =
-      "cd " + shell_quote(BTCHECK_SOURCE_DIR) + " && " + shell_quote(BTCHECK_BINARY);
+  std::string command = "cd " + shell_quote(BTCHECK_SOURCE_DIR) + " && " +
+                        (environment.empty() ? "" : "env " + shell_quote(environment) + " ") +
+                        shell_quote(BTCHECK_BINARY);
   for (const auto& a : args)
     command += " " + shell_quote(a);
   command += " >" + shell_quote(out.string()) + " 2>" + shell_quote(err.string());

@@ -1,4 +1,4 @@
-// Embedded CPython: start-up, parsing with PyCF_ONLY_AST, and conversion of Python's AST
+// Embedded CPython: parsing with PyCF_ONLY_AST, and conversion of Python's AST
 // objects to the project's model.
 #include "codebt/code_rules.hpp"
 #include "codebt/embedded_python.hpp"
@@ -22,8 +22,14 @@ using embedded::attribute;
 using embedded::ensure_interpreter;
 using embedded::GcPause;
 using embedded::GilLock;
+using embedded::is_bool;
+using embedded::is_ellipsis;
+using embedded::is_float;
+using embedded::is_true;
 using embedded::long_attribute;
+using embedded::none;
 using embedded::PendingException;
+using embedded::py;
 using embedded::PyRef;
 using embedded::repr_of;
 using embedded::utf8_of;
@@ -141,7 +147,7 @@ class AstConverter {
       stmt.name_span = name_span(stmt);
       stmt.decorator_count = static_cast<int>(list_size(node, "decorator_list"));
       PyRef returns = field(node, "returns");
-      stmt.has_return_annotation = returns && returns.get() != Py_None;
+      stmt.has_return_annotation = returns && returns.get() != none();
       if (PyRef arguments = field(node, "args")) collect_parameters(arguments.get(), stmt.params);
       stmt.body = statements(node, "body");
     } else if (kind == "If") {
@@ -163,7 +169,7 @@ class AstConverter {
     } else if (kind == "Return") {
       stmt.kind = Stmt::Kind::return_stmt;
       PyRef value = field(node, "value");
-      if (value && value.get() != Py_None) {
+      if (value && value.get() != none()) {
         stmt.value = expression(value.get());
         stmt.has_value = true;
       }
@@ -196,7 +202,7 @@ class AstConverter {
     }
     for (const char* single : {"vararg", "kwarg"}) {
       PyRef arg = field(arguments, single);
-      if (arg && arg.get() != Py_None) out.push_back(utf8_of(field(arg.get(), "arg").get()));
+      if (arg && arg.get() != none()) out.push_back(utf8_of(field(arg.get(), "arg").get()));
     }
   }
 
@@ -313,7 +319,7 @@ class AstConverter {
       expr.python_kind = "keyword";
       expr.span = span_of(keyword);
       PyRef arg = field(keyword, "arg");
-      if (arg && arg.get() != Py_None) expr.name = utf8_of(arg.get());
+      if (arg && arg.get() != none()) expr.name = utf8_of(arg.get());
       if (PyRef value = field(keyword, "value")) expr.operands.push_back(expression(value.get()));
       out.push_back(std::move(expr));
     }
@@ -325,21 +331,21 @@ class AstConverter {
     if (!value) return;
     PyObject* v = value.get();
     expr.literal_text = repr_of(v);
-    if (v == Py_None) {
+    if (v == none()) {
       expr.constant = Expr::Constant::none_value;
-    } else if (PyBool_Check(v)) {
+    } else if (is_bool(v)) {
       expr.constant = Expr::Constant::boolean;
-      expr.bool_value = v == Py_True;
+      expr.bool_value = is_true(v);
     } else if (PyLong_Check(v)) {
       expr.constant = Expr::Constant::integer;
-    } else if (PyFloat_Check(v)) {
+    } else if (is_float(v)) {
       expr.constant = Expr::Constant::floating;
     } else if (PyUnicode_Check(v)) {
       expr.constant = Expr::Constant::string;
       expr.string_value = utf8_of(v);
     } else if (PyBytes_Check(v)) {
       expr.constant = Expr::Constant::bytes;
-    } else if (v == Py_Ellipsis) {
+    } else if (is_ellipsis(v)) {
       expr.constant = Expr::Constant::ellipsis;
     }
   }
@@ -369,8 +375,8 @@ Diagnostic syntax_error_finding(const std::string& file,
                                 const TextLines* compiler_lines = nullptr) {
   const PendingException error;
   PyObject* value = error.value.get();
-  PyRef message(value != nullptr ? PyObject_GetAttrString(value, "msg") : nullptr);
-  if (!message) PyErr_Clear();
+  PyRef message(value != nullptr ? py().PyObject_GetAttrString(value, "msg") : nullptr);
+  if (!message) py().PyErr_Clear();
   std::string text = message ? utf8_of(message.get()) : std::string("invalid syntax");
   const auto number = [value](const char* name, long fallback) {
     return static_cast<int>(value != nullptr ? long_attribute(value, name, fallback) : fallback);
@@ -444,10 +450,11 @@ class GiveUpSearch {
     budget_ -= std::min(budget_, end);
     const std::string prefix = text_.substr(0, end);
     PyCompilerFlags flags = compiler_flags(PyCF_ONLY_AST);
-    PyRef tree(Py_CompileStringExFlags(prefix.c_str(), kPythonFileName, Py_file_input, &flags, 0));
+    PyRef tree(
+        py().Py_CompileStringExFlags(prefix.c_str(), kPythonFileName, Py_file_input, &flags, 0));
     if (tree) return Outcome::fine;
-    const bool syntax_error = PyErr_ExceptionMatches(PyExc_SyntaxError);
-    PyErr_Clear();
+    const bool syntax_error = py().PyErr_ExceptionMatches(*py().PyExc_SyntaxError);
+    py().PyErr_Clear();
     return syntax_error ? Outcome::incomplete : Outcome::gives_up;
   }
 
@@ -543,10 +550,10 @@ std::optional<Diagnostic> nested_blocks_error(const std::string& text, PyObject*
                                               const TextLines& lines, const std::string& file) {
   if (block_nesting_bound(attribute(tree, "body").get()) <= kMaxCompilerBlocks) return std::nullopt;
   PyCompilerFlags flags = compiler_flags(0);
-  PyRef code(Py_CompileStringExFlags(text.c_str(), kPythonFileName, Py_file_input, &flags, 0));
+  PyRef code(py().Py_CompileStringExFlags(text.c_str(), kPythonFileName, Py_file_input, &flags, 0));
   if (code) return std::nullopt;
-  if (!PyErr_ExceptionMatches(PyExc_SyntaxError)) {
-    PyErr_Clear();
+  if (!py().PyErr_ExceptionMatches(*py().PyExc_SyntaxError)) {
+    py().PyErr_Clear();
     return std::nullopt;
   }
   Diagnostic finding = syntax_error_finding(file, &lines);
@@ -556,10 +563,10 @@ std::optional<Diagnostic> nested_blocks_error(const std::string& text, PyObject*
 
 // The finding for a failed parse, with the exception still pending.
 Diagnostic parse_failure(const std::string& text, const TextLines& lines, const std::string& file) {
-  if (PyErr_ExceptionMatches(PyExc_SyntaxError)) return syntax_error_finding(file);
+  if (py().PyErr_ExceptionMatches(*py().PyExc_SyntaxError)) return syntax_error_finding(file);
   // RecursionError, MemoryError: Python gave up, without a place; it is still about this code.
   const std::string what = PendingException().describe();
-  PyErr_Clear();
+  py().PyErr_Clear();
   const auto [line, column] = GiveUpSearch(text, lines).locate();
   Diagnostic finding = syntax_finding(
       file, line, column, 0, 0,
@@ -570,6 +577,16 @@ Diagnostic parse_failure(const std::string& text, const TextLines& lines, const 
   return finding;
 }
 
+// Loads and starts Python for the code of `file`: without libpython, Code-BT input cannot be read,
+// which the user fixes by installing it (exit 2, naming the file that needed it).
+void ensure_interpreter_for(const std::string& file) {
+  try {
+    ensure_interpreter();
+  } catch (const embedded::PythonUnavailable& e) {
+    throw InputError({file, 0, 0}, e.what(), embedded::PythonUnavailable::help());
+  }
+}
+
 }  // namespace
 
 void start_python() {
@@ -578,6 +595,7 @@ void start_python() {
 
 ParseResult parse_python(std::string_view code, const std::string& file_name,
                          const ParseLimits& limits, CodeOrigin origin) {
+  ensure_interpreter_for(file_name);
   ParseResult result;
   if (code.size() > limits.max_bytes) {
     result.text = displayable_utf8(code);  // still quoted by the finding
@@ -595,11 +613,10 @@ ParseResult parse_python(std::string_view code, const std::string& file_name,
   }
   const std::string& text = decoded.parse ? *decoded.parse : result.text;
   const TextLines lines(text);
-  ensure_interpreter();
   GilLock lock;
   const GcPause no_collections;  // until the AST below is freed (it is destroyed first)
   PyCompilerFlags flags = compiler_flags(PyCF_ONLY_AST);
-  PyRef tree(Py_CompileStringExFlags(text.c_str(), kPythonFileName, Py_file_input, &flags, 0));
+  PyRef tree(py().Py_CompileStringExFlags(text.c_str(), kPythonFileName, Py_file_input, &flags, 0));
   if (!tree) {
     result.syntax_error = parse_failure(text, lines, file_name);
     return result;

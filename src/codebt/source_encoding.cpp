@@ -16,6 +16,7 @@ namespace {
 using embedded::ensure_interpreter;
 using embedded::GilLock;
 using embedded::PendingException;
+using embedded::py;
 using embedded::PyRef;
 
 bool is_blank(char c) {
@@ -193,23 +194,23 @@ CodecOutcome decode_with_codec(std::string_view bytes, const std::string& encodi
   ensure_interpreter();
   GilLock lock;
   CodecOutcome out;
-  PyRef decoded(PyUnicode_Decode(bytes.data(), static_cast<Py_ssize_t>(bytes.size()),
-                                 encoding.c_str(), "strict"));
+  PyRef decoded(py().PyUnicode_Decode(bytes.data(), static_cast<Py_ssize_t>(bytes.size()),
+                                      encoding.c_str(), "strict"));
   if (decoded) {
     Py_ssize_t size = 0;
-    if (const char* data = PyUnicode_AsUTF8AndSize(decoded.get(), &size)) {
+    if (const char* data = py().PyUnicode_AsUTF8AndSize(decoded.get(), &size)) {
       out.text.assign(data, static_cast<std::size_t>(size));
       return out;
     }
   }
-  const bool undecodable = PyErr_ExceptionMatches(PyExc_UnicodeDecodeError);
+  const bool undecodable = py().PyErr_ExceptionMatches(*py().PyExc_UnicodeDecodeError);
   const PendingException error;
   const std::string message = error.message();
   out.error = message.empty() ? error.describe() : message;
   Py_ssize_t start = 0;
-  if (undecodable && PyUnicodeDecodeError_GetStart(error.value.get(), &start) == 0)
+  if (undecodable && py().PyUnicodeDecodeError_GetStart(error.value.get(), &start) == 0)
     out.bad_byte = static_cast<std::size_t>(start);
-  PyErr_Clear();
+  py().PyErr_Clear();
   return out;
 }
 

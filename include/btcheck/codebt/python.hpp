@@ -8,10 +8,11 @@
 // coding cookie on line 1 or 2); text that is already Unicode (an LLM response's `code` string)
 // is read as UTF-8, with cookies as plain comments (docs/codebt.md, "Encodings").
 //
-// CPython has one interpreter per process: it is started on first use (isolated config: no
-// environment variables, no site import, no signal handlers) and lives until the process
-// exits. Parsing holds Python's global lock, so parses are serialised; everything else (the
-// rules, conversion) runs on any thread without it.
+// CPython has one interpreter per process: libpython is opened and the interpreter started on
+// first use (isolated config: no environment variables, no site import, no signal handlers), and
+// it lives until the process exits. btcheck is not linked with libpython; inside a process that
+// already has Python (a Python host), that Python is used. Parsing holds Python's global lock, so
+// parses are serialised; everything else (the rules, conversion) runs on any thread without it.
 #pragma once
 
 #include <cstddef>
@@ -50,13 +51,15 @@ struct ParseResult {
 };
 
 // Parses `code` (the contents of `file_name`, used in locations). Never throws for bad code;
-// throws std::runtime_error only when the interpreter itself cannot start.
+// throws InputError at `file_name` when libpython cannot be loaded (saying what to install), and
+// std::runtime_error when the interpreter itself cannot start.
 ParseResult parse_python(std::string_view code, const std::string& file_name,
                          const ParseLimits& limits = {},
                          CodeOrigin origin = CodeOrigin::source_file);
 
-// Starts the interpreter now (otherwise the first parse does), so that start-up is not
-// counted in the first parse (benchmarks) and failures surface early.
+// Loads libpython and starts the interpreter now (otherwise the first parse does), so that
+// start-up is not counted in the first parse (benchmarks) and failures surface early; throws
+// std::runtime_error when it cannot.
 void start_python();
 
 }  // namespace btcheck::codebt
