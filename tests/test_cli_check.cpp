@@ -69,16 +69,16 @@ TEST(CliCheck, SyntaxAndFormatStages) {
 }
 
 TEST(CliCheck, AMalformedTreeIsAFormatFindingNotUnusableInput) {
-  const nlohmann::json out = checked("fixtures/verify/BT001_bad.xml",
-                                     "fixtures/sim/kitchen/domain.pddl",
-                                     "fixtures/sim/kitchen/task.pddl", 3);
+  const nlohmann::json out =
+      checked("fixtures/verify/BT001_bad.xml", "fixtures/sim/kitchen/domain.pddl",
+              "fixtures/sim/kitchen/task.pddl", 3);
   EXPECT_EQ(out["stage"], "format");
   EXPECT_EQ(out["findings"][0]["code"], "BT001");
 }
 
 TEST(CliCheck, AMissingDomainIsUnusable) {
-  const CliRun run = run_cli({"check", "fixtures/codebt/serve/serve.py", "--domain", "nope.json",
-                              "--task", kServeTask});
+  const CliRun run = run_cli(
+      {"check", "fixtures/codebt/serve/serve.py", "--domain", "nope.json", "--task", kServeTask});
   EXPECT_EQ(run.exit_code, 2);
 }
 

@@ -53,8 +53,7 @@ int run_check(const CheckArgs& args) {
   options.simulation.threads = args.threads;
   options.program.allow_and_or = args.code.allow_and_or;
   options.program.main_function = args.code.main_function;
-  const check::CheckResult result =
-      check::run_check(loaded, {}, candidate_of(args), options);
+  const check::CheckResult result = check::run_check(loaded, {}, candidate_of(args), options);
 
   report::SimulationReportOptions report_options;
   report_options.trace = args.trace;
@@ -62,10 +61,10 @@ int run_check(const CheckArgs& args) {
   if (args.format == "json")
     std::cout << check::check_json(result, report_options).dump(2) << "\n";
   else
-    std::cout << check::render(result,
-                               args.format == "feedback" ? check::OutputFormat::feedback
-                                                         : check::OutputFormat::text,
-                               report_options);
+    std::cout << check::render(
+        result,
+        args.format == "feedback" ? check::OutputFormat::feedback : check::OutputFormat::text,
+        report_options);
   if (!result.simulated()) return kExitAnswerHasErrors;
   return result.simulation->result.verdict == sim::Verdict::good ? kExitGood : kExitNotGood;
 }
