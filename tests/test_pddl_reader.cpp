@@ -229,10 +229,71 @@ TEST(PddlReader, KeywordsInAnyCaseNamesAsWritten) {
   EXPECT_EQ(d.actions[0].name, "Open");
   EXPECT_EQ(d.actions[0].params[0].name, "D");
   EXPECT_EQ(d.actions[0].precondition.kind, Formula::Kind::negation);
-  // Names compare exactly: the lower-case spelling is a different (unknown) predicate.
+  // Names are case-insensitive too, and every use takes the declaration's spelling.
+  const Domain lower = parse_domain_pddl(
+      "(define (domain d) (:predicates (Door-Open ?x))\n"
+      " (:action a :parameters (?D) :effect (door-open ?d)))",
+      "d.pddl");
+  EXPECT_EQ(lower.actions[0].effects[0].add[0].predicate, "Door-Open");
+  EXPECT_EQ(lower.actions[0].effects[0].add[0].args[0].name, "D");
+  // Two declarations that differ only in case are one name declared twice.
+  EXPECT_EQ(domain_error("(define (domain d) (:predicates (Door-Open) (door-open)))"),
+            "d.pddl:1:46: predicate `door-open` is already declared as `Door-Open` at "
+            "d.pddl:1:34; PDDL names are case-insensitive");
+  // A misspelling is still one, with the declaration's spelling suggested.
   EXPECT_EQ(domain_error("(define (domain d) (:predicates (Door-Open))\n"
-                         " (:action a :effect (door-open)))"),
-            "d.pddl:2:21: unknown predicate `door-open`; did you mean `Door-Open`?");
+                         " (:action a :effect (door-opn)))"),
+            "d.pddl:2:21: unknown predicate `door-opn`; did you mean `Door-Open`?");
+}
+
+TEST(PddlReader, IpcProblemsInUpperCaseReadAgainstLowerCaseDeclarations) {
+  const std::string dir = kFixtures + "ipc/";
+  const Domain d = load_domain_pddl(dir + "blocksworld-domain.pddl");
+  const Task t = load_task_pddl(dir + "blocksworld-4-0.pddl", d);
+  ASSERT_EQ(t.init.size(), 9u);
+  EXPECT_EQ(to_string(t.init[0]), "(clear C)");  // `(CLEAR C)`: the predicate's spelling
+  EXPECT_EQ(to_string(t.init[8]), "(handempty)");
+  ASSERT_EQ(t.goal.children.size(), 3u);
+  EXPECT_EQ(t.goal.children[0].predicate, "on");
+  EXPECT_EQ(t.goal.children[0].args[0].name, "D");
+
+  // Logistics declares `OBJ`; its problems may write `obj`.
+  const Domain logistics = load_domain_pddl(dir + "logistics-domain.pddl");
+  const Task l = load_task_pddl(dir + "logistics-4-0.pddl", logistics);
+  EXPECT_EQ(to_string(l.init[0]), "(OBJ obj11)");
+}
+
+TEST(PddlReader, EitherTypes) {
+  const std::string dir = kFixtures + "ipc/";
+  const Domain d = load_domain_pddl(dir + "zenotravel-domain.pddl");
+  // A predicate's parameter takes the members' common supertype.
+  const Predicate* at = d.find_predicate("at");
+  ASSERT_NE(at, nullptr);
+  EXPECT_EQ(at->params[0].type, "object");
+  // An action's parameter too, and a type trait in its precondition admits only the members.
+  const Action* check_in = d.find_action("check-in");
+  ASSERT_NE(check_in, nullptr);
+  EXPECT_EQ(check_in->params[0].type, "object");
+  ASSERT_EQ(check_in->precondition.kind, Formula::Kind::conjunction);
+  EXPECT_EQ(check_in->precondition.children[0].predicate, "either-person-aircraft");
+  const Predicate* trait = d.find_predicate("either-person-aircraft");
+  ASSERT_NE(trait, nullptr);
+  EXPECT_EQ(trait->true_for_types, (std::vector<std::string>{"person", "aircraft"}));
+  // Capitalised types and objects in the problem resolve to the declarations.
+  const Task t = load_task_pddl(dir + "zenotravel-2.pddl", d);
+  EXPECT_EQ(t.objects[0].name, "Plane1");
+  EXPECT_EQ(t.objects[0].type, "aircraft");
+  EXPECT_EQ(to_string(t.init[0]), "(at Plane1 City0)");
+
+  // A quantified variable of an `either` type: the body holds for the members' objects.
+  const Domain q = parse_domain_pddl(
+      "(define (domain q) (:types a b c)\n"
+      " (:predicates (p ?x))\n"
+      " (:action go :precondition (forall (?x - (either a b)) (p ?x)) :effect (and)))",
+      "q.pddl");
+  EXPECT_EQ(q.actions[0].precondition.children[0].kind, Formula::Kind::implication);
+  EXPECT_EQ(domain_error("(define (domain d) (:types a) (:predicates (p ?x - (either a z))))"),
+            "d.pddl:1:47: unknown type `z` in `either`; did you mean `a`?");
 }
 
 TEST(PddlReader, UntypedNamesAreObjects) {
@@ -492,7 +553,11 @@ TEST(PddlReaderErrors, Structure) {
 
 TEST(PddlReaderErrors, TypedLists) {
   EXPECT_EQ(domain_error("(define (domain d) (:types a - (either b c)))"),
-            "d.pddl:1:32: `either` types are not supported; declare a common supertype instead");
+            "d.pddl:1:32: `either` types are not supported in `:types`; declare a common "
+            "supertype instead");
+  EXPECT_EQ(domain_error("(define (domain d) (:types a b) (:constants k - (either a b)))"),
+            "d.pddl:1:49: `either` types are not supported in `:constants`; declare a common "
+            "supertype instead");
   EXPECT_EQ(domain_error("(define (domain d) (:types - a))"),
             "d.pddl:1:28: `-` must follow the names it gives a type to, in `:types`");
   EXPECT_EQ(domain_error("(define (domain d) (:types a -))"),

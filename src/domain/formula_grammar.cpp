@@ -65,7 +65,7 @@ void FormulaParser::counted(Formula& f, const std::string& kw) {
       expect_lparen("`(` to start the variable list or the first formula of `" + kw + "`");
   const Token& first = lex_.peek();
   if (first.is(Token::Kind::rparen) || (first.is(Token::Kind::symbol) && first.text[0] == '?')) {
-    f.variables = parameters("the variables of `" + kw + "`");
+    f.variables = parameters("the variables of `" + kw + "`", true);
     f.children.push_back(formula());
     close("`" + kw + "` takes a variable list and exactly one formula");
     return;
@@ -106,7 +106,7 @@ Formula FormulaParser::formula_after(const Token& open) {
   } else if (kw == "forall" || kw == "exists") {
     f.kind = kw == "forall" ? Formula::Kind::forall : Formula::Kind::exists;
     expect_lparen("`(` to start the variable list of `" + kw + "`");
-    f.variables = parameters("the variables of `" + kw + "`");
+    f.variables = parameters("the variables of `" + kw + "`", true);
     f.children.push_back(formula());
     close("`" + kw + "` takes a variable list and exactly one formula");
   } else if (kw == "at-most" || kw == "at-least") {
@@ -194,7 +194,7 @@ void FormulaParser::effect(EffectScope& scope, std::vector<Effect>& groups) {
   } else if (kw == "forall") {
     expect_lparen("`(` to start the variable list of `forall`");
     EffectScope inner{scope.forall, scope.conditions, lex_.location(open), -1};
-    for (auto& p : parameters("the variables of `forall`"))
+    for (auto& p : parameters("the variables of `forall`", true))
       inner.forall.push_back(std::move(p));
     effect(inner, groups);
     close("`forall` takes a variable list and exactly one effect");

@@ -4,12 +4,12 @@
 // `(at-most K f1 f2 ...)`), and the conformant-planning `:init` forms
 // `(unknown atom)` and `(oneof atom ...)`.
 //
-// Case: PDDL is case-insensitive, but the project rule is "IDs and names compare exactly as
-// written", because trees name API calls and objects exactly and a silent case fold would make
-// `Door` and `door` the same object in one file and different ones in another. So keywords
-// (`define`, `:action`, `and`, `forall`, requirement names, ...) are matched in any case, while
-// names of types, predicates, actions, objects and variables are kept and compared as written.
-// The one exception is the built-in root type `object`, which is recognised in any case.
+// Case: PDDL is case-insensitive, and the IPC's own files mix cases (`CLEAR` for a predicate
+// declared `clear`). Keywords (`define`, `:action`, `and`, requirement names, ...) are matched in
+// any case; names of types, predicates, actions, objects and variables are read as written and
+// then resolved to their declaration's spelling (pddl_names.hpp), so the model and every message
+// keep that spelling and the rest of btcheck compares names exactly. `either` types are resolved
+// there too.
 //
 // Hostile input: the reader is a recursive-descent parser over a streaming lexer. The lexer
 // counts open parentheses and refuses more than kMaxDepth, so every recursive function below is
@@ -30,6 +30,7 @@
 #include "btcheck/domain/domain.hpp"
 #include "btcheck/domain/pddl.hpp"
 #include "domain/formula_grammar.hpp"
+#include "domain/pddl_names.hpp"
 #include "domain/sexpr.hpp"
 
 namespace btcheck::domain {
@@ -71,6 +72,13 @@ bool contains(const std::vector<std::string>& names, const std::string& name) {
   for (const auto& n : names) {
     if (n == name) return true;
   }
+  return false;
+}
+
+// Whether `d` declares a predicate named `lower` in any case (PDDL names are case-insensitive).
+bool declares_predicate(const Domain& d, const std::string& lower) {
+  for (const auto& p : d.predicates)
+    if (lower_ascii(p.name) == lower) return true;
   return false;
 }
 
@@ -133,7 +141,7 @@ void Parser::predicates(Domain& d) {
     Predicate p;
     p.name = std::string(name.text);
     p.where = lex_.location(name);
-    p.params = parameters("the parameters of `" + p.name + "`");
+    p.params = parameters("the parameters of `" + p.name + "`", true);
     d.predicates.push_back(std::move(p));
   }
 }
@@ -168,7 +176,7 @@ void Parser::action(Domain& d) {
     }
     if (kw == ":parameters") {
       expect_lparen("`(` to start the parameter list of `" + a.name + "`");
-      a.params = parameters("the parameters of `" + a.name + "`");
+      a.params = parameters("the parameters of `" + a.name + "`", true);
     } else if (kw == ":precondition") {
       a.precondition = formula();
     } else {
@@ -241,10 +249,10 @@ void Parser::init(Task& task, const Domain& d) {
       close("`not` in `:init` takes exactly one atom");
     } else if (kw == "=") {
       fail(head, "numeric fluents (`=` in `:init`) are not supported");
-    } else if (kw == "unknown" && d.find_predicate(std::string(head.text)) == nullptr) {
+    } else if (kw == "unknown" && !declares_predicate(d, kw)) {
       task.unknown.push_back(ground_atom("`unknown`"));
       close("`unknown` takes exactly one atom");
-    } else if (kw == "oneof" && d.find_predicate(std::string(head.text)) == nullptr) {
+    } else if (kw == "oneof" && !declares_predicate(d, kw)) {
       std::vector<GroundAtom> group;
       while (!at_rparen())
         group.push_back(ground_atom("`oneof`"));
@@ -272,7 +280,7 @@ Task Parser::task(const std::string& file_name, const Domain& d) {
     const std::string& kw = *section;
     if (kw == ":domain") {
       const Token name = expect_symbol("the domain's name");
-      if (name.text != d.name) {
+      if (lower_ascii(name.text) != lower_ascii(d.name)) {
         fail(name, "problem `" + t.name + "` is for domain `" + std::string(name.text) +
                        "`, but the domain given is `" + d.name + "`");
       }
@@ -302,6 +310,7 @@ Domain parse_domain_pddl(const std::string& text, const std::string& file_name) 
   check_input_size(text, start, "PDDL");
   Parser parser(without_bom(text), start);
   Domain d = parser.domain(file_name);
+  resolve_domain_names(d);
   validate(d);
   return d;
 }
@@ -311,6 +320,7 @@ Task parse_task_pddl(const std::string& text, const std::string& file_name, cons
   check_input_size(text, start, "PDDL");
   Parser parser(without_bom(text), start);
   Task t = parser.task(file_name, domain);
+  resolve_task_names(t, domain);
   validate(t, domain);
   return t;
 }

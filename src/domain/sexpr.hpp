@@ -286,7 +286,10 @@ class SexprParser {
 
   // `a b - t c` / `?x ?y - t ?z`, up to and including the closing `)`. Untyped names are
   // `object`.
-  std::vector<TypedName> typed_list(bool variables, std::string_view what) {
+  // `allow_either`: a type may be `(either t1 t2 ...)`, returned as the text "(either t1 t2)"
+  // (see is_either_type); the reader that allows it resolves it.
+  std::vector<TypedName> typed_list(bool variables, std::string_view what,
+                                    bool allow_either = false) {
     std::vector<TypedName> out;
     std::size_t untyped_from = 0;
     const std::string expected_name =
@@ -302,17 +305,22 @@ class SexprParser {
           fail(t, "`-` must follow the names it gives a type to, in " + std::string(what));
         }
         const Token type = lex_.next();
-        if (type.is(Token::Kind::lparen)) {
-          const Token& head = lex_.peek();
-          if (head.is(Token::Kind::symbol) && lower_ascii(head.text) == "either") {
-            fail(type, "`either` types are not supported; declare a common supertype instead");
+        std::string type_name;
+        if (type.is(Token::Kind::lparen) && lex_.peek().is(Token::Kind::symbol) &&
+            lower_ascii(lex_.peek().text) == "either") {
+          if (!allow_either) {
+            fail(type, "`either` types are not supported in " + std::string(what) +
+                           "; declare a common supertype instead");
           }
-        }
-        if (!type.is(Token::Kind::symbol) || type.text == "-" || type.text[0] == '?') {
-          unexpected(type, "a type name after `-`");
+          type_name = either_type(type);
+        } else {
+          if (!type.is(Token::Kind::symbol) || type.text == "-" || type.text[0] == '?') {
+            unexpected(type, "a type name after `-`");
+          }
+          type_name = canonical_type(type.text);
         }
         for (std::size_t i = untyped_from; i < out.size(); ++i)
-          out[i].type = canonical_type(type.text);
+          out[i].type = type_name;
         untyped_from = out.size();
         continue;
       }
@@ -329,9 +337,26 @@ class SexprParser {
     return out;
   }
 
-  std::vector<Parameter> parameters(std::string_view what) {
+  // After `(either`'s `(`: the member types up to `)`, as "(either t1 t2 ...)".
+  std::string either_type(const Token& open) {
+    lex_.next();  // `either`
+    std::string text = "(either";
+    int members = 0;
+    while (true) {
+      const Token t = lex_.next();
+      if (t.is(Token::Kind::rparen)) break;
+      if (!t.is(Token::Kind::symbol) || t.text == "-" || t.text[0] == '?')
+        unexpected(t, "a type name or `)` in `either`");
+      text += " " + canonical_type(t.text);
+      ++members;
+    }
+    if (members == 0) fail(open, "`either` needs at least one type");
+    return text + ")";
+  }
+
+  std::vector<Parameter> parameters(std::string_view what, bool allow_either = false) {
     std::vector<Parameter> out;
-    for (auto& v : typed_list(true, what)) {
+    for (auto& v : typed_list(true, what, allow_either)) {
       out.push_back({std::move(v.name), std::move(v.type), std::move(v.where)});
     }
     return out;

@@ -113,6 +113,11 @@ class DomainValidator {
 
   void known_type(const std::string& type, const SourceLocation& where) const {
     if (type == "object" || types_.count(type) != 0) return;
+    if (type.rfind("(either", 0) == 0) {
+      fail(where,
+           "`either` types are only read in PDDL files; declare a common supertype "
+           "instead");
+    }
     fail(where, "unknown type " + quoted(type) + did_you_mean(type, type_names()));
   }
 
