@@ -8,13 +8,14 @@
 #   - cmake/check_layering.cmake (the `layering` test) checks every #include in src/ and
 #     include/ against the same table, headers that no source happens to include as well.
 # A module named later may use one named earlier, never the reverse.
-set(BTCHECK_MODULES diagnostics json domain tree sim verify codebt report check score)
+set(BTCHECK_MODULES diagnostics json domain tree sim plan verify codebt report check score)
 
 set(BTCHECK_MODULE_USES_diagnostics "")
 set(BTCHECK_MODULE_USES_json diagnostics)  # the located JSON parser (src/json only)
 set(BTCHECK_MODULE_USES_domain json)
 set(BTCHECK_MODULE_USES_tree diagnostics)
 set(BTCHECK_MODULE_USES_sim domain tree)
+set(BTCHECK_MODULE_USES_plan sim)  # the planner over the grounded model
 set(BTCHECK_MODULE_USES_verify sim)
 set(BTCHECK_MODULE_USES_codebt sim)
 set(BTCHECK_MODULE_USES_report sim)

@@ -1,0 +1,204 @@
+// The planner: exact plan lengths and optimal costs on IPC-style instances, unsolvable problems
+// proven by relaxed reachability (with the goal atoms named) and by exhausting the search,
+// the limits, what it refuses, and negative preconditions, conditional and forall effects.
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "btcheck/domain/domain.hpp"
+#include "btcheck/domain/load.hpp"
+#include "btcheck/domain/pddl.hpp"
+#include "btcheck/plan/planner.hpp"
+#include "btcheck/plan/task.hpp"
+#include "input_error_text.hpp"
+#include "plan_instances.hpp"
+
+namespace btcheck::plan {
+namespace {
+
+const std::string kIpc = std::string(BTCHECK_SOURCE_DIR) + "/fixtures/pddl/ipc/";
+
+PlanResult plan_files(const std::string& domain, const std::string& task, SearchKind search,
+                      PlanOptions options = {}) {
+  const domain::DomainAndTask loaded = domain::load_domain_and_task(domain, task);
+  options.search = search;
+  return find_plan(loaded.domain, loaded.task, options);
+}
+
+PlanResult plan_ipc(const std::string& domain, const std::string& task, SearchKind search) {
+  return plan_files(kIpc + domain, kIpc + task, search);
+}
+
+std::vector<std::string> texts(const PlanResult& result) {
+  std::vector<std::string> out;
+  for (const auto& step : result.steps)
+    out.push_back(step.text);
+  return out;
+}
+
+struct Instance {
+  const char* domain;
+  const char* task;
+  int fast_cost;
+  int optimal_cost;
+};
+
+TEST(Planner, IpcInstancesFastAndOptimal) {
+  const std::vector<Instance> instances = {
+      {"blocksworld-domain.pddl", "blocksworld-4-0.pddl", 6, 6},
+      {"blocksworld-domain.pddl", "blocksworld-5-1.pddl", 10, 10},
+      {"gripper-domain.pddl", "gripper-4.pddl", 13, 11},
+      {"logistics-domain.pddl", "logistics-4-0.pddl", 20, 20},
+      {"zenotravel-domain.pddl", "zenotravel-2.pddl", 10, 8},
+  };
+  for (const Instance& i : instances) {
+    SCOPED_TRACE(i.task);
+    const PlanResult fast = plan_ipc(i.domain, i.task, SearchKind::fast);
+    ASSERT_EQ(fast.status, PlanStatus::solved) << fast.reason;
+    EXPECT_EQ(fast.cost, i.fast_cost);
+    EXPECT_EQ(fast.cost, static_cast<int>(fast.steps.size()));
+    const PlanResult optimal = plan_ipc(i.domain, i.task, SearchKind::optimal);
+    ASSERT_EQ(optimal.status, PlanStatus::solved) << optimal.reason;
+    EXPECT_EQ(optimal.cost, i.optimal_cost);
+    EXPECT_EQ(optimal.statistics.algorithm, "A* (h_max)");
+  }
+}
+
+TEST(Planner, StepsUseTheDeclaredSpelling) {
+  // The problem writes `(ON D C)` and declares `D`; the domain declares `stack`.
+  const PlanResult result =
+      plan_ipc("blocksworld-domain.pddl", "blocksworld-4-0.pddl", SearchKind::optimal);
+  EXPECT_EQ(texts(result), (std::vector<std::string>{"(pick-up B)", "(stack B A)", "(pick-up C)",
+                                                     "(stack C B)", "(pick-up D)", "(stack D C)"}));
+  EXPECT_EQ(result.steps[1].args, (std::vector<std::string>{"B", "A"}));
+}
+
+TEST(Planner, EitherParametersBindOnlyTheirMembers) {
+  // check-in's parameter is (either person aircraft): cities are never checked in.
+  const PlanResult result =
+      plan_ipc("zenotravel-domain.pddl", "zenotravel-2.pddl", SearchKind::optimal);
+  for (const auto& step : result.steps) {
+    if (step.text.rfind("(check-in", 0) == 0) {
+      EXPECT_NE(step.args[0].rfind("City", 0), 0u) << step.text;
+    }
+  }
+  EXPECT_EQ(result.statistics.ground_actions, 45u);
+}
+
+TEST(Planner, RelaxedReachabilityProvesUnsolvableAndNamesTheGoalAtoms) {
+  const PlanResult result =
+      plan_ipc("blocksworld-domain.pddl", "blocksworld-unsolvable.pddl", SearchKind::fast);
+  EXPECT_EQ(result.status, PlanStatus::unsolvable);
+  EXPECT_EQ(result.unreachable_goals, (std::vector<std::string>{"(on A B)", "(on B A)"}));
+  EXPECT_EQ(result.reason,
+            "the goal atoms (on A B), (on B A) are unreachable: no sequence of actions makes "
+            "them true, even ignoring every delete (relaxed reachability)");
+  EXPECT_EQ(result.statistics.expanded, 0u);
+}
+
+TEST(Planner, ExhaustedSearchProvesUnsolvable) {
+  // Two blocks: every atom is relaxed-reachable, but a tower and its reverse never hold at once.
+  const domain::Domain d = domain::parse_domain_pddl(
+      testing::ipc_fixture("blocksworld-domain.pddl"), "blocksworld-domain.pddl");
+  const domain::Task t = domain::parse_task_pddl(
+      "(define (problem cycle) (:domain BLOCKS) (:objects A B)\n"
+      " (:init (ONTABLE A) (ONTABLE B) (CLEAR A) (CLEAR B) (HANDEMPTY))\n"
+      " (:goal (and (ON A B) (ON B A))))",
+      "cycle.pddl", d);
+  for (SearchKind search : {SearchKind::fast, SearchKind::optimal}) {
+    PlanOptions options;
+    options.search = search;
+    const PlanResult result = find_plan(d, t, options);
+    EXPECT_EQ(result.status, PlanStatus::unsolvable);
+    EXPECT_TRUE(result.unreachable_goals.empty());
+    EXPECT_EQ(result.reason.rfind("the search explored all ", 0), 0u) << result.reason;
+  }
+}
+
+TEST(Planner, StateLimitEndsWithAMessage) {
+  PlanOptions options;
+  options.max_states = 50;
+  const PlanResult result = plan_files(kIpc + "logistics-domain.pddl", kIpc + "logistics-4-0.pddl",
+                                       SearchKind::optimal, options);
+  EXPECT_EQ(result.status, PlanStatus::state_limit);
+  EXPECT_EQ(result.reason.rfind("the state limit of 50 was reached after expanding ", 0), 0u)
+      << result.reason;
+  EXPECT_NE(result.reason.find("the problem may still be solvable"), std::string::npos);
+}
+
+TEST(Planner, TimeLimitEndsWithAMessage) {
+  const domain::Domain d = domain::parse_domain_pddl(testing::ipc_fixture("logistics-domain.pddl"),
+                                                     "logistics-domain.pddl");
+  const domain::Task t =
+      domain::parse_task_pddl(testing::logistics_problem(4, 4, 2, 12, 3), "l.pddl", d);
+  PlanOptions options;
+  options.search = SearchKind::optimal;
+  options.max_seconds = 0.2;
+  options.max_states = 0;
+  const PlanResult result = find_plan(d, t, options);
+  EXPECT_EQ(result.status, PlanStatus::time_limit);
+  EXPECT_EQ(result.reason.rfind("the time limit was reached after expanding ", 0), 0u)
+      << result.reason;
+}
+
+TEST(Planner, NegativePreconditionsConditionalAndForallEffects) {
+  // blocks.pddl: `(not (= ?b ?s))`, `when` effects, a forall sweep, negative goal literals.
+  const std::string f = std::string(BTCHECK_SOURCE_DIR) + "/fixtures/pddl/";
+  const PlanResult fast =
+      plan_files(f + "blocks.pddl", f + "blocks-problem.pddl", SearchKind::fast);
+  EXPECT_EQ(texts(fast), (std::vector<std::string>{"(pick a table1)", "(place a b)"}));
+  const domain::Domain d = domain::load_domain_pddl(f + "blocks.pddl");
+  // A fragile block breaks when it is placed (a `when` effect), and only the forall sweep
+  // mends it; the goal wants the hand free and nothing broken (negative goal literals).
+  const domain::Task t = domain::parse_task_pddl(
+      "(define (problem fragile) (:domain blocks) (:objects a - block)\n"
+      " (:init (holding a) (fragile a) (clear table1))\n"
+      " (:goal (and (not (holding a)) (forall (?x - block) (not (broken ?x))))))",
+      "fragile.pddl", d);
+  PlanOptions options;
+  options.search = SearchKind::optimal;
+  const PlanResult result = find_plan(d, t, options);
+  ASSERT_EQ(result.status, PlanStatus::solved) << result.reason;
+  EXPECT_EQ(texts(result), (std::vector<std::string>{"(place a table1)", "(sweep)"}));
+}
+
+TEST(Planner, JsonDomainsAndWhatThePlanAssumes) {
+  const std::string root = std::string(BTCHECK_SOURCE_DIR) + "/fixtures/";
+  const PlanResult result = plan_files(root + "json/kitchen.domain.json",
+                                       root + "plan/kitchen-known.task.json", SearchKind::fast);
+  EXPECT_EQ(texts(result), (std::vector<std::string>{"(pick mug shelf)", "(open_door)"}));
+  EXPECT_EQ(result.notes,
+            (std::vector<std::string>{
+                "the plan assumes that `pick` succeeds; its failure outcomes are not planned for",
+                "the domain's exogenous events are not planned for (the plan assumes that none "
+                "happens)"}));
+}
+
+TEST(Planner, RefusesAnUncertainInitialState) {
+  const std::string root = std::string(BTCHECK_SOURCE_DIR) + "/fixtures/json/";
+  const domain::DomainAndTask loaded =
+      domain::load_domain_and_task(root + "kitchen.domain.json", root + "fetch_cup.task.json");
+  EXPECT_EQ(testing::input_error_text([&] { find_plan(loaded.domain, loaded.task); }),
+            root +
+                "fetch_cup.task.json:10:16: the planner needs a known initial state, but "
+                "(door-open) is unknown");
+}
+
+TEST(Planner, GeneratedInstancesSolve) {
+  const domain::Domain gripper =
+      domain::parse_domain_pddl(testing::ipc_fixture("gripper-domain.pddl"), "gripper-domain.pddl");
+  const domain::Task g = domain::parse_task_pddl(testing::gripper_problem(10), "g.pddl", gripper);
+  const PlanResult fast = find_plan(gripper, g);
+  ASSERT_EQ(fast.status, PlanStatus::solved);
+  PlanOptions optimal;
+  optimal.search = SearchKind::optimal;
+  const PlanResult best = find_plan(gripper, g, optimal);
+  ASSERT_EQ(best.status, PlanStatus::solved);
+  EXPECT_EQ(best.cost, 29);  // 3n - 1 for n balls and two grippers
+  EXPECT_GE(fast.cost, best.cost);
+}
+
+}  // namespace
+}  // namespace btcheck::plan
