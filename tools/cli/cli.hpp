@@ -25,5 +25,6 @@ Command add_api_command(CLI::App& app);
 Command add_lint_command(CLI::App& app);
 Command add_convert_command(CLI::App& app);
 Command add_score_command(CLI::App& app);
+Command add_plan_command(CLI::App& app);
 
 }  // namespace btcheck::cli
