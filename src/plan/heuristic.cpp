@@ -30,6 +30,8 @@ RelaxedHeuristic::RelaxedHeuristic(const PlanningTask& task) : task_(task) {
   cost_.resize(atoms);
   supporter_.resize(atoms);
   atom_mark_.assign(atoms, 0);
+  goal_mark_.assign(atoms, 0);
+  done_mark_.assign(atoms, 0);
   missing_.resize(rules_.size());
   rule_cost_.resize(rules_.size());
   op_mark_.assign(ops.size(), 0);
@@ -55,6 +57,12 @@ void RelaxedHeuristic::add_rule(int op, std::vector<AtomId> pre, const std::vect
   rules_.push_back(rule);
 }
 
+void RelaxedHeuristic::push(int cost, AtomId atom) {
+  const std::size_t bucket = static_cast<std::size_t>(std::min(cost, kLargestBucket));
+  if (bucket >= buckets_.size()) buckets_.resize(bucket + 1);
+  buckets_[bucket].push_back(atom);
+}
+
 void RelaxedHeuristic::reach(int rule, int base_cost, HeuristicKind) {
   const Rule& r = rules_[rule];
   const int cost = std::min(base_cost + 1, kInfinite);
@@ -63,8 +71,7 @@ void RelaxedHeuristic::reach(int rule, int base_cost, HeuristicKind) {
     if (cost < cost_[atom]) {
       cost_[atom] = cost;
       supporter_[atom] = rule;
-      heap_.emplace_back(cost, atom);
-      std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
+      push(cost, atom);
     }
   }
 }
@@ -78,34 +85,37 @@ int RelaxedHeuristic::evaluate(const uint64_t* state, HeuristicKind kind,
   std::fill(rule_cost_.begin(), rule_cost_.end(), 0);
   for (std::size_t r = 0; r < rules_.size(); ++r)
     missing_[r] = rules_[r].pre_count;
-  heap_.clear();
+  for (auto& bucket : buckets_)
+    bucket.clear();
   for (AtomId atom = 0; atom < task_.atom_count(); ++atom) {
     if (holds(state, atom)) {
       cost_[atom] = 0;
-      heap_.emplace_back(0, atom);
+      push(0, atom);
     }
   }
-  std::make_heap(heap_.begin(), heap_.end(), std::greater<>());
   for (int rule : rules_without_pre_)
     reach(rule, 0, kind);
 
   ++stamp_;
   std::size_t goals_left = goals_.size();
   for (AtomId goal : goals_)
-    atom_mark_[goal] = stamp_;  // marks the goals still to be popped
-  while (!heap_.empty() && goals_left > 0) {
-    std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
-    const auto [cost, atom] = heap_.back();
-    heap_.pop_back();
-    if (cost > cost_[atom]) continue;
-    if (atom_mark_[atom] == stamp_) {
-      atom_mark_[atom] = 0;
-      --goals_left;
-    }
-    for (int rule : rules_needing_[atom]) {
-      rule_cost_[rule] = kind == HeuristicKind::max ? std::max(rule_cost_[rule], cost)
-                                                    : std::min(rule_cost_[rule] + cost, kInfinite);
-      if (--missing_[rule] == 0) reach(rule, rule_cost_[rule], kind);
+    goal_mark_[goal] = stamp_;
+  for (std::size_t bucket = 0; bucket < buckets_.size() && goals_left > 0; ++bucket) {
+    // Indexing, not iterators: when costs saturate, a rule fired here adds to this bucket.
+    for (std::size_t i = 0; i < buckets_[bucket].size() && goals_left > 0; ++i) {
+      const AtomId atom = buckets_[bucket][i];
+      const int cost = cost_[atom];
+      // Skip an atom reached more cheaply since it was filed here, or taken already.
+      if (static_cast<std::size_t>(std::min(cost, kLargestBucket)) != bucket) continue;
+      if (done_mark_[atom] == stamp_) continue;
+      done_mark_[atom] = stamp_;
+      if (goal_mark_[atom] == stamp_) --goals_left;
+      for (int rule : rules_needing_[atom]) {
+        rule_cost_[rule] = kind == HeuristicKind::max
+                               ? std::max(rule_cost_[rule], cost)
+                               : std::min(rule_cost_[rule] + cost, kInfinite);
+        if (--missing_[rule] == 0) reach(rule, rule_cost_[rule], kind);
+      }
     }
   }
   int total = 0;

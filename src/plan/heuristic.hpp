@@ -19,6 +19,9 @@ enum class HeuristicKind { max, add, ff };
 class RelaxedHeuristic {
  public:
   static constexpr int kInfinite = INT_MAX / 4;
+  // Costs above this share its bucket (h_add sums can grow large; their order then matters
+  // little).
+  static constexpr int kLargestBucket = 1 << 20;
 
   explicit RelaxedHeuristic(const PlanningTask& task);
 
@@ -47,8 +50,11 @@ class RelaxedHeuristic {
 
   // Scratch of one evaluation, kept to avoid allocating per state.
   std::vector<int> cost_, supporter_, missing_, rule_cost_;
-  std::vector<std::pair<int, AtomId>> heap_;
-  std::vector<unsigned> atom_mark_, op_mark_, helpful_mark_;
+  // Dial's bucket queue: every cost is a whole number of steps, and a rule's atoms cost more
+  // than the atom that triggered it, so the buckets are taken in increasing order.
+  std::vector<std::vector<AtomId>> buckets_;
+  void push(int cost, AtomId atom);
+  std::vector<unsigned> atom_mark_, goal_mark_, done_mark_, op_mark_, helpful_mark_;
   unsigned stamp_ = 0;
 };
 
