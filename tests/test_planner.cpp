@@ -186,6 +186,26 @@ TEST(Planner, RefusesAnUncertainInitialState) {
                 "(door-open) is unknown");
 }
 
+TEST(Planner, PlansFromAGivenStateOfAnUncertainTask) {
+  // fetch_cup leaves (door-open) and the mug's place open; replanning from a state reached in
+  // simulation gives them values.
+  const std::string root = std::string(BTCHECK_SOURCE_DIR) + "/fixtures/json/";
+  const domain::DomainAndTask loaded =
+      domain::load_domain_and_task(root + "kitchen.domain.json", root + "fetch_cup.task.json");
+  PlanOptions options;
+  options.initial_state =
+      domain::parse_ground_atom_list("(at cup shelf) (at mug table) (hand-empty)", {});
+  const PlanResult result = find_plan(loaded.domain, loaded.task, options);
+  EXPECT_EQ(texts(result), (std::vector<std::string>{"(pick cup shelf)"}));
+  options.initial_state = domain::parse_ground_atom_list("(at cup shelf)", {});
+  const PlanResult stuck = find_plan(loaded.domain, loaded.task, options);
+  EXPECT_EQ(stuck.unreachable_goals, (std::vector<std::string>{"(holding cup)"}));
+  options.initial_state =
+      domain::parse_ground_atom_list("(at cup shlf)", {"--initial-state", 0, 0});
+  EXPECT_EQ(testing::input_error_text([&] { find_plan(loaded.domain, loaded.task, options); }),
+            "--initial-state: unknown object `shlf`; did you mean `shelf`?");
+}
+
 TEST(Planner, GeneratedInstancesSolve) {
   const domain::Domain gripper =
       domain::parse_domain_pddl(testing::ipc_fixture("gripper-domain.pddl"), "gripper-domain.pddl");

@@ -125,6 +125,7 @@ PlanResult find_plan(const domain::Domain& domain, const domain::Task& task,
   const double start = seconds_now();
   GroundingLimits grounding;
   grounding.deadline_seconds = options.max_seconds;
+  if (options.initial_state) grounding.initial_state = &*options.initial_state;
   const PlanningTask planning(domain, task, grounding);
   PlanResult result;
   result.notes = planning.notes();

@@ -55,31 +55,38 @@ void sort_unique(std::vector<AtomId>& atoms) {
 PlanningTask::PlanningTask(const domain::Domain& domain, const domain::Task& task,
                            const GroundingLimits& limits)
     : domain_(&domain), task_(&task), started_(seconds_now()) {
-  refuse_unplannable();
+  refuse_unplannable(limits.initial_state != nullptr);
   problem_ = std::make_unique<sim::GroundProblem>(domain, task);
+  initial_atoms_ = limits.initial_state != nullptr ? limits.initial_state : &task.init;
+  std::vector<AtomId> initially_true = problem_->initially_true();
+  if (limits.initial_state != nullptr) {
+    initially_true.clear();
+    for (const auto& atom : *limits.initial_state)
+      initially_true.push_back(problem_->intern_atom(atom, atom.where));
+  }
   goal_ = problem_->goal();
   ground_all(limits);
   grounded_ = operators_.size();
   atom_count_ = problem_->atom_count();
   words_ = std::max(1, (atom_count_ + 63) / 64);
   initial_.assign(static_cast<std::size_t>(words_), 0);
-  for (AtomId atom : problem_->initially_true())
+  for (AtomId atom : initially_true)
     set_atom(initial_.data(), atom);
   goal_literals_ = literals_of(goal_);
   prune_unreachable();
 }
 
 // Classical planning needs a known initial state and actions whose effects are known.
-void PlanningTask::refuse_unplannable() const {
+void PlanningTask::refuse_unplannable(bool state_given) const {
   const domain::Task& t = *task_;
-  if (!t.unknown.empty()) {
+  if (!t.unknown.empty() && !state_given) {
     throw InputError(t.unknown.front().where,
                      "the planner needs a known initial state, but " +
                          domain::to_string(t.unknown.front()) + " is unknown",
                      "give the atom a value in the initial state (`:init`), or plan for each "
                      "value with one task per value");
   }
-  if (!t.one_of.empty() && !t.one_of.front().empty()) {
+  if (!t.one_of.empty() && !t.one_of.front().empty() && !state_given) {
     throw InputError(t.one_of.front().front().where,
                      "the planner needs a known initial state, but the task has a one-of group",
                      "choose the group's true atom in the initial state");
@@ -129,7 +136,7 @@ void PlanningTask::ground_action(int index, const GroundingLimits& limits) {
     choices.push_back(problem_->objects_of_type(param.type));
 
   std::unordered_set<std::string> initially_true;
-  for (const auto& atom : task_->init) {
+  for (const auto& atom : *initial_atoms_) {
     std::vector<int> args;
     for (const auto& name : atom.args)
       args.push_back(problem_->find_object(name));

@@ -30,6 +30,7 @@ struct PlanArgs {
   double max_seconds = plan::PlanOptions{}.max_seconds;
   std::size_t max_states = plan::PlanOptions{}.max_states;
   bool stats = false;
+  std::string initial_state;
   domain::DomainOptions domain_options;
 };
 
@@ -85,6 +86,10 @@ int run_plan(const PlanArgs& args) {
   options.search = args.optimal ? plan::SearchKind::optimal : plan::SearchKind::fast;
   options.max_seconds = args.max_seconds;
   options.max_states = args.max_states;
+  if (!args.initial_state.empty()) {
+    options.initial_state =
+        domain::parse_ground_atom_list(args.initial_state, {"--initial-state", 0, 0});
+  }
   const plan::PlanResult result = plan::find_plan(loaded.domain, loaded.task, options);
   print_notes(result.notes);
   std::cout << (args.format == "json" ? plan_json(result) : plan_ipc(result));
@@ -161,6 +166,9 @@ Command add_plan_command(CLI::App& app) {
   plan->add_option("--max-states", args->max_states, "states the search may store (0: no limit)")
       ->check(CLI::Range(std::size_t{0}, std::size_t{1} << 40));
   plan->add_flag("--stats", args->stats, "search statistics on stderr");
+  plan->add_option("--initial-state", args->initial_state,
+                   "plan from the state where exactly these atoms hold, e.g. \"(at cup table) "
+                   "(hand-empty)\", instead of the task's initial state (which may be uncertain)");
   add_domain_options(*plan, args->domain_options);
   return {plan, [args] { return args->validate.empty() ? run_plan(*args) : run_validate(*args); }};
 }

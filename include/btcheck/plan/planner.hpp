@@ -11,6 +11,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,9 @@ struct PlanOptions {
   SearchKind search = SearchKind::fast;
   double max_seconds = 60;           // 0: no time limit
   std::size_t max_states = 2000000;  // states stored by the search; 0: no limit
+  // Set: plan from the state where exactly these atoms are true instead of the task's initial
+  // state, which may then be uncertain (replanning from a state reached in simulation).
+  std::optional<std::vector<domain::GroundAtom>> initial_state;
 };
 
 enum class PlanStatus { solved, unsolvable, time_limit, state_limit };

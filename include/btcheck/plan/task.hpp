@@ -65,6 +65,9 @@ struct Operator {
 struct GroundingLimits {
   std::size_t max_operators = std::size_t{1} << 21;
   double deadline_seconds = 0;  // seconds since `start` at which grounding stops; 0: none
+  // Not null: the atoms true in the state to plan from, instead of the task's initial state
+  // (which may then be uncertain): planning again from a state reached in simulation.
+  const std::vector<domain::GroundAtom>* initial_state = nullptr;
 };
 
 class PlanningTask {
@@ -108,7 +111,7 @@ class PlanningTask {
   int current_words() const { return std::max(1, (problem_->atom_count() + 63) / 64); }
 
  private:
-  void refuse_unplannable() const;
+  void refuse_unplannable(bool state_given) const;
   void ground_all(const GroundingLimits& limits);
   void ground_action(int action, const GroundingLimits& limits);
   void add_operator(int action, const std::vector<int>& args);
@@ -120,6 +123,7 @@ class PlanningTask {
   const domain::Task* task_;
   std::unique_ptr<sim::GroundProblem> problem_;
   std::vector<bool> static_predicate_;
+  const std::vector<domain::GroundAtom>* initial_atoms_ = nullptr;  // what is true initially
   std::vector<Operator> operators_;
   std::size_t grounded_ = 0;
   int atom_count_ = 0;
