@@ -41,7 +41,7 @@ TEST(CliPlan, JsonOutput) {
   EXPECT_EQ(run.exit_code, 0) << run.err;
   EXPECT_NE(run.out.find("\"status\": \"solved\""), std::string::npos) << run.out;
   EXPECT_NE(run.out.find("\"cost\": 11"), std::string::npos);
-  EXPECT_NE(run.out.find("\"algorithm\": \"A* (h_max)\""), std::string::npos);
+  EXPECT_NE(run.out.find("\"algorithm\": \"A* (LM-cut)\""), std::string::npos);
 }
 
 TEST(CliPlan, UnsolvableExitsOneAndNamesTheGoalAtoms) {

@@ -1,6 +1,6 @@
 // Properties of the planner on random small problems (blocksworld towers, gripper, logistics):
 // every plan found validates, A*'s cost is at most the greedy search's, and the two agree on
-// whether a plan exists.
+// whether a plan exists, and A* finds the same cost with LM-cut as with h_max.
 
 #include <gtest/gtest.h>
 #include <rapidcheck.h>
@@ -49,6 +49,12 @@ void check_problem(const domain::Domain& d, const std::string& text) {
   RC_ASSERT(validates(d, t, fast));
   RC_ASSERT(validates(d, t, optimal));
   RC_ASSERT(optimal.cost <= fast.cost);
+  // LM-cut and h_max are both admissible: A* finds the same optimal cost with either.
+  PlanOptions hmax_options = optimal_options;
+  hmax_options.optimal_heuristic = OptimalHeuristic::hmax;
+  const PlanResult hmax = find_plan(d, t, hmax_options);
+  RC_ASSERT(hmax.status == PlanStatus::solved);
+  RC_ASSERT(hmax.cost == optimal.cost);
 }
 
 RC_GTEST_PROP(PlanProperty, BlocksworldPlansValidateAndAStarIsNoWorse, (uint32_t seed)) {

@@ -62,7 +62,7 @@ TEST(Planner, IpcInstancesFastAndOptimal) {
     const PlanResult optimal = plan_ipc(i.domain, i.task, SearchKind::optimal);
     ASSERT_EQ(optimal.status, PlanStatus::solved) << optimal.reason;
     EXPECT_EQ(optimal.cost, i.optimal_cost);
-    EXPECT_EQ(optimal.statistics.algorithm, "A* (h_max)");
+    EXPECT_EQ(optimal.statistics.algorithm, "A* (LM-cut)");
   }
 }
 
@@ -162,6 +162,8 @@ TEST(Planner, NegativePreconditionsConditionalAndForallEffects) {
   const PlanResult result = find_plan(d, t, options);
   ASSERT_EQ(result.status, PlanStatus::solved) << result.reason;
   EXPECT_EQ(texts(result), (std::vector<std::string>{"(place a table1)", "(sweep)"}));
+  // Conditional effects: LM-cut could count an action twice, so A* takes h_max.
+  EXPECT_EQ(result.statistics.algorithm, "A* (h_max)");
 }
 
 TEST(Planner, JsonDomainsAndWhatThePlanAssumes) {

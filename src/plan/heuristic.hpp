@@ -14,7 +14,7 @@
 
 namespace btcheck::plan {
 
-enum class HeuristicKind { max, add, ff };
+enum class HeuristicKind { max, add, ff, lmcut };
 
 class RelaxedHeuristic {
  public:
@@ -30,6 +30,10 @@ class RelaxedHeuristic {
   // in the relaxation, sorted.
   int evaluate(const uint64_t* state, HeuristicKind kind, std::vector<int>* helpful = nullptr);
 
+  // LM-cut is admissible when each operator is one relaxed rule: with conditional effects an
+  // operator's rules could fall in several cuts and be counted more than once.
+  bool landmark_cut_admissible() const { return landmark_cut_admissible_; }
+
  private:
   struct Rule {
     int op = -1;
@@ -37,7 +41,9 @@ class RelaxedHeuristic {
     int first_add = 0, add_count = 0;
   };
   void add_rule(int op, std::vector<AtomId> pre, const std::vector<AtomId>& add);
-  void reach(int rule, int base_cost, HeuristicKind kind);
+  void explore(const uint64_t* state, bool max, bool stop_at_goals);
+  void reach(int rule, int base_cost);
+  int landmark_cut(const uint64_t* state);
   int relaxed_plan(std::vector<int>* helpful);
 
   const PlanningTask& task_;
@@ -47,6 +53,9 @@ class RelaxedHeuristic {
   std::vector<int> rules_without_pre_;
   std::vector<AtomId> goals_;
   bool goal_impossible_ = false;
+  bool landmark_cut_admissible_ = true;
+  std::vector<std::vector<int>> rules_adding_;
+  std::vector<int> weight_;  // each rule's cost: 1, lowered by LM-cut's rounds
 
   // Scratch of one evaluation, kept to avoid allocating per state.
   std::vector<int> cost_, supporter_, missing_, rule_cost_;

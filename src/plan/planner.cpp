@@ -141,6 +141,7 @@ PlanResult find_plan(const domain::Domain& domain, const domain::Task& task,
   SearchLimits limits;
   limits.deadline = options.max_seconds > 0 ? start + options.max_seconds : 0;
   limits.max_states = options.max_states;
+  limits.landmark_cut = options.optimal_heuristic == OptimalHeuristic::lmcut;
   Search search(planning, limits, stats);
   const double search_start = seconds_now();
   SearchOutcome outcome;

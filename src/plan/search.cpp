@@ -277,10 +277,14 @@ SearchOutcome Search::greedy_best_first() {
   return outcome;
 }
 
-// A* with h_max, which never overestimates: the first goal state taken out of the open list
-// has a cheapest plan. A state reached again more cheaply is reopened.
+// A* with LM-cut, or h_max where conditional effects make LM-cut overcount: both never
+// overestimate, so the first goal state taken out of the open list has a cheapest plan. A
+// state reached again more cheaply is reopened (LM-cut is not consistent).
 SearchOutcome Search::astar() {
-  statistics_.algorithm = "A* (h_max)";
+  const HeuristicKind kind = limits_.landmark_cut && heuristic_.landmark_cut_admissible()
+                                 ? HeuristicKind::lmcut
+                                 : HeuristicKind::max;
+  statistics_.algorithm = kind == HeuristicKind::lmcut ? "A* (LM-cut)" : "A* (h_max)";
   registry_ = StateRegistry(task_.words());
   parent_.clear();
   via_.clear();
@@ -300,7 +304,7 @@ SearchOutcome Search::astar() {
   std::vector<int> g, h_of;
   SearchOutcome outcome;
   const int start = registry_.insert(task_.initial_state().data()).first;
-  const int h0 = heuristic_.evaluate(task_.initial_state().data(), HeuristicKind::max);
+  const int h0 = heuristic_.evaluate(task_.initial_state().data(), kind);
   ++statistics_.evaluated;
   if (h0 >= RelaxedHeuristic::kInfinite) {
     outcome.reason = "the relaxed problem cannot reach the goal from the initial state";
@@ -333,7 +337,7 @@ SearchOutcome Search::astar() {
       const int cost = entry.g + 1;
       if (fresh) {
         g.push_back(cost);
-        h_of.push_back(heuristic_.evaluate(next.data(), HeuristicKind::max));
+        h_of.push_back(heuristic_.evaluate(next.data(), kind));
         ++statistics_.evaluated;
       } else if (cost >= g[id]) {
         continue;

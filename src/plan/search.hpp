@@ -51,6 +51,7 @@ class SuccessorGenerator {
 struct SearchLimits {
   double deadline = 0;  // seconds_now() value; 0: none
   std::size_t max_states = 0;
+  bool landmark_cut = true;  // A*: LM-cut where admissible, else h_max
 };
 
 struct SearchOutcome {

@@ -26,6 +26,7 @@ struct PlanArgs {
   std::string task;
   std::string validate;
   bool optimal = false;
+  std::string heuristic = "lmcut";
   std::string format = "ipc";
   double max_seconds = plan::PlanOptions{}.max_seconds;
   std::size_t max_states = plan::PlanOptions{}.max_states;
@@ -84,6 +85,8 @@ int run_plan(const PlanArgs& args) {
   print_domain_warnings(loaded.domain, std::cerr);
   plan::PlanOptions options;
   options.search = args.optimal ? plan::SearchKind::optimal : plan::SearchKind::fast;
+  options.optimal_heuristic =
+      args.heuristic == "hmax" ? plan::OptimalHeuristic::hmax : plan::OptimalHeuristic::lmcut;
   options.max_seconds = args.max_seconds;
   options.max_states = args.max_states;
   if (!args.initial_state.empty()) {
@@ -158,7 +161,11 @@ Command add_plan_command(CLI::App& app) {
   plan->add_option("--task,-t", args->task, "task: .json or .pddl")->required();
   plan->add_option("--validate", args->validate,
                    "check this plan file (IPC plan or FF output) instead of planning");
-  plan->add_flag("--optimal", args->optimal, "A* with h_max: a plan with the fewest steps");
+  plan->add_flag("--optimal", args->optimal, "A*: a plan with the fewest steps");
+  plan->add_option("--heuristic", args->heuristic,
+                   "A*'s heuristic: lmcut (h_max where conditional effects make it overcount) "
+                   "or hmax")
+      ->check(CLI::IsMember({"lmcut", "hmax"}));
   plan->add_option("--format,-f", args->format, "output format")
       ->check(CLI::IsMember({"ipc", "json"}));
   plan->add_option("--max-seconds", args->max_seconds, "time limit in seconds (0: none)")

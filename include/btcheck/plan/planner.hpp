@@ -3,7 +3,7 @@
 //   - fast (the default): FF's enforced hill-climbing with helpful actions and h_FF, then, if
 //     it gets stuck, a complete greedy best-first search with h_FF, lazy evaluation and the
 //     helpful actions in a second, alternating open list;
-//   - optimal: A* with h_max (admissible), so the plan has the fewest steps.
+//   - optimal: A* with LM-cut or h_max (admissible), so the plan has the fewest steps.
 // Both prune with relaxed reachability before searching, detect duplicate states by a hash of
 // their packed bits, and stop at a time or state limit. A problem whose goal the delete
 // relaxation cannot reach is proven unsolvable without search, naming the goal atoms.
@@ -20,9 +20,13 @@
 namespace btcheck::plan {
 
 enum class SearchKind { fast, optimal };
+// The admissible heuristic of A*: LM-cut (Helmert & Domshlak 2009), or h_max. LM-cut falls back
+// to h_max on domains with conditional effects, where it could overestimate.
+enum class OptimalHeuristic { lmcut, hmax };
 
 struct PlanOptions {
   SearchKind search = SearchKind::fast;
+  OptimalHeuristic optimal_heuristic = OptimalHeuristic::lmcut;
   double max_seconds = 60;           // 0: no time limit
   std::size_t max_states = 2000000;  // states stored by the search; 0: no limit
   // Set: plan from the state where exactly these atoms are true instead of the task's initial
