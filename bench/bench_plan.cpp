@@ -10,7 +10,8 @@
 //               included); evals/s the same for heuristic evaluations
 //   ground      ground actions after relaxed reachability pruning
 // The "Time" column includes parsing and grounding. `fast` is the default search (enforced
-// hill-climbing, then greedy best-first, both with h_FF), `optimal` A* with h_max.
+// hill-climbing, then greedy best-first, both with h_FF), `optimal` A* with LM-cut, and
+// `optimal_hmax` A* with h_max.
 //
 //   build/dev/btcheck_bench --benchmark_filter=Plan
 #include <benchmark/benchmark.h>
@@ -27,12 +28,14 @@ namespace {
 using namespace btcheck;
 
 void plan_once(benchmark::State& state, const std::string& domain_file, const std::string& problem,
-               plan::SearchKind search) {
+               plan::SearchKind search,
+               plan::OptimalHeuristic heuristic = plan::OptimalHeuristic::lmcut) {
   const domain::Domain d =
       domain::parse_domain_pddl(testing::ipc_fixture(domain_file), domain_file);
   const domain::Task t = domain::parse_task_pddl(problem, "generated.pddl", d);
   plan::PlanOptions options;
   options.search = search;
+  options.optimal_heuristic = heuristic;
   options.max_seconds = 10;
   options.max_states = 20000000;
   plan::PlanResult result;
@@ -83,6 +86,22 @@ void BM_PlanLogisticsOptimal(benchmark::State& state) {
             plan::SearchKind::optimal);
 }
 
+// A* with h_max instead of LM-cut.
+void BM_PlanGripperOptimalHmax(benchmark::State& state) {
+  plan_once(state, "gripper-domain.pddl",
+            testing::gripper_problem(static_cast<int>(state.range(0))), plan::SearchKind::optimal,
+            plan::OptimalHeuristic::hmax);
+}
+void BM_PlanBlocksOptimalHmax(benchmark::State& state) {
+  plan_once(state, "blocksworld-domain.pddl",
+            testing::blocksworld_problem(static_cast<int>(state.range(0)), 1),
+            plan::SearchKind::optimal, plan::OptimalHeuristic::hmax);
+}
+void BM_PlanLogisticsOptimalHmax(benchmark::State& state) {
+  plan_once(state, "logistics-domain.pddl", logistics(static_cast<int>(state.range(0))),
+            plan::SearchKind::optimal, plan::OptimalHeuristic::hmax);
+}
+
 // One planning run each: the big ones take seconds.
 BENCHMARK(BM_PlanGripperFast)
     ->Arg(4)
@@ -104,6 +123,8 @@ BENCHMARK(BM_PlanGripperOptimal)
     ->Arg(8)
     ->Arg(10)
     ->Arg(12)
+    ->Arg(14)
+    ->Arg(16)
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PlanBlocksFast)
@@ -129,6 +150,8 @@ BENCHMARK(BM_PlanBlocksOptimal)
     ->Arg(8)
     ->Arg(9)
     ->Arg(10)
+    ->Arg(12)
+    ->Arg(14)
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PlanLogisticsFast)
@@ -146,4 +169,24 @@ BENCHMARK(BM_PlanLogisticsFast)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PlanLogisticsOptimal)->Arg(2)->Arg(3)->Iterations(1)->Unit(benchmark::kMillisecond);
 
+}  // namespace
+
+namespace {
+BENCHMARK(BM_PlanGripperOptimalHmax)
+    ->Arg(10)
+    ->Arg(12)
+    ->Arg(14)
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PlanBlocksOptimalHmax)
+    ->Arg(8)
+    ->Arg(9)
+    ->Arg(10)
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PlanLogisticsOptimalHmax)
+    ->Arg(2)
+    ->Arg(3)
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
 }  // namespace
