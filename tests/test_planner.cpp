@@ -4,14 +4,18 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
 #include "btcheck/domain/domain.hpp"
 #include "btcheck/domain/load.hpp"
 #include "btcheck/domain/pddl.hpp"
+#include "btcheck/plan/plan_file.hpp"
 #include "btcheck/plan/planner.hpp"
 #include "btcheck/plan/task.hpp"
+#include "btcheck/plan/validate.hpp"
 #include "input_error_text.hpp"
 #include "plan_instances.hpp"
 
@@ -220,6 +224,38 @@ TEST(Planner, GeneratedInstancesSolve) {
   ASSERT_EQ(best.status, PlanStatus::solved);
   EXPECT_EQ(best.cost, 29);  // 3n - 1 for n balls and two grippers
   EXPECT_GE(fast.cost, best.cost);
+}
+
+TEST(PlanFile, EveryPrefixOfAPlanReadsOrFailsWithALocation) {
+  const domain::Domain d = domain::parse_domain_pddl(
+      testing::ipc_fixture("blocksworld-domain.pddl"), "blocksworld-domain.pddl");
+  const domain::Task t = domain::parse_task_pddl(testing::ipc_fixture("blocksworld-4-0.pddl"),
+                                                 "blocksworld-4-0.pddl", d);
+  const std::string plans = std::string(BTCHECK_SOURCE_DIR) + "/fixtures/plan/";
+  for (const char* file : {"blocks-4-0.plan", "blocks-4-0.ff.txt", "blocks-wrong-arity.plan"}) {
+    std::ifstream in(plans + file, std::ios::binary);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    for (std::size_t n = 0; n <= text.size(); ++n) {
+      try {
+        const std::vector<WrittenStep> steps = read_plan(text.substr(0, n), "p.plan");
+        const PlanCheck check = validate_plan(d, t, steps);
+        EXPECT_EQ(check.valid, check.problems.empty());
+      } catch (const InputError& e) {
+        EXPECT_TRUE(e.where().known()) << file << " cut at " << n << ": " << e.what();
+      }
+    }
+  }
+}
+
+TEST(PlanFile, HostileNamesAreShortenedInMessages) {
+  const domain::Domain d = domain::parse_domain_pddl(
+      testing::ipc_fixture("blocksworld-domain.pddl"), "blocksworld-domain.pddl");
+  const domain::Task t = domain::parse_task_pddl(testing::ipc_fixture("blocksworld-4-0.pddl"),
+                                                 "blocksworld-4-0.pddl", d);
+  const std::string name(1 << 20, 'x');
+  const PlanCheck check = validate_plan(d, t, read_plan("(" + name + " a)", "p.plan"));
+  ASSERT_EQ(check.problems.size(), 1u);
+  EXPECT_LT(check.problems[0].message.size(), 600u);
 }
 
 }  // namespace

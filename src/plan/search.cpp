@@ -237,8 +237,19 @@ SearchOutcome Search::greedy_best_first() {
   std::vector<int> helpful, applicable;
   std::vector<char> is_helpful(task_.operators().size(), 0);
   SearchOutcome outcome;
+  // The open lists hold (state, operator) pairs, many per stored state: bounded too.
+  const std::size_t max_entries =
+      limits_.max_states > 0 ? limits_.max_states * 64 : std::size_t{1} << 30;
   while (!regular.empty() || !preferred.empty()) {
     if (out_of_limits(outcome)) return outcome;
+    if (regular.size() + preferred.size() > max_entries) {
+      outcome.status = PlanStatus::state_limit;
+      outcome.reason = fmt::format(
+          "the open lists grew past {} entries after expanding {} states (--max-states bounds "
+          "them); the problem may still be solvable",
+          max_entries, statistics_.expanded);
+      return outcome;
+    }
     Open& from = (take_preferred && !preferred.empty()) || regular.empty() ? preferred : regular;
     take_preferred = !take_preferred;
     const Entry entry = from.top();

@@ -204,7 +204,15 @@ void PlanningTask::ground_action(int index, const GroundingLimits& limits) {
       return;
     }
     for (int object : choices[i]) {
-      if (++visited % 4096 == 0 && limits.deadline_seconds > 0 &&
+      // Bindings cut by static preconditions cost time but make no action: they are bounded
+      // too, so that no limit setting lets grounding run for ever.
+      if (++visited > limits.max_bindings) {
+        throw InputError(action.where,
+                         fmt::format("grounding `{}` tries more than {} bindings of its "
+                                     "parameters; btcheck's planner stops there",
+                                     action.name, limits.max_bindings));
+      }
+      if (visited % 4096 == 0 && limits.deadline_seconds > 0 &&
           seconds_now() - started_ > limits.deadline_seconds) {
         throw InputError(action.where, fmt::format("grounding `{}` takes longer than the time "
                                                    "limit of {} s",

@@ -209,7 +209,7 @@ std::string Replay::achievers_help(const FalsePart& part, const std::string& bef
 
 bool Replay::resolve_step(const WrittenStep& step, std::size_t number, int& action,
                           std::vector<int>& args, PlanCheck& check) {
-  const std::string where = fmt::format("step {} `{}`", number, step.text());
+  const std::string where = fmt::format("step {} `{}`", number, shortened(step.text()));
   action = -1;
   std::vector<std::string> names;
   for (std::size_t a = 0; a < domain_.actions.size(); ++a) {
@@ -217,10 +217,11 @@ bool Replay::resolve_step(const WrittenStep& step, std::size_t number, int& acti
     if (lower(domain_.actions[a].name) == lower(step.action)) action = static_cast<int>(a);
   }
   if (action < 0) {
-    check.problems.push_back(problem(step.where,
-                                     fmt::format("{}: unknown action `{}`{}", where, step.action,
-                                                 did_you_mean(lower(step.action), names)),
-                                     ""));
+    check.problems.push_back(
+        problem(step.where,
+                fmt::format("{}: unknown action `{}`{}", where, shortened(step.action),
+                            did_you_mean(lower(step.action), names)),
+                ""));
     return false;
   }
   const domain::Action& decl = domain_.actions[action];
@@ -242,10 +243,11 @@ bool Replay::resolve_step(const WrittenStep& step, std::size_t number, int& acti
       if (lower(objects[o]) == lower(step.args[i])) object = static_cast<int>(o);
     const SourceLocation& at = i < step.arg_where.size() ? step.arg_where[i] : step.where;
     if (object < 0) {
-      check.problems.push_back(problem(at,
-                                       fmt::format("{}: unknown object `{}`{}", where, step.args[i],
-                                                   did_you_mean(step.args[i], objects)),
-                                       ""));
+      check.problems.push_back(
+          problem(at,
+                  fmt::format("{}: unknown object `{}`{}", where, shortened(step.args[i]),
+                              did_you_mean(step.args[i], objects)),
+                  ""));
       return false;
     }
     const std::string& type = decl.params[i].type;

@@ -64,6 +64,7 @@ struct Operator {
 
 struct GroundingLimits {
   std::size_t max_operators = std::size_t{1} << 21;
+  std::size_t max_bindings = std::size_t{1} << 28;  // per action, cut ones included
   double deadline_seconds = 0;  // seconds since `start` at which grounding stops; 0: none
   // Not null: the atoms true in the state to plan from, instead of the task's initial state
   // (which may then be uncertain): planning again from a state reached in simulation.
