@@ -140,6 +140,38 @@ TEST(CliPlanValidate, WrongTypeAndEitherTypes) {
             "(either person aircraft)\n");
 }
 
+TEST(CliPlanValidate, JsonAndAGivenInitialState) {
+  // fetch_cup's initial state is uncertain: --initial-state names the one to replay from.
+  const std::string plan_file =
+      (fs::temp_directory_path() / ("btcheck_plan_json_" + std::to_string(::getpid()) + ".plan"))
+          .string();
+  std::ofstream(plan_file) << "(pick cup shelf)\n";
+  const std::vector<std::string> common = {"plan",
+                                           "--domain",
+                                           "fixtures/json/kitchen.domain.json",
+                                           "--task",
+                                           "fixtures/json/fetch_cup.task.json",
+                                           "--validate",
+                                           plan_file,
+                                           "--format",
+                                           "json",
+                                           "--initial-state"};
+  std::vector<std::string> good = common;
+  good.push_back("(at cup shelf) (hand-empty)");
+  const CliRun valid = run_cli(good);
+  EXPECT_EQ(valid.exit_code, 0) << valid.out << valid.err;
+  EXPECT_NE(valid.out.find("\"valid\": true"), std::string::npos) << valid.out;
+  std::vector<std::string> bad = common;
+  bad.push_back("(at cup table) (hand-empty)");
+  const CliRun invalid = run_cli(bad);
+  EXPECT_EQ(invalid.exit_code, 1);
+  EXPECT_NE(invalid.out.find("\"message\": \"step 1 `(pick cup shelf)`: the precondition "
+                             "`(at cup shelf)` does not hold"),
+            std::string::npos)
+      << invalid.out;
+  fs::remove(plan_file);
+}
+
 TEST(CliPlanValidate, TextThatIsNoPlanIsUnusable) {
   const CliRun run = validate_blocks("blocks-not-a-plan.plan");
   EXPECT_EQ(run.exit_code, 2);

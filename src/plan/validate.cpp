@@ -98,9 +98,16 @@ struct FalsePart {
 };
 
 class Replay {
+  static GroundingLimits from(const std::vector<domain::GroundAtom>* initial_state) {
+    GroundingLimits limits;
+    limits.initial_state = initial_state;
+    return limits;
+  }
+
  public:
-  Replay(const domain::Domain& domain, const domain::Task& task)
-      : domain_(domain), task_(domain, task), state_(task_.initial_state()) {}
+  Replay(const domain::Domain& domain, const domain::Task& task,
+         const std::vector<domain::GroundAtom>* initial_state)
+      : domain_(domain), task_(domain, task, from(initial_state)), state_(task_.initial_state()) {}
 
   PlanCheck run(const std::vector<WrittenStep>& plan);
 
@@ -327,8 +334,9 @@ PlanCheck Replay::run(const std::vector<WrittenStep>& plan) {
 }  // namespace
 
 PlanCheck validate_plan(const domain::Domain& domain, const domain::Task& task,
-                        const std::vector<WrittenStep>& plan) {
-  Replay replay(domain, task);
+                        const std::vector<WrittenStep>& plan,
+                        const std::vector<domain::GroundAtom>* initial_state) {
+  Replay replay(domain, task, initial_state);
   return replay.run(plan);
 }
 

@@ -3,6 +3,7 @@
 // invalid plan, 2 unusable input.
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <fmt/format.h>
@@ -145,7 +146,11 @@ int run_validate(const PlanArgs& args) {
   file_options.what = "a plan file";
   const std::string text = read_input_file(args.validate, file_options);
   const std::vector<plan::WrittenStep> steps = plan::read_plan(text, args.validate);
-  const plan::PlanCheck check = plan::validate_plan(loaded.domain, loaded.task, steps);
+  std::optional<std::vector<domain::GroundAtom>> initial;
+  if (!args.initial_state.empty())
+    initial = domain::parse_ground_atom_list(args.initial_state, {"--initial-state", 0, 0});
+  const plan::PlanCheck check =
+      plan::validate_plan(loaded.domain, loaded.task, steps, initial ? &*initial : nullptr);
   print_notes(check.notes);
   std::cout << (args.format == "json" ? check_json(check) : check_text(check, args.validate));
   return check.valid ? kExitGood : kExitNotGood;
@@ -173,9 +178,10 @@ Command add_plan_command(CLI::App& app) {
   plan->add_option("--max-states", args->max_states, "states the search may store (0: no limit)")
       ->check(CLI::Range(std::size_t{0}, std::size_t{1} << 40));
   plan->add_flag("--stats", args->stats, "search statistics on stderr");
-  plan->add_option("--initial-state", args->initial_state,
-                   "plan from the state where exactly these atoms hold, e.g. \"(at cup table) "
-                   "(hand-empty)\", instead of the task's initial state (which may be uncertain)");
+  plan->add_option(
+      "--initial-state", args->initial_state,
+      "plan (or validate) from the state where exactly these atoms hold, e.g. \"(at cup table) "
+      "(hand-empty)\", instead of the task's initial state (which may be uncertain)");
   add_domain_options(*plan, args->domain_options);
   return {plan, [args] { return args->validate.empty() ? run_plan(*args) : run_validate(*args); }};
 }

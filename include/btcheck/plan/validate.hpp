@@ -23,8 +23,10 @@ struct PlanCheck {
   std::vector<std::string> notes;  // what the replay assumes (failure outcomes, events)
 };
 
-// InputError when the task cannot be planned over (see find_plan).
+// InputError when the task cannot be planned over (see find_plan). `initial_state` (not null):
+// replay from the state where exactly these atoms hold (PlanOptions::initial_state).
 PlanCheck validate_plan(const domain::Domain& domain, const domain::Task& task,
-                        const std::vector<WrittenStep>& plan);
+                        const std::vector<WrittenStep>& plan,
+                        const std::vector<domain::GroundAtom>* initial_state = nullptr);
 
 }  // namespace btcheck::plan
