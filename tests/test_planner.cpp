@@ -117,7 +117,10 @@ TEST(Planner, ExhaustedSearchProvesUnsolvable) {
     const PlanResult result = find_plan(d, t, options);
     EXPECT_EQ(result.status, PlanStatus::unsolvable);
     EXPECT_TRUE(result.unreachable_goals.empty());
-    EXPECT_EQ(result.reason.rfind("the search explored all ", 0), 0u) << result.reason;
+    EXPECT_EQ(result.reason,
+              "the search explored all the states reachable from the initial state (5 states, "
+              "pruning only those from which the relaxed problem cannot reach the goal) and none "
+              "satisfies the goal");
   }
 }
 

@@ -136,9 +136,10 @@ std::vector<uint64_t> Search::copy_of(int state) const {
 namespace {
 std::string exhausted(std::size_t states) {
   return fmt::format(
-      "the search explored all {} states reachable from the initial state (pruning only states "
-      "from which the relaxed problem cannot reach the goal) and none satisfies the goal",
-      states);
+      "the search explored all the states reachable from the initial state ({} state{}, pruning "
+      "only those from which the relaxed problem cannot reach the goal) and none satisfies the "
+      "goal",
+      states, states == 1 ? "" : "s");
 }
 }  // namespace
 

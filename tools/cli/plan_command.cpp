@@ -110,8 +110,9 @@ int run_plan(const PlanArgs& args) {
 
 std::string check_text(const plan::PlanCheck& check, const std::string& plan_file) {
   if (check.valid) {
-    return fmt::format("{}: valid plan: {} step{}, cost {}; the goal holds after the last step\n",
-                       plan_file, check.steps, check.steps == 1 ? "" : "s", check.steps);
+    return fmt::format("{}: valid plan: {} step{}, cost {}; the goal holds {}\n", plan_file,
+                       check.steps, check.steps == 1 ? "" : "s", check.steps,
+                       check.steps == 0 ? "in the initial state" : "after the last step");
   }
   std::string out;
   for (const auto& problem : check.problems) {
