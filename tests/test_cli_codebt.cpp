@@ -286,3 +286,41 @@ TEST(CliCodeBt, FindingsInAPythonFileHaveNoCodePosition) {
 }
 
 }  // namespace
+
+namespace {
+
+// Simulating code from a one-line JSON answer: counterexamples and coverage name the code's
+// lines, with the file position beside them.
+TEST(CliCodeBt, SimulatingAJsonAnswerNamesCodeLines) {
+  const std::vector<std::string> base{
+      "simulate", "fixtures/codebt/responses/serve_wrong_place.json", "--domain", kDomain, "--task",
+      kTask};
+  std::vector<std::string> feedback_args = base;
+  feedback_args.insert(feedback_args.end(), {"--format", "feedback"});
+  const CliRun feedback = run_cli(feedback_args);
+  EXPECT_EQ(feedback.exit_code, 1) << feedback.err;
+  EXPECT_NE(feedback.out.find("1. bad_logic, line 3 of the code: `grasp(cup)` at line 3 of the "
+                              "code (fixtures/codebt/responses/serve_wrong_place.json:1:106) "
+                              "failed: precondition does not hold"),
+            std::string::npos)
+      << feedback.out;
+  EXPECT_NE(feedback.out.find("Never reached in any initial state: line 4 of the code "
+                              "`hand_over(cup)`."),
+            std::string::npos)
+      << feedback.out;
+
+  std::vector<std::string> json_args = base;
+  json_args.insert(json_args.end(), {"--format", "json"});
+  const nlohmann::json out = nlohmann::json::parse(run_cli(json_args).out);
+  bool grasp_found = false;
+  for (const auto& node : out["coverage"])
+    if (node["label"] == "grasp(cup)") {
+      grasp_found = true;
+      EXPECT_EQ(node["line"], 1);
+      EXPECT_EQ(node["code_row"], 3);
+      EXPECT_EQ(node["code_column"], 8);
+    }
+  EXPECT_TRUE(grasp_found) << out.dump();
+}
+
+}  // namespace

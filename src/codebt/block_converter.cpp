@@ -11,10 +11,12 @@ using tree::CategoryTag;
 using tree::Node;
 
 // `type` of `first` and `rest`; a `rest` of the same type gives its children instead.
-Node composite(const char* type, Node first, Node rest, const SourceLocation& where) {
+Node composite(const char* type, Node first, Node rest, const SourceLocation& where,
+               const SourceLocation& code_where) {
   Node node;
   node.tag = node.type = type;
   node.where = where;
+  node.code_where = code_where;
   node.children.push_back(std::move(first));
   if (rest.type == type && rest.category == CategoryTag::none) {
     for (Node& child : rest.children)
@@ -39,6 +41,7 @@ std::optional<tree::BehaviorTree> BlockConverter::function_tree() {
     Node leaf;
     leaf.tag = leaf.type = body.value ? "AlwaysSuccess" : "AlwaysFailure";
     leaf.where = context_.location(def.span.line, def.span.column);
+    leaf.code_where = context_.code_location(def.span.line, def.span.column);
     body = Piece::node_of(std::move(leaf));
   }
   if (body.kind != Piece::Kind::node) return std::nullopt;
@@ -130,17 +133,18 @@ Piece BlockConverter::combine(const Stmt& stmt, Node test, bool negated, Piece b
   Piece& on_success = negated ? otherwise : body;
   Piece& on_failure = negated ? body : otherwise;
   const SourceLocation where = context_.location(stmt.span.line, stmt.span.column);
+  const SourceLocation code_where = context_.code_location(stmt.span.line, stmt.span.column);
   if (negated && test.category == CategoryTag::action && on_failure.kind == Piece::Kind::node)
     report_negated_action(context_, stmt, test);
   if (on_failure.is_constant(false)) {
     if (on_success.is_constant(true)) return Piece::node_of(std::move(test));
     if (on_success.kind == Piece::Kind::node)
       return Piece::node_of(
-          composite("Sequence", std::move(test), std::move(on_success.node), where));
+          composite("Sequence", std::move(test), std::move(on_success.node), where, code_where));
   }
   if (on_success.is_constant(true) && on_failure.kind == Piece::Kind::node)
     return Piece::node_of(
-        composite("Fallback", std::move(test), std::move(on_failure.node), where));
+        composite("Fallback", std::move(test), std::move(on_failure.node), where, code_where));
   report_branch_pattern(context_, stmt, negated, on_success, on_failure);
   return {};
 }
@@ -173,6 +177,7 @@ std::optional<Node> BlockConverter::test_operand(const Expr& expr, bool in_bool_
   Node node;
   node.tag = node.type = expr.kind == Expr::Kind::and_op ? "Sequence" : "Fallback";
   node.where = context_.location(expr.span.line, expr.span.column);
+  node.code_where = context_.code_location(expr.span.line, expr.span.column);
   bool ok = true;
   for (const Expr& operand : expr.operands) {
     if (operand.kind == Expr::Kind::not_op) {

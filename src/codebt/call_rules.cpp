@@ -76,6 +76,7 @@ std::optional<tree::Node> CallRules::subtree_call(const Expr& call, const Expr& 
   node.category = CategoryTag::subtree;
   node.subtree_id = name;
   node.where = context_.location(call.span.line, call.span.column);
+  node.code_where = context_.code_location(call.span.line, call.span.column);
   return node;
 }
 
@@ -105,6 +106,7 @@ std::optional<tree::Node> CallRules::api_call(const Expr& call, const Api& api) 
   node.tag = api.kind == Api::Kind::action ? "Action" : "Condition";
   node.category = api.kind == Api::Kind::action ? CategoryTag::action : CategoryTag::condition;
   node.where = context_.location(call.span.line, call.span.column);
+  node.code_where = context_.code_location(call.span.line, call.span.column);
   std::optional<std::vector<tree::Port>> ports = arguments(call, api);
   if (!ports) return std::nullopt;
   node.ports = std::move(*ports);

@@ -97,6 +97,12 @@ SourceLocation ProgramContext::location(int line, int column) const {
   return location_in_unit(units_[unit_], line, column);
 }
 
+SourceLocation ProgramContext::code_location(int line, int column) const {
+  const ProgramUnit& unit = units_[unit_];
+  if (unit.code_source.empty()) return {};
+  return {unit.code_source, line, column};
+}
+
 SourceLocation ProgramContext::location_in(std::size_t unit, const Span& span) const {
   return location_in_unit(units_[unit], span.line, span.column);
 }

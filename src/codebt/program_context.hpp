@@ -86,6 +86,9 @@ class ProgramContext {
   // --- locations, quotes and findings --------------------------------------------------------
   // A position in the current unit's code, in its file.
   SourceLocation location(int line, int column) const;
+  // The same position in the code itself, for code embedded in a JSON answer (its file is the
+  // code's source name); unknown for a unit whose code is its file.
+  SourceLocation code_location(int line, int column) const;
   SourceLocation location_in(std::size_t unit, const Span& span) const;
   // The code of `span` in the current unit, to quote in messages and fixes ("" when unknown).
   std::string source_text(const Span& span) const;

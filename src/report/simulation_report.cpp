@@ -19,7 +19,7 @@ std::vector<std::string> statuses_of(uint8_t bits) {
 
 std::string node_place(const sim::CompiledTree& tree, int32_t node) {
   if (node < 0) return "environment";
-  return fmt::format("`{}` ({})", tree.info[node].label, to_string(tree.info[node].where));
+  return fmt::format("`{}` ({})", tree.info[node].label, sim::place_of(tree.info[node]));
 }
 
 nlohmann::ordered_json node_json(const sim::CompiledTree& tree, int32_t node) {
@@ -31,6 +31,10 @@ nlohmann::ordered_json node_json(const sim::CompiledTree& tree, int32_t node) {
   j["file"] = info.where.file;
   j["line"] = info.where.line;
   j["column"] = info.where.column;
+  if (info.code_where.known()) {
+    j["code_row"] = info.code_where.line;
+    j["code_column"] = info.code_where.column;
+  }
   return j;
 }
 
@@ -123,7 +127,7 @@ std::string render_simulation_text(const sim::CompiledTree& tree,
         ++ticked;
       else
         never.push_back(
-            fmt::format("{} ({})", tree.info[c.node].label, to_string(tree.info[c.node].where)));
+            fmt::format("{} ({})", tree.info[c.node].label, sim::place_of(tree.info[c.node])));
     }
     out += fmt::format("\ncoverage: {} of {} nodes ticked", ticked, result.coverage.size());
     if (!never.empty()) {
@@ -157,7 +161,9 @@ std::string render_simulation_feedback(const sim::CompiledTree& tree,
   int number = 0;
   for (const auto& cx : result.counterexamples) {
     out += fmt::format("{}. {}", ++number, sim::to_string(cx.verdict));
-    if (cx.failing_node >= 0 && tree.info[cx.failing_node].where.known())
+    if (cx.failing_node >= 0 && tree.info[cx.failing_node].code_where.known())
+      out += fmt::format(", line {} of the code", tree.info[cx.failing_node].code_where.line);
+    else if (cx.failing_node >= 0 && tree.info[cx.failing_node].where.known())
       out += fmt::format(", line {}", tree.info[cx.failing_node].where.line);
     out += ": " + cx.reason + "\n";
     describe_situation(cx, "   ", out);
@@ -166,7 +172,10 @@ std::string render_simulation_feedback(const sim::CompiledTree& tree,
   for (const auto& c : result.coverage)
     if (!c.ticked() && (tree.info[c.node].is_action || tree.info[c.node].is_condition))
       never.push_back(
-          fmt::format("line {} `{}`", tree.info[c.node].where.line, tree.info[c.node].label));
+          tree.info[c.node].code_where.known()
+              ? fmt::format("line {} of the code `{}`", tree.info[c.node].code_where.line,
+                            tree.info[c.node].label)
+              : fmt::format("line {} `{}`", tree.info[c.node].where.line, tree.info[c.node].label));
   if (!never.empty()) {
     out += "Never reached in any initial state: ";
     for (std::size_t i = 0; i < never.size() && i < 10; ++i)

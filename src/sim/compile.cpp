@@ -210,6 +210,7 @@ class Compiler {
     info.path = path;
     info.tree_id = tree_id;
     info.where = node.where;
+    info.code_where = node.code_where;
 
     if (const NodeKind* kind = registry_.find_simulated(node.type); kind && node.type[0] != '@') {
       check_child_count(node, *kind);
@@ -344,6 +345,7 @@ class Compiler {
     info.path = path;
     info.tree_id = tree_id;
     info.where = node.where;
+    info.code_where = node.code_where;
     const int32_t index = new_node(kind, parent, info);
 
     auto scope_owner = std::make_unique<Scope>();
@@ -611,6 +613,11 @@ CompiledTree compile_tree(const tree::TreeDocument& document, GroundProblem& pro
   check_api_names_against_node_kinds(problem.domain(), registry);
   Compiler compiler(document, problem, registry, options);
   return compiler.run();
+}
+
+std::string place_of(const NodeInfo& info) {
+  if (!info.code_where.known()) return to_string(info.where);
+  return fmt::format("line {} of the code ({})", info.code_where.line, to_string(info.where));
 }
 
 }  // namespace btcheck::sim

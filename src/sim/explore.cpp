@@ -463,9 +463,8 @@ Counterexample witness(Explorer& explorer, const CompiledTree& tree, DecisionDia
       engine.attach(c);
       if (stop.abort_node >= 0) {
         out.failing_node = stop.abort_node;
-        out.reason =
-            fmt::format("`{}` at {} stops the tree: {}", tree.info[stop.abort_node].label,
-                        to_string(tree.info[stop.abort_node].where), recorder.abort_reason);
+        out.reason = fmt::format("`{}` at {} stops the tree: {}", tree.info[stop.abort_node].label,
+                                 place_of(tree.info[stop.abort_node]), recorder.abort_reason);
       } else if (stop.verdict == Verdict::bad_logic) {
         // Follow the failure down from the root: the child whose FAILURE the root returned,
         // its failing child, and so on, to the node where it started.
@@ -486,10 +485,9 @@ Counterexample witness(Explorer& explorer, const CompiledTree& tree, DecisionDia
         }
         const NodeInfo& info = tree.info[source];
         out.failing_node = source;
-        out.reason =
-            why.empty()
-                ? fmt::format("`{}` at {} returned FAILURE", info.label, to_string(info.where))
-                : fmt::format("`{}` at {} failed: {}", info.label, to_string(info.where), why);
+        out.reason = why.empty()
+                         ? fmt::format("`{}` at {} returned FAILURE", info.label, place_of(info))
+                         : fmt::format("`{}` at {} failed: {}", info.label, place_of(info), why);
       } else if (stop.verdict == Verdict::unreachable) {
         out.reason =
             fmt::format("the root returned {} but the goal does not hold: {}",

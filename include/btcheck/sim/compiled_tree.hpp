@@ -34,10 +34,15 @@ struct NodeInfo {
   std::string path;   // "Main/Sequence/Fallback[2]/pick"
   std::string tree_id;
   SourceLocation where;
+  SourceLocation code_where;  // tree::Node::code_where: its place in a JSON answer's code
   bool is_action = false;
   bool is_condition = false;
   int ground = -1;  // ground action / condition id (static binding), else -1
 };
+
+// Where a node is, as reports name it: "plan.py:4:12", or for code inside a JSON answer "line 4
+// of the code (answer.json:1:1790)".
+std::string place_of(const NodeInfo& info);
 
 // An API call whose arguments come from the blackboard: resolved when ticked.
 struct DynamicCall {

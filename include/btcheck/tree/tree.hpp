@@ -41,6 +41,10 @@ struct Node {
   std::vector<Port> ports;  // all other attributes, in order; format-3 port aliases translated
   std::vector<Node> children;
   SourceLocation where;
+  // For a node converted from Code-BT code inside a JSON answer: its place in the code
+  // (file: the code's source name, "answer.json#code"), since `where`, in the JSON, is no line
+  // a model wrote. Unknown for everything else.
+  SourceLocation code_where;
   // For SubTree nodes (category subtree): the ID of the tree it runs. Its remapping attributes
   // (`item="{target}"`, `_autoremap="true"`) are in `ports`; format-3 `__autoremap` and
   // `__shared_blackboard="true"` become `_autoremap`.
