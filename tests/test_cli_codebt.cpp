@@ -324,3 +324,32 @@ TEST(CliCodeBt, SimulatingAJsonAnswerNamesCodeLines) {
 }
 
 }  // namespace
+
+namespace {
+
+// A run that fails shows the linter's warnings too: here the helper that goes to the table is
+// never called, which is the fix.
+TEST(CliCodeBt, SimulateShowsTheWarningsThatExplainAFailure) {
+  const CliRun run = run_cli({"simulate", "fixtures/codebt/sessions/forgot_helper.py", "--domain",
+                              kDomain, "--task", kTask, "--format", "feedback"});
+  EXPECT_EQ(run.exit_code, 1) << run.err;
+  EXPECT_NE(run.out.find("Never reached in any initial state: line 12 `hand_over(cup)`.\n"
+                         "Besides, your code has 1 problem (1 warning):\n"
+                         "1. line 1, warning CB024: function `go_to_table` is never called (the "
+                         "main tree is `serve_cup`)\n"),
+            std::string::npos)
+      << run.out;
+  EXPECT_EQ(run.out.rfind("Fix each problem so that the goal holds"),
+            run.out.find("Fix each problem so that the goal holds"));
+  const std::string last_line = run.out.substr(run.out.rfind('\n', run.out.size() - 2) + 1);
+  EXPECT_EQ(last_line.rfind("Fix each problem", 0), 0u) << last_line;
+
+  const CliRun text = run_cli({"simulate", "fixtures/codebt/sessions/forgot_helper.py", "--domain",
+                               kDomain, "--task", kTask});
+  EXPECT_NE(text.out.find("the code's warnings (often the fix):\n"
+                          "fixtures/codebt/sessions/forgot_helper.py:1:5: warning[CB024]"),
+            std::string::npos)
+      << text.out;
+}
+
+}  // namespace

@@ -74,6 +74,18 @@ std::optional<tree::TreeDocument> convert_code(const domain::DomainAndTask& task
   return std::move(lint.tree);
 }
 
+// A simulation's feedback with the linter's warnings on the code before its last line (the
+// answer format): "`open_fridge` is never called" is often exactly what a failing run needs.
+std::string with_warnings(std::string feedback, const CheckResult& result) {
+  if (result.findings.empty() || result.simulation->result.verdict == sim::Verdict::good)
+    return feedback;
+  const std::string warnings =
+      report::render_feedback(result.findings, result.sources, {"Besides, your code", ""});
+  const std::size_t last_line = feedback.rfind('\n', feedback.size() - 2);
+  const std::size_t at = last_line == std::string::npos ? 0 : last_line + 1;
+  return feedback.substr(0, at) + warnings + feedback.substr(at);
+}
+
 }  // namespace
 
 CheckResult run_check(const domain::DomainAndTask& task, const Scenario& scenario,
@@ -159,12 +171,17 @@ std::string render(const CheckResult& result, OutputFormat format,
     case OutputFormat::json:
       return report::simulation_json(simulated.compiled, simulated.result, options).dump(2) + "\n";
     case OutputFormat::feedback:
-      return report::render_simulation_feedback(simulated.compiled, simulated.result, options,
-                                                std::string(answer.format));
+      return with_warnings(report::render_simulation_feedback(simulated.compiled, simulated.result,
+                                                              options, std::string(answer.format)),
+                           result);
     case OutputFormat::text:
       break;
   }
-  return report::render_simulation_text(simulated.compiled, simulated.result, options);
+  std::string out = report::render_simulation_text(simulated.compiled, simulated.result, options);
+  if (!result.findings.empty() && simulated.result.verdict != sim::Verdict::good)
+    out += "\nthe code's warnings (often the fix):\n" +
+           report::render_text(result.findings, result.sources);
+  return out;
 }
 
 }  // namespace btcheck::check
