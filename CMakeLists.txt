@@ -88,3 +88,18 @@ if(BTCHECK_BUILD_BENCH)
     target_link_libraries(btcheck_bench PRIVATE btcheck_lib benchmark::benchmark)
   endif()
 endif()
+
+# libFuzzer targets (fuzz/, docs/testing.md "Fuzzing"): the library instrumented for coverage
+# and built with AddressSanitizer and UndefinedBehaviorSanitizer. Clang only.
+option(BTCHECK_FUZZ "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
+if(BTCHECK_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "BTCHECK_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  set(BTCHECK_FUZZ_FLAGS -fsanitize=fuzzer-no-link,address,undefined
+                         -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  target_compile_options(btcheck_lib PRIVATE ${BTCHECK_FUZZ_FLAGS})
+  target_link_options(btcheck_lib INTERFACE -fsanitize=address,undefined)
+  set_target_properties(btcheck_lib PROPERTIES INTERPROCEDURAL_OPTIMIZATION OFF)
+  add_subdirectory(fuzz)
+endif()

@@ -1,9 +1,12 @@
 #!/usr/bin/env bash
-# Installs btcheck's build and test dependencies from Debian's packages (Debian 12).
+# Installs btcheck's build and test dependencies from Debian's packages (Debian 12). clang and
+# libclang-rt-14-dev (libFuzzer and the sanitizer runtimes; only recommended by clang) build the
+# fuzz targets (tools/fuzz-smoke.sh).
 set -euo pipefail
 packages=(build-essential cmake clang-format git nlohmann-json3-dev libtinyxml2-dev libcli11-dev libfmt-dev
           libboost-graph-dev googletest libgtest-dev libbenchmark-dev librapidcheck-dev
-          libpython3.11-dev)
+          libpython3.11-dev
+          clang libclang-rt-14-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

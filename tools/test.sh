@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Builds and runs the whole test suite twice: Release, and Debug with AddressSanitizer and
-# UndefinedBehaviorSanitizer. Fails when any test fails.
+# UndefinedBehaviorSanitizer, then builds the fuzz targets with clang and runs each briefly
+# (tools/fuzz-smoke.sh). Fails when any test fails or a fuzz target finds anything.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 tools/install-deps.sh
@@ -22,3 +23,5 @@ rm -f "$shared_log"
   LSAN_OPTIONS=suppressions="$PWD/../../tools/lsan.supp":print_suppressions=0 BTCHECK_SHARED_LOG="$shared_log" \
   ctest --output-on-failure --no-tests=error -j"$jobs")
 tools/count-shared-tests.sh "$shared_log" "ASan+UBSan"
+# A short run of every fuzz target from its seeds and regression inputs (docs/testing.md).
+tools/fuzz-smoke.sh

@@ -234,7 +234,10 @@ std::string render_api_markdown(const domain::Domain& domain, const ApiRenderOpt
       {ApiKind::action, "Action executions"},
       {ApiKind::query, "Queries"},
   }};
-  for (const auto& [kind, title] : kSections) {
+  for (const auto& section : kSections) {
+    // Named copies, not a structured binding: clang 14 cannot capture a binding in a lambda.
+    const ApiKind kind = section.first;
+    const std::string_view title = section.second;
     if (std::none_of(functions.begin(), functions.end(),
                      [&](const ApiFunction& f) { return f.kind == kind; }))
       continue;

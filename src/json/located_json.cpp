@@ -67,7 +67,8 @@ class CountingIterator {
     ++*this;
     return old;
   }
-  friend bool operator==(const CountingIterator& a, const CountingIterator& b) {
+  // Unused by nlohmann's adapter (it compares with !=), kept for a complete iterator.
+  [[maybe_unused]] friend bool operator==(const CountingIterator& a, const CountingIterator& b) {
     return a.p_ == b.p_;
   }
   friend bool operator!=(const CountingIterator& a, const CountingIterator& b) {
