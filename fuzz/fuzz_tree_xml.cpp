@@ -1,5 +1,6 @@
 // The XML tree reader in every dialect (BehaviorTree.CPP 4 and 3, BeSimulator): parse_tree_string,
-// then, when it parsed, write_tree_xml in a dialect and a second reading of what was written.
+// then, when it parsed, write_tree_xml in a dialect, a second reading of what was written (which
+// must succeed) and a second writing (which must give the same text).
 //
 // The first byte picks the options: bit 0 lenient reading (the verifier's), bits 1-2 the
 // dialect written back (v4, v3, BeSimulator). The rest is the file. The dialect read is detected
@@ -33,9 +34,22 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::string written;
   if (!fuzz::expect_input_error([&] { written = tree::write_tree_xml(document, write_as); }))
     return 0;
-  // What btcheck writes it must read back.
+  // What btcheck writes it reads back (an InputError there is a finding), and writing that again
+  // gives the same text.
   tree::ReadOptions again;
   again.lenient = options.lenient;
-  fuzz::expect_input_error([&] { (void)tree::parse_tree_string(written, "written.xml", again); });
+  tree::TreeDocument back;
+  try {
+    back = tree::parse_tree_string(written, "written.xml", again);
+  } catch (const InputError& e) {
+    fuzz::finding("write_tree_xml wrote what does not read back: " + to_string(e.where()) + ": " +
+                  e.message() + "\n" + written);
+  }
+  std::string rewritten;
+  if (!fuzz::expect_input_error([&] { rewritten = tree::write_tree_xml(back, write_as); }))
+    fuzz::finding("write_tree_xml refused what it wrote:\n" + written);
+  if (rewritten != written)
+    fuzz::finding("writing a tree read back from write_tree_xml changed it:\n" + written +
+                  "\n---\n" + rewritten);
   return 0;
 }

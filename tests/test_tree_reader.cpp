@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "btcheck/tree/tree.hpp"
+#include "input_error_text.hpp"
 #include "shared_fixtures.hpp"
 
 namespace btcheck::tree {
@@ -811,6 +812,55 @@ TEST(TreeWriter, RoundTripsFixtures) {
   const TreeDocument v3 = load_tree_file(fixture("v3_names.xml"));
   expect_round_trip(v3, Dialect::btcpp_v4, false);
   expect_round_trip(v3, Dialect::btcpp_v3, false);
+}
+
+// Found by fuzzing (fixtures/fuzz/tree_xml/): BeSimulator's dialect has no explicit form, so
+// `<Decorator>` there is a node of type Decorator. Written compact in format 4 it would read back
+// as an explicit <Decorator> without an ID; it is refused at the node instead.
+TEST(TreeWriter, RefusesCompactTypesReadAsAnotherForm) {
+  const TreeDocument doc =
+      parse_tree_string("<Sequence>\n  <Decorator x=\"1\"/>\n</Sequence>\n", "t.xml");
+  ASSERT_EQ(doc.dialect, Dialect::besimulator);
+  EXPECT_EQ(testing::input_error_text([&] { write_tree_xml(doc, Dialect::btcpp_v4); }),
+            "t.xml:2:3: node type `Decorator` cannot be written in BehaviorTree.CPP format 4: "
+            "<Decorator> is read as a node whose type is its `ID`");
+  EXPECT_EQ(testing::input_error_text([&] { write_tree_xml(doc, Dialect::btcpp_v3); }),
+            "t.xml:2:3: node type `Decorator` cannot be written in BehaviorTree.CPP format 3: "
+            "<Decorator> is read as a node whose type is its `ID`");
+  const TreeDocument plus =
+      parse_tree_string("<Sequence>\n  <SubTreePlus x=\"1\"/>\n</Sequence>\n", "t.xml");
+  EXPECT_EQ(testing::input_error_text([&] { write_tree_xml(plus, Dialect::btcpp_v3); }),
+            "t.xml:2:3: node type `SubTreePlus` cannot be written in BehaviorTree.CPP format 3: "
+            "<SubTreePlus> is read as a SubTree");
+  // Format 4 has no SubTreePlus: it is an ordinary node type there.
+  const TreeDocument back = parse_tree_string(write_tree_xml(plus, Dialect::btcpp_v4), "w.xml");
+  EXPECT_EQ(back.trees.at(0).root.children.at(0).type, "SubTreePlus");
+}
+
+// Found by fuzzing (fixtures/fuzz/tree_xml/): a lenient reading keeps an explicit node or a
+// SubTree that has no ID, with an empty type. No dialect's reader accepts it written back.
+TEST(TreeWriter, RefusesNodesWithoutType) {
+  ReadOptions lenient;
+  lenient.lenient = true;
+  const std::string head = "<root BTCPP_format=\"4\">\n  <BehaviorTree ID=\"M\">\n    ";
+  const std::string tail = "\n  </BehaviorTree>\n</root>\n";
+  const auto written = [&](const std::string& node, Dialect dialect) {
+    const TreeDocument doc = parse_tree_string(head + node + tail, "t.xml", lenient);
+    EXPECT_EQ(doc.problems.size(), 1u) << node;
+    return testing::input_error_text([&] { write_tree_xml(doc, dialect); });
+  };
+  EXPECT_EQ(written("<Action x=\"1\"/>", Dialect::btcpp_v4),
+            "t.xml:3:5: <Action> without an `ID` cannot be written: the reader refuses it");
+  EXPECT_EQ(written("<Condition/>", Dialect::btcpp_v3),
+            "t.xml:3:5: <Condition> without an `ID` cannot be written: the reader refuses it");
+  EXPECT_EQ(written("<SubTree/>", Dialect::btcpp_v3),
+            "t.xml:3:5: <SubTreePlus> without an `ID` cannot be written: the reader refuses it");
+  EXPECT_EQ(written("<Action x=\"1\"/>", Dialect::besimulator),
+            "t.xml:3:5: an action without a type cannot be written: BeSimulator <Action> needs a "
+            "`class` attribute");
+  EXPECT_EQ(written("<Condition/>", Dialect::besimulator),
+            "t.xml:3:5: a condition without a type cannot be written: BeSimulator <Condition> "
+            "needs an `instance_name` attribute");
 }
 
 TEST(TreeWriter, WritesV3Names) {

@@ -54,6 +54,17 @@ void append_escaped(std::string& out, std::string_view value, bool attribute) {
   }
 }
 
+// Element and attribute names are XML names.
+bool xml_name(std::string_view name) {
+  if (name.empty()) return false;
+  for (std::size_t i = 0; i < name.size(); ++i) {
+    const auto c = static_cast<unsigned char>(name[i]);
+    const bool start = std::isalpha(c) || c == '_' || c == ':' || c >= 0x80;
+    if (!(start || (i > 0 && (std::isdigit(c) || c == '-' || c == '.')))) return false;
+  }
+  return true;
+}
+
 using Attributes = std::vector<std::pair<std::string, std::string>>;
 
 // Adds an attribute unless one of that name is there already: two would be malformed XML.
@@ -139,18 +150,50 @@ class Writer {
     return std::string(detail::v3_type_of_v4(node.type));
   }
 
+  // A node in the compact form (its type is the element name) reads back as itself only when
+  // the reader does not take that element for another form: <Action>, <Condition>, <Control>
+  // and <Decorator> are the explicit form (type in `ID`), <SubTree> (and format 3's
+  // <SubTreePlus>) a SubTree. Such types come from BeSimulator's dialect, which has no explicit
+  // form (`<Decorator>` there is a node of type Decorator).
+  void check_compact_element(const Node& node, const std::string& element) const {
+    const std::string format = v3_ ? "3" : "4";
+    if (!xml_name(element))
+      throw InputError(node.where, "node type `" + node.type +
+                                       "` cannot be written in BehaviorTree.CPP format " + format +
+                                       ": it is not an XML element name");
+    const bool reserved = element == "Action" || element == "Condition" || element == "Control" ||
+                          element == "Decorator" || element == "SubTree" ||
+                          (v3_ && element == "SubTreePlus");
+    if (reserved)
+      throw InputError(
+          node.where,
+          "node type `" + node.type + "` cannot be written in BehaviorTree.CPP " + "format " +
+              format + ": <" + element + "> is read as " +
+              (element.rfind("SubTree", 0) == 0 ? "a SubTree" : "a node whose type is its `ID`"));
+  }
+
+  // A lenient reading keeps an explicit node or a SubTree that has no ID (a ReadProblem);
+  // written, the reader would refuse it.
+  [[noreturn]] static void refuse_without_id(const Node& node, const std::string& element) {
+    throw InputError(node.where,
+                     "<" + element + "> without an `ID` cannot be written: the reader refuses it");
+  }
+
   void write_node(const Node& node, int indent) {
     std::string element;
     Attributes attributes;
     const bool subtree = node.category == CategoryTag::subtree;
     if (subtree) {
       element = v3_ ? "SubTreePlus" : "SubTree";
+      if (node.subtree_id.empty()) refuse_without_id(node, element);
       add(attributes, "ID", node.subtree_id);
     } else if (node.category != CategoryTag::none) {
       element = category_element(node.category);
+      if (node.type.empty()) refuse_without_id(node, element);
       add(attributes, "ID", v3_ ? std::string(detail::v3_type_of_v4(node.type)) : node.type);
     } else {
       element = compact_element(node);
+      check_compact_element(node, element);
     }
     if (!node.name.empty()) add(attributes, "name", node.name);
     for (const Port& port : node.ports) {
@@ -249,17 +292,6 @@ class BesimWriter {
                               ")");
   }
 
-  // Element and attribute names are XML names.
-  static bool xml_name(std::string_view name) {
-    if (name.empty()) return false;
-    for (std::size_t i = 0; i < name.size(); ++i) {
-      const auto c = static_cast<unsigned char>(name[i]);
-      const bool start = std::isalpha(c) || c == '_' || c == ':' || c >= 0x80;
-      if (!(start || (i > 0 && (std::isdigit(c) || c == '-' || c == '.')))) return false;
-    }
-    return true;
-  }
-
   // `reserved` are attributes the reader takes as the node's class or name, not as ports.
   void add_ports(Attributes& attributes, const Node& node, bool isolated,
                  std::initializer_list<std::string_view> reserved) {
@@ -305,6 +337,12 @@ class BesimWriter {
     Attributes attributes;
     if (node.category == CategoryTag::action) {
       element = "Action";
+      // The reader refuses an <Action> without a class and a <Condition> named by nothing (a
+      // lenient reading keeps such nodes of other dialects, with no type).
+      if (node.type.empty())
+        fail(node.where,
+             "an action without a type cannot be written: BeSimulator <Action> needs a "
+             "`class` attribute");
       attributes.emplace_back("class", node.type);
       if (!node.name.empty()) attributes.emplace_back("instance_name", node.name);
       add_ports(attributes, node, isolated,
@@ -315,6 +353,10 @@ class BesimWriter {
       // The reader names a condition by instance_name (then also its name) or, without it, by
       // class with the name from `name`.
       element = "Condition";
+      if (node.type.empty())
+        fail(node.where,
+             "a condition without a type cannot be written: BeSimulator <Condition> "
+             "needs an `instance_name` attribute");
       if (node.name == node.type) {
         attributes.emplace_back("instance_name", node.type);
         add_ports(attributes, node, isolated, {"instance_name"});
