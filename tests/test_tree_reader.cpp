@@ -863,6 +863,28 @@ TEST(TreeWriter, RefusesNodesWithoutType) {
             "needs an `instance_name` attribute");
 }
 
+// Found by fuzzing (fixtures/fuzz/tree_xml/): a lenient reading left out a file's second tree (no
+// root node), so the document has one tree and no main tree. Written without
+// main_tree_to_execute, it read back with its only tree as the main tree and was written
+// differently the second time.
+TEST(TreeWriter, NamesTheOnlyTreeAsMain) {
+  ReadOptions lenient;
+  lenient.lenient = true;
+  const TreeDocument doc = parse_tree_string(
+      "<root BTCPP_format=\"4\">\n  <BehaviorTree ID=\"Main\">\n    <AlwaysSuccess/>\n"
+      "  </BehaviorTree>\n  <BehaviorTree ID=\"Other\"/>\n</root>\n",
+      "t.xml", lenient);
+  ASSERT_EQ(doc.trees.size(), 1u);
+  EXPECT_EQ(doc.main_tree, "");
+  const std::string expected =
+      "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+      "<root BTCPP_format=\"4\" main_tree_to_execute=\"Main\">\n"
+      "  <BehaviorTree ID=\"Main\">\n    <AlwaysSuccess/>\n  </BehaviorTree>\n</root>\n";
+  const std::string written = write_tree_xml(doc, Dialect::btcpp_v4);
+  EXPECT_EQ(written, expected);
+  EXPECT_EQ(write_tree_xml(parse_tree_string(written, "w.xml"), Dialect::btcpp_v4), expected);
+}
+
 TEST(TreeWriter, WritesV3Names) {
   const TreeDocument doc = load_tree_file(fixture("v3_names.xml"));
   const std::string v3 = write_tree_xml(doc, Dialect::btcpp_v3);

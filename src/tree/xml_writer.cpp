@@ -122,7 +122,12 @@ class Writer {
     out_ = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
     Attributes root;
     if (!v3_) add(root, "BTCPP_format", "4");  // a format-3 <root> has no format attribute
-    if (!document.main_tree.empty()) add(root, "main_tree_to_execute", document.main_tree);
+    // The reader takes a file's only tree as its main tree, so a document of one tree is written
+    // with it named: a lenient reading that left out a file's other trees (a problem) reads
+    // back the same way twice.
+    std::string main_tree = document.main_tree;
+    if (main_tree.empty() && document.trees.size() == 1) main_tree = document.trees.front().id;
+    if (!main_tree.empty()) add(root, "main_tree_to_execute", main_tree);
     open_tag(out_, 0, "root", root, false);
     for (const BehaviorTree& tree : document.trees) {
       Attributes attributes;
