@@ -5,6 +5,7 @@
 // The first byte picks the options: bit 0 lenient reading (the verifier's), bits 1-2 the
 // dialect written back (v4, v3, BeSimulator). The rest is the file. The dialect read is detected
 // from the text, as for any file; the seeds hold all three.
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -29,8 +30,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   tree::TreeDocument document;
   if (!fuzz::expect_input_error([&] { document = tree::parse_tree_string(text, file, options); }))
     return 0;
+  std::uint64_t largest = 0;
   for (const tree::BehaviorTree& t : document.trees)
-    (void)tree::expanded_size(document, t);
+    largest = std::max(largest, tree::expanded_size(document, t).nodes);
+  // BeSimulator's dialect inlines every SubTree: a SubTree diamond chain of a few KB writes up to
+  // the writer's limit (2^20 nodes, tens of MB), seconds a run with the sanitizers and no finding.
+  if (write_as == tree::Dialect::besimulator && largest > (std::uint64_t{1} << 16)) return 0;
   std::string written;
   if (!fuzz::expect_input_error([&] { written = tree::write_tree_xml(document, write_as); }))
     return 0;
