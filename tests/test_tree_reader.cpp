@@ -885,6 +885,18 @@ TEST(TreeWriter, NamesTheOnlyTreeAsMain) {
   EXPECT_EQ(write_tree_xml(parse_tree_string(written, "w.xml"), Dialect::btcpp_v4), expected);
 }
 
+// Found by fuzzing (fixtures/fuzz/tree_xml/): BeSimulator's reader ignores `class` on a node it
+// chooses by tag, so a format-4 port named `class` was lost when written in its dialect.
+TEST(TreeWriter, RefusesClassPortInBesimulator) {
+  const TreeDocument doc = parse_tree_string(
+      "<root BTCPP_format=\"4\">\n  <BehaviorTree ID=\"M\">\n    <Sequence>\n"
+      "      <Wipe class=\"fast\"/>\n    </Sequence>\n  </BehaviorTree>\n</root>\n",
+      "t.xml");
+  EXPECT_EQ(testing::input_error_text([&] { write_tree_xml(doc, Dialect::besimulator); }),
+            "t.xml:4:13: port `class` of `Wipe` cannot be written in BeSimulator's dialect: the "
+            "reader takes `class` as the node's name or class");
+}
+
 TEST(TreeWriter, WritesV3Names) {
   const TreeDocument doc = load_tree_file(fixture("v3_names.xml"));
   const std::string v3 = write_tree_xml(doc, Dialect::btcpp_v3);

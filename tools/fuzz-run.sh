@@ -19,6 +19,9 @@ case "$t" in
 esac
 long=build/fuzz/long
 mkdir -p "$long/bin" "build/fuzz/corpus/$t" build/fuzz/findings "fixtures/fuzz/$t"
+# One run per target at a time: they share the corpus and the CPU total.
+exec 9>"$long/$t.lock"
+flock -n 9 || { echo "fuzz-run: $t is running already" >&2; exit 0; }
 [ -d "build/fuzz/seeds/$t" ] || fuzz/collect-seeds.sh build/fuzz/seeds >/dev/null
 # A copy, so that rebuilding the target while it runs does not touch the running binary.
 bin="$long/bin/fuzz_$t"

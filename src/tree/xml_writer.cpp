@@ -377,9 +377,11 @@ class BesimWriter {
       }
       element = node.type;
       if (!node.name.empty()) attributes.emplace_back("instance_name", node.name);
+      // The reader ignores `class` on these nodes (BeSimulator chooses them by tag).
       add_ports(attributes, node, isolated,
-                node.name.empty() ? std::initializer_list<std::string_view>{"instance_name", "name"}
-                                  : std::initializer_list<std::string_view>{"instance_name"});
+                node.name.empty()
+                    ? std::initializer_list<std::string_view>{"class", "instance_name", "name"}
+                    : std::initializer_list<std::string_view>{"class", "instance_name"});
     }
     open_tag(out_, indent, element, attributes, node.children.empty());
     if (node.children.empty()) return;
