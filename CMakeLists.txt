@@ -178,8 +178,12 @@ if(BTCHECK_FUZZ)
   endif()
   set(BTCHECK_FUZZ_FLAGS -fsanitize=fuzzer-no-link,address,undefined
                          -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
-  target_compile_options(btcheck_lib PRIVATE ${BTCHECK_FUZZ_FLAGS})
+  # Every module is instrumented (coverage for libFuzzer, the sanitizers); the targets link them
+  # through btcheck_lib.
+  foreach(module IN LISTS BTCHECK_MODULES)
+    target_compile_options(btcheck_${module} PRIVATE ${BTCHECK_FUZZ_FLAGS})
+    set_target_properties(btcheck_${module} PROPERTIES INTERPROCEDURAL_OPTIMIZATION OFF)
+  endforeach()
   target_link_options(btcheck_lib INTERFACE -fsanitize=address,undefined)
-  set_target_properties(btcheck_lib PROPERTIES INTERPROCEDURAL_OPTIMIZATION OFF)
   add_subdirectory(fuzz)
 endif()
