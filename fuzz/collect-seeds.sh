@@ -70,4 +70,7 @@ mapfile -t rows < <(files 'fixtures/*.jsonl' 'domains/*.jsonl' 'fixtures/score/*
   'domains/*/benchmark.json')
 seed score_rows - "${rows[@]}"
 
+mapfile -t plans < <(files 'fixtures/*.plan')
+seed plan_file - "${plans[@]}"
+
 for d in "$out"/*/; do echo "$(basename "$d"): $(ls "$d" | wc -l) seeds"; done

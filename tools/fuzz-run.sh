@@ -13,7 +13,7 @@ t="$1"
 budget="$2"
 case "$t" in
   tree_xml) dict=xml ;;
-  pddl | bddl) dict=pddl ;;
+  pddl | bddl | plan_file) dict=pddl ;;
   codebt_rules) dict=python ;;
   *) dict=json ;;
 esac

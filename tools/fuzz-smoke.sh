@@ -8,7 +8,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${FUZZ_SECONDS:-20}"
-targets=(${FUZZ_TARGETS:-tree_xml domain_json pddl bddl besim_task llm_answer codebt_rules score_rows})
+targets=(${FUZZ_TARGETS:-tree_xml domain_json pddl bddl besim_task llm_answer codebt_rules score_rows plan_file})
 cxx="${FUZZ_CXX:-clang++}"
 command -v "$cxx" >/dev/null || { echo "fuzz-smoke: $cxx not found (tools/install-deps.sh)" >&2; exit 1; }
 launcher=()
@@ -23,7 +23,7 @@ fuzz/collect-seeds.sh build/fuzz/seeds >/dev/null
 dict_of() {
   case "$1" in
     tree_xml) echo xml ;;
-    pddl | bddl) echo pddl ;;
+    pddl | bddl | plan_file) echo pddl ;;
     codebt_rules) echo python ;;
     *) echo json ;;
   esac
