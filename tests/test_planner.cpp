@@ -146,7 +146,22 @@ TEST(Planner, TimeLimitEndsWithAMessage) {
   options.max_states = 0;
   const PlanResult result = find_plan(d, t, options);
   EXPECT_EQ(result.status, PlanStatus::time_limit);
-  EXPECT_EQ(result.reason.rfind("the time limit was reached after expanding ", 0), 0u)
+  // During the search here; while grounding on a slow machine or under the sanitizers.
+  EXPECT_TRUE(result.reason.rfind("the time limit was reached after expanding ", 0) == 0 ||
+              result.reason.rfind("the time limit was reached while grounding `", 0) == 0)
+      << result.reason;
+}
+
+TEST(Planner, ATimeLimitReachedWhileGroundingIsALimitNotUnusableInput) {
+  const domain::Domain d = domain::parse_domain_pddl(testing::ipc_fixture("logistics-domain.pddl"),
+                                                     "logistics-domain.pddl");
+  const domain::Task t =
+      domain::parse_task_pddl(testing::logistics_problem(60, 6, 12, 60, 3), "l.pddl", d);
+  PlanOptions options;
+  options.max_seconds = 1e-9;  // passed at the first deadline check of grounding
+  const PlanResult result = find_plan(d, t, options);
+  EXPECT_EQ(result.status, PlanStatus::time_limit);
+  EXPECT_EQ(result.reason.rfind("the time limit was reached while grounding `", 0), 0u)
       << result.reason;
 }
 

@@ -1,5 +1,7 @@
 #include "btcheck/plan/planner.hpp"
 
+#include <optional>
+
 #include <map>
 
 #include <fmt/format.h>
@@ -126,7 +128,17 @@ PlanResult find_plan(const domain::Domain& domain, const domain::Task& task,
   GroundingLimits grounding;
   grounding.deadline_seconds = options.max_seconds;
   if (options.initial_state) grounding.initial_state = &*options.initial_state;
-  const PlanningTask planning(domain, task, grounding);
+  std::optional<PlanningTask> grounded;
+  try {
+    grounded.emplace(domain, task, grounding);
+  } catch (const GroundingTimeLimit& limit) {
+    PlanResult out;
+    out.status = PlanStatus::time_limit;
+    out.reason = limit.reason;
+    out.statistics.grounding_seconds = seconds_now() - start;
+    return out;
+  }
+  const PlanningTask& planning = *grounded;
   PlanResult result;
   result.notes = planning.notes();
   SearchStatistics& stats = result.statistics;

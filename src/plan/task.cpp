@@ -214,9 +214,9 @@ void PlanningTask::ground_action(int index, const GroundingLimits& limits) {
       }
       if (visited % 4096 == 0 && limits.deadline_seconds > 0 &&
           seconds_now() - started_ > limits.deadline_seconds) {
-        throw InputError(action.where, fmt::format("grounding `{}` takes longer than the time "
-                                                   "limit of {} s",
-                                                   action.name, limits.deadline_seconds));
+        throw GroundingTimeLimit{
+            fmt::format("the time limit was reached while grounding `{}` (--max-seconds {})",
+                        action.name, limits.deadline_seconds)};
       }
       args[i] = object;
       bool ok = true;

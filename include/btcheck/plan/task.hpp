@@ -62,6 +62,12 @@ struct Operator {
   std::vector<OperatorEffect> effects;
 };
 
+// Thrown when grounding passes GroundingLimits::deadline_seconds: a limit reached, which
+// find_plan reports as PlanStatus::time_limit (exit 1), not unusable input.
+struct GroundingTimeLimit {
+  std::string reason;
+};
+
 struct GroundingLimits {
   std::size_t max_operators = std::size_t{1} << 21;
   std::size_t max_bindings = std::size_t{1} << 28;  // per action, cut ones included
