@@ -233,14 +233,16 @@ TEST(Planner, PlansFromAGivenStateOfAnUncertainTask) {
 TEST(Planner, GeneratedInstancesSolve) {
   const domain::Domain gripper =
       domain::parse_domain_pddl(testing::ipc_fixture("gripper-domain.pddl"), "gripper-domain.pddl");
-  const domain::Task g = domain::parse_task_pddl(testing::gripper_problem(10), "g.pddl", gripper);
+  // Six balls: A* proves 17 optimal in well under a second, also under the sanitizers (ten
+  // took past the default 60 s limit there).
+  const domain::Task g = domain::parse_task_pddl(testing::gripper_problem(6), "g.pddl", gripper);
   const PlanResult fast = find_plan(gripper, g);
   ASSERT_EQ(fast.status, PlanStatus::solved);
   PlanOptions optimal;
   optimal.search = SearchKind::optimal;
   const PlanResult best = find_plan(gripper, g, optimal);
   ASSERT_EQ(best.status, PlanStatus::solved);
-  EXPECT_EQ(best.cost, 29);  // 3n - 1 for n balls and two grippers
+  EXPECT_EQ(best.cost, 17);  // 3n - 1 for n balls and two grippers
   EXPECT_GE(fast.cost, best.cost);
 }
 
