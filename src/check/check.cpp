@@ -77,7 +77,8 @@ std::optional<tree::TreeDocument> convert_code(const domain::DomainAndTask& task
 // A simulation's feedback with the linter's warnings on the code before its last line (the
 // answer format): "`open_fridge` is never called" is often exactly what a failing run needs.
 std::string with_warnings(std::string feedback, const CheckResult& result) {
-  if (result.findings.empty() || result.simulation->result.verdict == sim::Verdict::good)
+  if (result.findings.empty() || result.simulation->result.verdict == sim::Verdict::good ||
+      feedback.size() < 2)
     return feedback;
   const std::string warnings =
       report::render_feedback(result.findings, result.sources, {"Besides, your code", ""});
