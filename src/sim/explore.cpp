@@ -759,8 +759,8 @@ void explore_in_parallel(Exploration& x, const CompiledTree& tree, const Simulat
 TreeSimulation simulate_tree(const tree::TreeDocument& document, GroundProblem& problem,
                              const CompileOptions& compile_options,
                              const SimulationOptions& options) {
-  TreeSimulation out{NodeKindRegistry::builtin(), {}, {}};
-  out.compiled = compile_tree(document, problem, out.kinds, compile_options);
+  TreeSimulation out;
+  out.compiled = compile_tree(document, problem, builtin_node_kinds(), compile_options);
   out.result = simulate(out.compiled, options);
   return out;
 }

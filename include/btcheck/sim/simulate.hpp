@@ -77,10 +77,9 @@ struct SimulationResult {
 SimulationResult simulate(const CompiledTree& tree, const SimulationOptions& options = {});
 
 // The simulator's pipeline for one tree: compiled against `problem` with the built-in node
-// kinds, then explored. The compiled tree points into `problem`, which must outlive it, and
-// into `kinds` (heap-allocated kinds: moving the struct keeps them where they are).
+// kinds (builtin_node_kinds(), built once per process), then explored. The compiled tree
+// points into `problem`, which must outlive it.
 struct TreeSimulation {
-  NodeKindRegistry kinds;
   CompiledTree compiled;
   SimulationResult result;
 };
