@@ -82,12 +82,82 @@ TEST(CliCheck, AMissingDomainIsUnusable) {
   EXPECT_EQ(run.exit_code, 2);
 }
 
+// Phase 2 is held to phase 1's selection: a call outside it is an error at the call, in code
+// coordinates, and selected APIs left unused are warnings at their names in phase 1's file.
+TEST(CliCheck, CodeMayCallOnlyTheSelectedApis) {
+  const CliRun run =
+      run_cli({"check", "fixtures/codebt/selection/calls_unselected.json", "--domain", kServeDomain,
+               "--task", kServeTask, "--selection", "fixtures/codebt/selection/phase1.json"});
+  EXPECT_EQ(run.exit_code, 3) << run.err;
+  const nlohmann::json out = nlohmann::json::parse(run.out);
+  EXPECT_EQ(out["stage"], "rules");
+  ASSERT_EQ(out["findings"].size(), 3u);
+  const nlohmann::json& call = out["findings"][0];
+  EXPECT_EQ(call["code"], "CB025");
+  EXPECT_EQ(call["message"], "`hand_over` is not among the APIs selected for this subtask");
+  EXPECT_EQ(call["help"],
+            "use the selected actions (`go_to`, `grasp`), or select `hand_over` "
+            "in phase 1");
+  EXPECT_EQ(call["code_row"], 4);
+  EXPECT_EQ(call["code_column"], 12);
+  for (int i : {1, 2})
+    EXPECT_EQ(out["findings"][i]["code"], "CB026");
+  EXPECT_EQ(out["findings"][1]["filename"], "fixtures/codebt/selection/phase1.json");
+  EXPECT_EQ(out["findings"][1]["location"]["row"], 1);
+  EXPECT_EQ(out["findings"][2]["message"],
+            "`grasp` was selected for this subtask but the code never calls it");
+  EXPECT_EQ(out["findings"][2]["location"]["row"], 2);
+  const std::string feedback = out["feedback"];
+  EXPECT_NE(feedback.find("   at: \"actions\": [\"go_to\", \"grasp\"]}"), std::string::npos)
+      << feedback;
+}
+
+// Without --selection, a code answer that carries its own selection is held to it; an unused
+// API is only a warning, so the answer is still simulated and the warning joins the feedback.
+TEST(CliCheck, AnAnswersOwnSelectionApplies) {
+  const nlohmann::json out =
+      checked("fixtures/codebt/selection/own_selection.json", kServeDomain, kServeTask, 1);
+  EXPECT_EQ(out["stage"], "simulate");
+  ASSERT_EQ(out["findings"].size(), 1u);
+  EXPECT_EQ(out["findings"][0]["code"], "CB026");
+  EXPECT_EQ(out["findings"][0]["message"],
+            "`is_at` was selected for this subtask but the code never calls it");
+  const std::string feedback = out["feedback"];
+  EXPECT_NE(feedback.find("`is_at` was selected"), std::string::npos) << feedback;
+}
+
+TEST(CliCheck, FunctionMustNameADefinedFunction) {
+  const nlohmann::json out =
+      checked("fixtures/codebt/selection/wrong_function.json", kServeDomain, kServeTask, 3);
+  EXPECT_EQ(out["stage"], "format");
+  ASSERT_EQ(out["findings"].size(), 1u);
+  EXPECT_EQ(out["findings"][0]["code"], "CB109");
+  EXPECT_EQ(out["findings"][0]["message"],
+            "`function` is `fetch_cups`, but the code defines no such function; did you mean "
+            "`fetch_cup`?");
+  EXPECT_EQ(out["findings"][0]["location"]["column"], 15);
+}
+
+// Phase 1's answer was accepted before: one that breaks its format is unusable input.
+TEST(CliCheck, ABrokenSelectionFileIsUnusable) {
+  const CliRun run = run_cli({"check", "fixtures/codebt/selection/own_selection.json", "--domain",
+                              kServeDomain, "--task", kServeTask, "--selection",
+                              "fixtures/codebt/responses/selection_errors.json"});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_EQ(run.err.rfind("fixtures/codebt/responses/selection_errors.json:2:18: error: the API "
+                          "selection",
+                          0),
+            0u)
+      << run.err;
+}
+
 // Every answer fixture gives one JSON document with a stage, whatever it holds.
 TEST(CliCheck, EveryCodeFixtureGivesOneJsonDocument) {
   const std::string domain = "fixtures/codebt/api/house.domain.json";
   const std::string task = "fixtures/codebt/api/house.task.json";
   int checked_files = 0;
-  for (const char* folder : {"fixtures/codebt/responses", "fixtures/codebt/rules"}) {
+  for (const char* folder :
+       {"fixtures/codebt/responses", "fixtures/codebt/rules", "fixtures/codebt/selection"}) {
     for (const auto& entry :
          std::filesystem::directory_iterator(std::string(BTCHECK_SOURCE_DIR) + "/" + folder)) {
       const std::string name = std::string(folder) + "/" + entry.path().filename().string();

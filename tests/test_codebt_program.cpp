@@ -62,14 +62,23 @@ namespace btcheck::codebt {
 namespace {
 
 // Each fixture's first lines say what it must give: `# expect: CB009@4 CB022@2` (rule id and
-// line, in report order) and optionally `# options: task allow-and-or`.
+// line, in report order), optionally `# options: task allow-and-or`, and optionally
+// `# selection: go_to is_holding`, phase 1's selection (each name at the fixture's 1:1).
 struct FixtureExpectation {
   std::vector<std::string> expected;
   bool task = false;
   bool allow_and_or = false;
+  std::optional<ApiSelection> selection;
 };
 
-FixtureExpectation expectation_of(const std::string& code) {
+void add_selected(ApiSelection& selection, const std::string& name, const std::string& file) {
+  const domain::Domain& domain = testing::serve_domain();
+  const bool condition = std::any_of(domain.conditions.begin(), domain.conditions.end(),
+                                     [&](const auto& c) { return c.name == name; });
+  (condition ? selection.conditions : selection.actions).push_back({name, {file, 1, 1}});
+}
+
+FixtureExpectation expectation_of(const std::string& code, const std::string& file = "") {
   FixtureExpectation out;
   std::istringstream lines(code);
   std::string line;
@@ -81,6 +90,10 @@ FixtureExpectation expectation_of(const std::string& code) {
       if (key == "expect:") out.expected.push_back(word);
       if (key == "options:" && word == "task") out.task = true;
       if (key == "options:" && word == "allow-and-or") out.allow_and_or = true;
+      if (key == "selection:") {
+        if (!out.selection) out.selection.emplace();
+        add_selected(*out.selection, word, file);
+      }
     }
   }
   return out;
@@ -96,9 +109,10 @@ std::vector<std::filesystem::path> fixtures_in(const std::string& folder) {
 
 void expect_fixture(const std::filesystem::path& path) {
   const std::string code = read(path.string());
-  const FixtureExpectation expectation = expectation_of(code);
+  const FixtureExpectation expectation = expectation_of(code, "round1.py");
   ProgramOptions options;
   options.allow_and_or = expectation.allow_and_or;
+  options.selection = expectation.selection;
   if (expectation.task) options.task = &testing::serve_task();
   const Checked checked = check_code(code, options);
   EXPECT_EQ(checked.ids(), expectation.expected) << path.filename();

@@ -68,6 +68,7 @@ std::optional<tree::TreeDocument> convert_code(const domain::DomainAndTask& task
   codebt::CodeLintOptions lint_options;
   lint_options.program = options.program;
   lint_options.program.task = &task.task;
+  lint_options.selection = options.selection;
   codebt::CodeLintResult lint = codebt::lint_code(candidate.rounds, task.domain, lint_options);
   out.findings = report::sorted_findings(lint.findings);
   out.sources.insert(lint.sources.begin(), lint.sources.end());

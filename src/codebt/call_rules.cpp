@@ -101,6 +101,10 @@ void CallRules::report_unknown_call(const Expr& call, const Expr& callee) {
 }
 
 std::optional<tree::Node> CallRules::api_call(const Expr& call, const Api& api) {
+  if (context_.unit().under_check) {
+    context_.called_apis().insert(api.domain_name);
+    report_unselected(call, api);
+  }
   tree::Node node;
   node.type = api.domain_name;
   node.tag = api.kind == Api::Kind::action ? "Action" : "Condition";
@@ -111,6 +115,40 @@ std::optional<tree::Node> CallRules::api_call(const Expr& call, const Api& api) 
   if (!ports) return std::nullopt;
   node.ports = std::move(*ports);
   return node;
+}
+
+// CB025: phase 2's code calls only what phase 1 selected.
+void CallRules::report_unselected(const Expr& call, const Api& api) {
+  const std::optional<ApiSelection>& selection = context_.options().selection;
+  if (!selection) return;
+  const std::vector<std::string> selected = selection->names();
+  if (std::find(selected.begin(), selected.end(), api.domain_name) != selected.end()) return;
+  std::vector<std::string> same_kind;
+  for (const SelectedApi& other :
+       api.kind == Api::Kind::action ? selection->actions : selection->conditions)
+    same_kind.push_back(fmt::format("`{}`", python_identifier(other.name)));
+  const std::string_view kind = api.kind == Api::Kind::action ? "action" : "condition";
+  context_.report(
+      rules::api_not_selected, call.callee().span,
+      fmt::format("`{}` is not among the APIs selected for this subtask", api.name),
+      same_kind.empty()
+          ? fmt::format("the selection has no {}; select `{}` in phase 1, or do without it", kind,
+                        api.name)
+          : fmt::format("use the selected {}s ({}), or select `{}` in phase 1", kind,
+                        fmt::join(same_kind, ", "), api.name));
+}
+
+void report_unused_selection(ProgramContext& context) {
+  const std::optional<ApiSelection>& selection = context.options().selection;
+  if (!selection) return;
+  for (const auto* list : {&selection->conditions, &selection->actions})
+    for (const SelectedApi& api : *list)
+      if (!context.called_apis().count(api.name))
+        context.report_at(
+            rules::selected_api_unused, api.where,
+            fmt::format("`{}` was selected for this subtask but the code never calls it",
+                        python_identifier(api.name)),
+            "call it where the subtask needs it, or drop it from the selection");
 }
 
 CallRules::Binding::Binding(const Api& api) : params(*api.params), bound(params.size(), nullptr) {

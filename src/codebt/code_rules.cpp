@@ -21,6 +21,7 @@ const RuleCatalogue& program_rule_catalogue() {
       &rules::bad_signature,         &rules::name_clash,
       &rules::code_outside_function, &rules::missing_docstring,
       &rules::no_function,           &rules::unused_function,
+      &rules::api_not_selected,      &rules::selected_api_unused,
   });
   return catalogue;
 }
@@ -36,6 +37,7 @@ const RuleCatalogue& response_rule_catalogue() {
       &rules::selected_api_wrong_kind,
       &rules::wrapper_removed,
       &rules::api_selected_twice,
+      &rules::function_not_defined,
   });
   return catalogue;
 }

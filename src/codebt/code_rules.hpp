@@ -234,6 +234,24 @@ inline constexpr Rule unused_function{
     .severity = Severity::warning,
     .docs = kRulesPage};
 
+inline constexpr Rule api_not_selected{
+    .code = "CB025",
+    .name = "API not selected",
+    .summary =
+        "The code calls a condition or action that the API selection (phase 1's answer, or "
+        "the selection the code answer carries) does not list.",
+    .fix = "",
+    .severity = Severity::error,
+    .docs = kRulesPage};
+
+inline constexpr Rule selected_api_unused{
+    .code = "CB026",
+    .name = "Selected API not used",
+    .summary = "An API of the selection is never called by the code under check.",
+    .fix = "",
+    .severity = Severity::warning,
+    .docs = kRulesPage};
+
 // --- the response (CB1xx) ----------------------------------------------------------------------
 
 inline constexpr Rule invalid_json{
@@ -320,6 +338,14 @@ inline constexpr Rule api_selected_twice{
     .summary = "A name appears twice in `conditions` or in `actions`.",
     .fix = "",
     .severity = Severity::warning,
+    .docs = kRulesPage};
+
+inline constexpr Rule function_not_defined{
+    .code = "CB109",
+    .name = "`function` names no function of the code",
+    .summary = "The response's `function` key names a function that its `code` does not define.",
+    .fix = "",
+    .severity = Severity::error,
     .docs = kRulesPage};
 
 }  // namespace btcheck::codebt::rules

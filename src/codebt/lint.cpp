@@ -6,8 +6,10 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "btcheck/codebt/api_library.hpp"
 #include "btcheck/codebt/response.hpp"
 #include "btcheck/diagnostics/files.hpp"
+#include "codebt/code_rules.hpp"
 
 namespace btcheck::codebt {
 namespace {
@@ -24,7 +26,49 @@ struct ParsedRound {
   std::optional<Module> module;
 };
 
+// The selection the code under check is held to: the one given, else the answer's own.
+const ApiSelection* selection_in_effect(const std::vector<ParsedRound>& parsed,
+                                        const CodeLintOptions& options) {
+  if (options.selection) return &options.selection->selection;
+  const ParsedRound& last = parsed.back();
+  if (last.response && last.response->selection && !last.code.empty())
+    return &*last.response->selection;
+  return nullptr;
+}
+
+// CB109: the answer's `function` must be a function its code defines.
+void report_function_key(const ExtractedCode& response, const ProgramResult& program,
+                         std::vector<Diagnostic>& findings) {
+  if (response.function.empty()) return;
+  const std::vector<std::string>& defined = program.checked_functions;
+  if (std::find(defined.begin(), defined.end(), response.function) != defined.end()) return;
+  findings.push_back(rules::function_not_defined.finding(
+      response.function_where,
+      fmt::format("`function` is `{}`, but the code defines no such function{}", response.function,
+                  did_you_mean(response.function, defined)),
+      defined.empty() ? "name the function the code defines"
+                      : fmt::format("set `function` to the subtask's function (the code defines "
+                                    "{})",
+                                    fmt::format("`{}`", fmt::join(defined, "`, `")))));
+}
+
 }  // namespace
+
+SelectionAnswer read_selection_answer(const std::string& path, const domain::Domain& domain) {
+  CodeFile file = read_code_file(path);
+  ExtractedCode answer = extract_code(file.text, file.path, &domain);
+  for (const Diagnostic& finding : answer.findings)
+    if (finding.severity == Severity::error)
+      throw InputError(
+          finding.begin,
+          fmt::format("the API selection `{}` cannot be used: {}", path, finding.message),
+          "give phase 1's answer, {\"conditions\": [...], \"actions\": [...]}, "
+          "after fixing it");
+  if (!answer.selection)
+    throw InputError({path, 1, 1}, fmt::format("`{}` holds no API selection", path),
+                     "give phase 1's answer, {\"conditions\": [...], \"actions\": [...]}");
+  return {std::move(file), std::move(*answer.selection)};
+}
 
 CodeFile read_code_file(const std::string& path, std::size_t max_bytes) {
   InputFileOptions options;
@@ -36,6 +80,8 @@ CodeFile read_code_file(const std::string& path, std::size_t max_bytes) {
 CodeLintResult lint_code(const std::vector<CodeFile>& rounds, const domain::Domain& domain,
                          const CodeLintOptions& options) {
   CodeLintResult result;
+  if (options.selection)
+    result.sources.emplace_back(options.selection->file.path, options.selection->file.text);
   std::vector<ParsedRound> parsed(rounds.size());
   bool usable = true;
   for (std::size_t i = 0; i < rounds.size(); ++i) {
@@ -118,8 +164,13 @@ CodeLintResult lint_code(const std::vector<CodeFile>& rounds, const domain::Doma
     }
     units.push_back(std::move(unit));
   }
-  ProgramResult program = check_program(units, domain, options.program);
+  ProgramOptions program_options = options.program;
+  if (const ApiSelection* selection = selection_in_effect(parsed, options))
+    program_options.selection = *selection;
+  ProgramResult program = check_program(units, domain, program_options);
   result.findings.insert(result.findings.end(), program.findings.begin(), program.findings.end());
+  if (parsed.back().response)
+    report_function_key(*parsed.back().response, program, result.findings);
   result.function_names = std::move(program.function_names);
   const bool format_error =
       std::any_of(result.findings.begin(), result.findings.end(),

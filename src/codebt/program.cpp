@@ -40,10 +40,13 @@ ProgramResult check_program(const std::vector<ProgramUnit>& units, const domain:
     if (auto tree = converter.function_tree()) trees.push_back(std::move(*tree));
   }
   ProgramResult result;
-  for (const auto& f : context.functions())
+  for (const auto& f : context.functions()) {
     result.function_names.push_back(f.name);
+    if (units[f.unit].under_check) result.checked_functions.push_back(f.name);
+  }
   const std::string main = detail::main_function(context);
   detail::report_unused_functions(context, main);
+  detail::report_unused_selection(context);
   result.findings = context.take_findings();
   if (!has_error(result.findings) && !main.empty())
     result.tree = document_of(units, std::move(trees), main);

@@ -142,6 +142,11 @@ Diagnostic& ProgramContext::report(const Rule& rule, Severity case_severity, con
   return findings_.back();
 }
 
+void ProgramContext::report_at(const Rule& rule, const SourceLocation& where, std::string message,
+                               std::string help) {
+  findings_.push_back(rule.finding(where, std::move(message), std::move(help)));
+}
+
 CodePosition ProgramContext::code_position(const Span& span) const {
   CodePosition at;
   at.source = units_[unit_].code_source;

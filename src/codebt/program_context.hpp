@@ -98,10 +98,16 @@ class ProgramContext {
   Diagnostic& report(const Rule& rule, const Span& span, std::string message, std::string help);
   Diagnostic& report(const Rule& rule, Severity case_severity, const Span& span,
                      std::string message, std::string help);
+  // A finding of `rule` at a place outside the code (the API selection's file).
+  void report_at(const Rule& rule, const SourceLocation& where, std::string message,
+                 std::string help);
   // Gives `finding` a one-edit fix replacing `span` (inserting at its start when `insertion`),
   // when the current unit's text can be edited.
   void attach_fix(Diagnostic& finding, std::string message, const Span& span,
                   std::string replacement, bool insertion = false) const;
+
+  // Conditions and actions (domain names) the code under check calls.
+  std::set<std::string>& called_apis() { return called_apis_; }
 
   const std::vector<Diagnostic>& findings() const { return findings_; }
   std::vector<Diagnostic> take_findings() { return std::move(findings_); }
@@ -124,6 +130,7 @@ class ProgramContext {
   bool in_function_ = false;  // function_ is the function the passes are in
   std::size_t unit_ = 0;
   mutable std::vector<std::unique_ptr<TextLines>> unit_lines_;  // see source_text
+  std::set<std::string> called_apis_;
   std::vector<Diagnostic> findings_;
 };
 

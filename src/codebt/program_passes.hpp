@@ -74,7 +74,12 @@ void report_and_or(ProgramContext& context, const Expr& expr);  // without --all
 void report_not_in_and_or(ProgramContext& context, const Expr& operand, std::string_view word);
 void report_not_a_condition(ProgramContext& context, const Expr& expr, bool in_bool_op);
 
-// --- call_rules.cpp --------------------------------------------------------------------------
+// --- call_rules.cpp ---------------------------------------------------------------------------
+
+// CB026, after the walk: a selected API the code under check never called.
+void report_unused_selection(ProgramContext& context);
+
+// --------------------------------------------------------------------------
 
 // A call used as a step: an API condition or action (a leaf), or a function defined before (a
 // SubTree); nullopt when it breaks a rule (reported).
@@ -88,6 +93,7 @@ class CallRules {
   std::optional<tree::Node> subtree_call(const Expr& call, const Expr& callee, std::size_t f);
   void report_unknown_call(const Expr& call, const Expr& callee);
   std::optional<tree::Node> api_call(const Expr& call, const Api& api);
+  void report_unselected(const Expr& call, const Api& api);
   // A call's arguments as they are bound to the API's parameters.
   struct Binding {
     explicit Binding(const Api& api);

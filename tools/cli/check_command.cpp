@@ -51,8 +51,11 @@ int run_check(const CheckArgs& args) {
   options.simulate_only_clean_trees = true;
   options.simulation.max_ticks = args.max_ticks;
   options.simulation.threads = args.threads;
-  options.program.allow_and_or = args.code.allow_and_or;
-  options.program.main_function = args.code.main_function;
+  {
+    codebt::CodeLintOptions code = code_lint_options(args.code, loaded.domain);
+    options.program = code.program;
+    options.selection = std::move(code.selection);
+  }
   const check::CheckResult result = check::run_check(loaded, {}, candidate_of(args), options);
 
   report::SimulationReportOptions report_options;

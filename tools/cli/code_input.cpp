@@ -18,6 +18,9 @@ void add_code_input_options(CLI::App& command, CodeInputArgs& args) {
                    "Code-BT: allow `and` / `or` of calls in an if test (Sequence / Fallback)");
   command.add_option("--main", args.main_function,
                      "Code-BT: the function that is the main tree (default: the last one)");
+  command.add_option("--selection", args.selection,
+                     "Code-BT: phase 1's answer ({\"conditions\": [...], \"actions\": [...]}); "
+                     "the code may call only the APIs it selected");
 }
 
 bool is_code_input(const std::string& path) {
@@ -49,12 +52,19 @@ std::vector<codebt::CodeFile> code_rounds(const std::string& path, const CodeInp
   return rounds;
 }
 
-codebt::CodeLintResult lint_code_input(const std::string& path, const domain::Domain& domain,
-                                       const CodeInputArgs& args, const domain::Task* task) {
-  const std::vector<codebt::CodeFile> rounds = code_rounds(path, args);
+codebt::CodeLintOptions code_lint_options(const CodeInputArgs& args, const domain::Domain& domain) {
   codebt::CodeLintOptions options;
   options.program.allow_and_or = args.allow_and_or;
   options.program.main_function = args.main_function;
+  if (!args.selection.empty())
+    options.selection = codebt::read_selection_answer(args.selection, domain);
+  return options;
+}
+
+codebt::CodeLintResult lint_code_input(const std::string& path, const domain::Domain& domain,
+                                       const CodeInputArgs& args, const domain::Task* task) {
+  const std::vector<codebt::CodeFile> rounds = code_rounds(path, args);
+  codebt::CodeLintOptions options = code_lint_options(args, domain);
   options.program.task = task;
   return codebt::lint_code(rounds, domain, options);
 }

@@ -17,9 +17,10 @@ struct CodeInputArgs {
   std::string session;               // a session file listing earlier rounds
   bool allow_and_or = false;
   std::string main_function;
+  std::string selection;  // phase 1's answer: the APIs the code may call
 };
 
-// Adds --context, --session, --allow-and-or and --main to `command`.
+// Adds --context, --session, --allow-and-or, --main and --selection to `command`.
 void add_code_input_options(CLI::App& command, CodeInputArgs& args);
 
 // True for files read as Code-BT input rather than tree XML: everything but .xml.
@@ -33,6 +34,9 @@ domain::Domain load_code_domain(const std::string& domain_path, const CodeInputA
 
 // The rounds of a code input: the session's and --context's, oldest first, then `path`.
 std::vector<codebt::CodeFile> code_rounds(const std::string& path, const CodeInputArgs& args);
+
+// The lint options --allow-and-or, --main and --selection give (reading the selection file).
+codebt::CodeLintOptions code_lint_options(const CodeInputArgs& args, const domain::Domain& domain);
 
 // Lints `path` with the earlier rounds of `args` as context.
 codebt::CodeLintResult lint_code_input(const std::string& path, const domain::Domain& domain,

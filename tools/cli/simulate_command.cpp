@@ -73,8 +73,11 @@ int run_simulate(const SimulateArgs& args) {
   options.simulation.parallel_after_forks = args.parallel_after_forks;
   options.simulation.memo_bytes = args.memo_mb << 20;
   options.simulation.memoize = !args.no_memo;
-  options.program.allow_and_or = args.code.allow_and_or;
-  options.program.main_function = args.code.main_function;
+  {
+    codebt::CodeLintOptions code = code_lint_options(args.code, loaded.domain);
+    options.program = code.program;
+    options.selection = std::move(code.selection);
+  }
   const check::CheckResult result = check::run_check(loaded, scenario, candidate, options);
 
   report::SimulationReportOptions report_options;

@@ -50,7 +50,8 @@ struct CheckOptions {
   sim::CompileOptions compile;
   sim::SimulationOptions simulation;
   codebt::ProgramOptions program;  // Code-BT rules; its `task` is set to the checked task
-  bool lint_trees = false;         // a tree candidate also goes through the tree verifier
+  std::optional<codebt::SelectionAnswer> selection;  // phase 1's (CodeLintOptions)
+  bool lint_trees = false;  // a tree candidate also goes through the tree verifier
   // With lint_trees: a tree with an error finding is not simulated (an LLM loop's check: the
   // answer goes back with its findings first).
   bool simulate_only_clean_trees = false;

@@ -11,6 +11,7 @@
 
 #include "btcheck/codebt/program.hpp"
 #include "btcheck/codebt/python.hpp"
+#include "btcheck/codebt/response.hpp"
 #include "btcheck/diagnostics/diagnostics.hpp"
 #include "btcheck/diagnostics/files.hpp"
 #include "btcheck/domain/domain.hpp"
@@ -30,9 +31,22 @@ struct CodeFile {
 // is a finding.
 CodeFile read_code_file(const std::string& path, std::size_t max_bytes = kDefaultMaxInputBytes);
 
+// Phase 1's answer, read from its own file.
+struct SelectionAnswer {
+  CodeFile file;  // for reports that quote it
+  ApiSelection selection;
+};
+
+// Reads phase 1's answer. Its format errors make it unusable (InputError, like an earlier
+// round's), as does an answer without a selection.
+SelectionAnswer read_selection_answer(const std::string& path, const domain::Domain& domain);
+
 struct CodeLintOptions {
   ProgramOptions program;
   ParseLimits limits;
+  // The code under check may call only the conditions and actions phase 1 selected (CB025),
+  // and should call each (CB026). Unset: the selection the code answer itself carries, if any.
+  std::optional<SelectionAnswer> selection;
 };
 
 struct CodeLintResult {

@@ -42,12 +42,30 @@ struct ProgramUnit {
   bool under_check = true;  // false for earlier rounds given as context
 };
 
+// One API named in a selection answer.
+struct SelectedApi {
+  std::string name;      // as the domain names it (`plug-in` even if the answer wrote `plug_in`)
+  SourceLocation where;  // the string in the response
+};
+
+// Phase 1's answer: the conditions and actions chosen for a subtask. Names that are not in the
+// library, or of the wrong kind, are findings and are left out of these lists.
+struct ApiSelection {
+  std::vector<SelectedApi> conditions;
+  std::vector<SelectedApi> actions;
+
+  std::vector<std::string> names() const;  // conditions then actions
+};
+
 struct ProgramOptions {
   // The paper allows neither; with this, `a() and b()` in an `if` test is
   // Sequence(a, b) and `a() or b()` Fallback(a, b), of calls only.
   bool allow_and_or = false;
   std::string main_function;           // empty: the last function of the last unit
   const domain::Task* task = nullptr;  // when given, object arguments are checked against it
+  // Set: the conditions and actions phase 1 selected (response.hpp reads them). The code under
+  // check may call no other (CB025), and should call each (CB026). Queries are never selected.
+  std::optional<ApiSelection> selection;
 };
 
 struct ProgramResult {
@@ -55,7 +73,8 @@ struct ProgramResult {
   // The converted tree, one <BehaviorTree> per function, when no finding is an error. Every
   // node's `where` is the code's position (mapped into its file): the source map.
   std::optional<tree::TreeDocument> tree;
-  std::vector<std::string> function_names;  // all units, in definition order
+  std::vector<std::string> function_names;     // all units, in definition order
+  std::vector<std::string> checked_functions;  // those the code under check defines
 };
 
 // Checks and converts. Never throws for bad code; throws InputError when `main_function`

@@ -13,26 +13,12 @@
 #include <string_view>
 #include <vector>
 
+#include "btcheck/codebt/program.hpp"
 #include "btcheck/diagnostics/diagnostics.hpp"
 #include "btcheck/diagnostics/rule.hpp"
 #include "btcheck/domain/domain.hpp"
 
 namespace btcheck::codebt {
-
-// One API named in a selection answer.
-struct SelectedApi {
-  std::string name;      // as the domain names it (`plug-in` even if the answer wrote `plug_in`)
-  SourceLocation where;  // the string in the response
-};
-
-// Phase 1's answer: the conditions and actions chosen for a subtask. Names that are not in the
-// library, or of the wrong kind, are findings and are left out of these lists.
-struct ApiSelection {
-  std::vector<SelectedApi> conditions;
-  std::vector<SelectedApi> actions;
-
-  std::vector<std::string> names() const;  // conditions then actions
-};
 
 struct ExtractedCode {
   std::string file;
