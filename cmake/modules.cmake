@@ -19,7 +19,7 @@ set(BTCHECK_MODULE_USES_plan sim)  # the planner over the grounded model
 set(BTCHECK_MODULE_USES_verify sim)
 set(BTCHECK_MODULE_USES_codebt sim)
 set(BTCHECK_MODULE_USES_report sim)
-set(BTCHECK_MODULE_USES_check verify codebt report)  # the pipeline facade
+set(BTCHECK_MODULE_USES_check plan verify codebt report)  # the pipeline facade
 set(BTCHECK_MODULE_USES_score check)
 
 # Every module `module` may use, directly or through others, into `out` (without itself).

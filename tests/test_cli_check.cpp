@@ -138,6 +138,32 @@ TEST(CliCheck, FunctionMustNameADefinedFunction) {
   EXPECT_EQ(out["findings"][0]["location"]["column"], 15);
 }
 
+// Phase 1's answer is checked against the task: its actions must be able to reach the goal.
+TEST(CliCheck, ASelectionAnswerIsPlannedAgainstTheTask) {
+  const nlohmann::json lacking =
+      checked("fixtures/codebt/selection/phase1.json", kServeDomain, kServeTask, 3);
+  EXPECT_EQ(lacking["stage"], "selection");
+  EXPECT_EQ(lacking["verdict"], "lint_error");
+  ASSERT_EQ(lacking["findings"].size(), 1u);
+  EXPECT_EQ(lacking["findings"][0]["code"], "CB110");
+  EXPECT_EQ(lacking["findings"][0]["message"],
+            "with only the selected actions the task's goal cannot be reached; a plan also needs "
+            "`hand_over`");
+  EXPECT_EQ(lacking["findings"][0]["location"]["row"], 2);
+  const std::string feedback = lacking["feedback"];
+  EXPECT_EQ(feedback.rfind("Your selection has 1 problem (1 error):\n", 0), 0u) << feedback;
+  EXPECT_NE(feedback.find("Answer format: answer with one JSON object only: {\"conditions\""),
+            std::string::npos)
+      << feedback;
+
+  const nlohmann::json complete =
+      checked("fixtures/codebt/selection/phase1_complete.json", kServeDomain, kServeTask, 0);
+  EXPECT_EQ(complete["stage"], "selection");
+  EXPECT_EQ(complete["verdict"], "selected");
+  EXPECT_TRUE(complete["findings"].empty());
+  EXPECT_TRUE(complete["simulation"].is_null());
+}
+
 // Phase 1's answer was accepted before: one that breaks its format is unusable input.
 TEST(CliCheck, ABrokenSelectionFileIsUnusable) {
   const CliRun run = run_cli({"check", "fixtures/codebt/selection/own_selection.json", "--domain",
@@ -170,6 +196,7 @@ TEST(CliCheck, EveryCodeFixtureGivesOneJsonDocument) {
       EXPECT_TRUE(out["stage"].is_string());
       EXPECT_TRUE(out["feedback"].is_string());
       EXPECT_EQ(out["verdict"] == "lint_error", run.exit_code == 3);
+      EXPECT_EQ(out["verdict"] == "selected", out["stage"] == "selection" && run.exit_code == 0);
       ++checked_files;
     }
   }

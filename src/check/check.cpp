@@ -1,8 +1,11 @@
 #include "btcheck/check/check.hpp"
 
 #include <algorithm>
+#include <set>
 #include <utility>
 
+#include "btcheck/codebt/response.hpp"
+#include "btcheck/plan/planner.hpp"
 #include "btcheck/report/diagnostics_report.hpp"
 #include "btcheck/verify/verify.hpp"
 
@@ -61,6 +64,48 @@ std::optional<tree::TreeDocument> read_tree(const domain::Domain& domain,
               : tree::load_tree_file(candidate.tree, candidate.read);
 }
 
+// The state a selection is planned from: the task's own initial state, with unknown atoms false
+// and the first atom of each exactly-one group true (one of the states the tree must handle).
+std::vector<domain::GroundAtom> one_initial_state(const domain::Task& task) {
+  std::vector<domain::GroundAtom> state = task.init;
+  for (const auto& group : task.one_of)
+    if (!group.empty()) state.push_back(group.front());
+  return state;
+}
+
+// Phase 1's answer against the task (CB110): if the selected actions alone cannot reach the
+// goal while the whole library can, the selection misses what the library's plan uses. The
+// planner's limits are short; a task it cannot decide in them is not judged.
+void check_selection(const domain::DomainAndTask& task, const codebt::ApiSelection& selection,
+                     const std::string& file, std::vector<Diagnostic>& findings) {
+  std::set<std::string> selected;
+  for (const codebt::SelectedApi& api : selection.actions)
+    selected.insert(api.name);
+  domain::Domain restricted = task.domain;
+  std::erase_if(restricted.actions,
+                [&](const domain::Action& a) { return !selected.count(a.name); });
+  plan::PlanOptions options;
+  options.max_seconds = 2;
+  options.max_states = 200000;
+  options.initial_state = one_initial_state(task.task);
+  try {
+    if (plan::find_plan(restricted, task.task, options).status != plan::PlanStatus::unsolvable)
+      return;
+    const plan::PlanResult full = plan::find_plan(task.domain, task.task, options);
+    if (full.status != plan::PlanStatus::solved) return;  // not the selection's fault
+    std::vector<std::string> missing;
+    for (const plan::PlanStep& step : full.steps) {
+      const std::string& name = task.domain.actions[static_cast<std::size_t>(step.action)].name;
+      if (!selected.count(name) && std::find(missing.begin(), missing.end(), name) == missing.end())
+        missing.push_back(name);
+    }
+    if (!missing.empty())
+      findings.push_back(codebt::selection_cannot_reach_goal(selection, file, missing));
+  } catch (const InputError&) {
+    // A domain the planner cannot plan over (actions without semantics): no judgement.
+  }
+}
+
 // The tree code converts to, or none when it breaks the rules (its findings say why).
 std::optional<tree::TreeDocument> convert_code(const domain::DomainAndTask& task,
                                                const Candidate& candidate,
@@ -70,6 +115,12 @@ std::optional<tree::TreeDocument> convert_code(const domain::DomainAndTask& task
   lint_options.program.task = &task.task;
   lint_options.selection = options.selection;
   codebt::CodeLintResult lint = codebt::lint_code(candidate.rounds, task.domain, lint_options);
+  if (lint.selection_answer) {
+    out.selection_answer = true;
+    out.answer = AnswerKind::json_selection;
+    if (!has_error(lint.findings))
+      check_selection(task, *lint.selection_answer, candidate.rounds.back().path, lint.findings);
+  }
   out.findings = report::sorted_findings(lint.findings);
   out.sources.insert(lint.sources.begin(), lint.sources.end());
   return std::move(lint.tree);
@@ -110,6 +161,10 @@ CheckResult run_check(const domain::DomainAndTask& task, const Scenario& scenari
   return out;
 }
 
+bool CheckResult::has_errors() const {
+  return has_error(findings);
+}
+
 std::string_view to_string(Stage stage) {
   switch (stage) {
     case Stage::format:
@@ -118,6 +173,8 @@ std::string_view to_string(Stage stage) {
       return "syntax";
     case Stage::rules:
       return "rules";
+    case Stage::selection:
+      return "selection";
     case Stage::simulate:
       break;
   }
@@ -128,9 +185,9 @@ std::string_view to_string(Stage stage) {
 // (BT001) are the format, Python's own errors (CB001) the syntax, the rest the rules.
 Stage stage_of(const CheckResult& result) {
   if (result.simulated()) return Stage::simulate;
-  Stage stage = Stage::rules;
+  Stage stage = result.selection_answer ? Stage::selection : Stage::rules;
   for (const Diagnostic& d : result.findings) {
-    if (d.severity != Severity::error) continue;
+    if (d.severity != Severity::error || codebt::is_selection_task_finding(d)) continue;
     if (d.rule_id == "BT001" || d.rule_id.rfind("CB1", 0) == 0) return Stage::format;
     if (d.rule_id == "CB001") stage = Stage::syntax;
   }
@@ -143,7 +200,9 @@ nlohmann::ordered_json check_json(const CheckResult& result,
   out["answer"] = options.tree_file;
   out["stage"] = to_string(stage_of(result));
   out["verdict"] = result.simulated() ? std::string(to_string(result.simulation->result.verdict))
-                                      : std::string("lint_error");
+                                      : std::string(result.selection_answer && !result.has_errors()
+                                                        ? "selected"
+                                                        : "lint_error");
   out["findings"] = report::diagnostics_json(result.findings);
   out["simulation"] =
       result.simulated()

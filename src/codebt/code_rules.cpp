@@ -38,6 +38,7 @@ const RuleCatalogue& response_rule_catalogue() {
       &rules::wrapper_removed,
       &rules::api_selected_twice,
       &rules::function_not_defined,
+      &rules::selection_cannot_reach_goal,
   });
   return catalogue;
 }

@@ -348,4 +348,14 @@ inline constexpr Rule function_not_defined{
     .severity = Severity::error,
     .docs = kRulesPage};
 
+inline constexpr Rule selection_cannot_reach_goal{
+    .code = "CB110",
+    .name = "Selection cannot reach the goal",
+    .summary =
+        "With only the selected actions, no plan reaches the task's goal, while the whole "
+        "library has one: the selection lacks an action the task needs.",
+    .fix = "",
+    .severity = Severity::error,
+    .docs = kRulesPage};
+
 }  // namespace btcheck::codebt::rules

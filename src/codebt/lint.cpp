@@ -143,6 +143,8 @@ CodeLintResult lint_code(const std::vector<CodeFile>& rounds, const domain::Doma
         throw InputError({file.path, 1, 1},
                          fmt::format("earlier round `{}` holds no code", file.path));
     }
+    if (under_check && round.response && round.response->selection && round.code.empty())
+      result.selection_answer = round.response->selection;
     if (!round.module) usable = false;
     result.findings.insert(result.findings.end(), round_findings.begin(), round_findings.end());
   }

@@ -13,6 +13,8 @@
 #include <set>
 #include <tuple>
 
+#include <fmt/format.h>
+
 #include "btcheck/codebt/api_library.hpp"
 #include "btcheck/diagnostics/answer_format.hpp"
 #include "codebt/code_rules.hpp"
@@ -444,6 +446,25 @@ ExtractedCode extract_code(std::string_view text, const std::string& file_name,
   ExtractedCode out = reader.read();
   out.map_ = reader.code_map();
   return out;
+}
+
+bool is_selection_task_finding(const Diagnostic& finding) {
+  return finding.rule_id == rules::selection_cannot_reach_goal.code;
+}
+
+Diagnostic selection_cannot_reach_goal(const ApiSelection& selection, const std::string& file,
+                                       const std::vector<std::string>& missing) {
+  SourceLocation where{file, 1, 1};
+  if (!selection.actions.empty()) where = selection.actions.front().where;
+  std::vector<std::string> names;
+  for (const std::string& action : missing)
+    names.push_back(fmt::format("`{}`", python_identifier(action)));
+  return rules::selection_cannot_reach_goal.finding(
+      where,
+      fmt::format("with only the selected actions the task's goal cannot be reached; a plan "
+                  "also needs {}",
+                  fmt::join(names, ", ")),
+      fmt::format("add {} to `actions`", fmt::join(names, ", ")));
 }
 
 }  // namespace btcheck::codebt

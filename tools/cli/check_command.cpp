@@ -68,7 +68,8 @@ int run_check(const CheckArgs& args) {
         result,
         args.format == "feedback" ? check::OutputFormat::feedback : check::OutputFormat::text,
         report_options);
-  if (!result.simulated()) return kExitAnswerHasErrors;
+  if (!result.simulated())
+    return result.selection_answer && !result.has_errors() ? kExitGood : kExitAnswerHasErrors;
   return result.simulation->result.verdict == sim::Verdict::good ? kExitGood : kExitNotGood;
 }
 
@@ -79,7 +80,8 @@ Command add_check_command(CLI::App& app) {
   CLI::App* command = app.add_subcommand(
       "check",
       "check one LLM answer (code or tree) through format, syntax, rules and simulation; "
-      "exit 0 good, 1 simulated but not good, 2 unusable input, 3 the answer has errors");
+      "exit 0 good (or a clean API selection), 1 simulated but not good, 2 unusable input, 3 the "
+      "answer has errors");
   command->add_option("answer", args->answer, "Code-BT code (.py or JSON answer) or tree XML")
       ->required();
   command->add_option("--domain,-d", args->domain, "domain: .json or .pddl")->required();

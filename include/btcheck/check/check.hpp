@@ -61,12 +61,15 @@ struct CheckResult {
   std::vector<Diagnostic> findings;  // the Code-BT linter's or the tree verifier's, sorted
   std::map<std::string, std::string, std::less<>> sources;  // texts the findings point into
   AnswerKind answer = AnswerKind::tree_xml;
+  // Phase 1's answer (an API selection, no code): checked against the task, never simulated.
+  bool selection_answer = false;
   // The simulated tree, absent when code broke the rules (nothing could be converted). The
   // compiled tree inside points into `problem`.
   std::unique_ptr<sim::GroundProblem> problem;
   std::optional<sim::TreeSimulation> simulation;
 
   bool simulated() const { return simulation.has_value(); }
+  bool has_errors() const;  // an error finding
 };
 
 // Throws InputError when an input is unusable (an unreadable tree, an unknown node type, a
@@ -75,8 +78,9 @@ CheckResult run_check(const domain::DomainAndTask& task, const Scenario& scenari
                       const Candidate& candidate, const CheckOptions& options = {});
 
 // How far a candidate got: its format (a JSON answer's shape, XML well-formedness), its
-// syntax (Python), the rules (Code-BT's, the tree verifier's), or the simulation.
-enum class Stage { format, syntax, rules, simulate };
+// syntax (Python), the rules (Code-BT's, the tree verifier's), or the simulation; a phase-1
+// selection answer whose format is right is at `selection` (checked against the task).
+enum class Stage { format, syntax, rules, simulate, selection };
 std::string_view to_string(Stage stage);
 Stage stage_of(const CheckResult& result);
 
@@ -88,8 +92,8 @@ std::string render(const CheckResult& result, OutputFormat format,
                    const report::SimulationReportOptions& options);
 
 // One JSON document for an LLM loop, whatever the stage: `answer`, `stage`, `verdict`
-// (`lint_error` when not simulated), `findings`, `simulation` (the simulate JSON, or null) and
-// `feedback`, the text to put in the next prompt.
+// (`lint_error` when not simulated, `selected` for a selection answer without errors), `findings`,
+// `simulation` (the simulate JSON, or null) and `feedback`, the text to put in the next prompt.
 nlohmann::ordered_json check_json(const CheckResult& result,
                                   const report::SimulationReportOptions& options);
 

@@ -54,6 +54,8 @@ struct CodeLintResult {
   std::vector<std::pair<std::string, std::string>> sources;  // file -> text, for reports
   std::optional<tree::TreeDocument> tree;  // when the assembled program has no error
   std::vector<std::string> function_names;
+  // The answer under check is phase 1's: a selection and no code (nothing to convert).
+  std::optional<ApiSelection> selection_answer;
 };
 
 // `rounds`: the earlier rounds (context) first, the code under check last. A context round

@@ -55,6 +55,13 @@ struct ExtractedCode {
 ExtractedCode extract_code(std::string_view text, const std::string& file_name,
                            const domain::Domain* domain);
 
+// CB110, for a check that plans (the pipeline facade): with only the actions of `selection`
+// the goal cannot be reached, and a plan over the whole library also uses `missing` (domain
+// names, in plan order).
+Diagnostic selection_cannot_reach_goal(const ApiSelection& selection, const std::string& file,
+                                       const std::vector<std::string>& missing);
+bool is_selection_task_finding(const Diagnostic& finding);  // CB110
+
 // Every CB1xx rule, registered by code, and what reports list of them (SARIF, docs/rules.md).
 const RuleCatalogue& response_rule_catalogue();
 const std::vector<RuleInfo>& response_rules();
