@@ -3,6 +3,8 @@
 // it cannot stand (CB017), objects and their types (CB018). A call that follows them becomes its
 // node: a Condition or Action leaf whose ports are the arguments, or a SubTree.
 #include <algorithm>
+#include <cctype>
+#include <set>
 
 #include <fmt/format.h>
 
@@ -80,8 +82,93 @@ std::optional<tree::Node> CallRules::subtree_call(const Expr& call, const Expr& 
   return node;
 }
 
+namespace {
+
+// Python's builtins an LLM reaches for, and what Code-BT writes instead.
+std::optional<std::string> builtin_help(const std::string& name) {
+  if (name == "all")
+    return std::string(
+        "test each call with its own nested `if` (a Sequence): `if a(...):` then, inside, "
+        "`if b(...):`, each with `else: return False`");
+  if (name == "any")
+    return std::string(
+        "try each call in turn (a Fallback): `if a(...): return True` with `else:` holding "
+        "`if b(...): ...`");
+  static const std::set<std::string, std::less<>> kOthers = {
+      "abs",   "bool", "dict",       "enumerate", "filter", "float",  "getattr", "hasattr",
+      "input", "int",  "isinstance", "len",       "list",   "map",    "max",     "min",
+      "next",  "open", "range",      "reversed",  "set",    "sorted", "str",     "sum",
+      "tuple", "type", "zip",        "callable",  "iter",   "repr",   "round",   "vars"};
+  if (kOthers.count(name))
+    return std::string(
+        "Code-BT code calls only the library's APIs and its own functions; "
+        "write the steps as nested `if`s of API calls");
+  return std::nullopt;
+}
+
+// The words of a name or a description, lower-case, with a plural or past-tense ending removed:
+// `pick_up` and "Picks obj up" share `pick` and `up`.
+std::set<std::string> words_of(std::string_view text) {
+  std::set<std::string> out;
+  std::string word;
+  auto flush = [&] {
+    if (word.size() > 4 && word.ends_with("ing"))
+      word.resize(word.size() - 3);
+    else if (word.size() > 3 && word.ends_with("ed"))
+      word.resize(word.size() - 2);
+    else if (word.size() > 3 && word.ends_with("s") && !word.ends_with("ss"))
+      word.pop_back();
+    static const std::set<std::string, std::less<>> kStop = {"a",  "an", "the", "is",  "of",
+                                                             "to", "it", "its", "and", "or"};
+    if (!word.empty() && !kStop.count(word)) out.insert(word);
+    word.clear();
+  };
+  for (const char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (std::isalnum(u)) {
+      if (std::isupper(u) && !word.empty() && std::islower(static_cast<unsigned char>(word.back())))
+        flush();  // camelCase
+      word.push_back(static_cast<char>(std::tolower(u)));
+    } else {
+      flush();
+    }
+  }
+  flush();
+  return out;
+}
+
+}  // namespace
+
+// APIs whose name or description shares the most words with `name` (all of the best, if at
+// most three): a suggestion by meaning where spelling finds none (`pick_up` -> `grasp`).
+std::vector<std::string> CallRules::similar_by_meaning(const std::string& name) const {
+  const std::set<std::string> wanted = words_of(name);
+  std::vector<std::string> best;
+  std::size_t best_score = 0;
+  for (const Api& api : context_.apis().all()) {
+    if (api.kind == Api::Kind::query) continue;
+    std::set<std::string> words = words_of(api.name);
+    if (api.description) words.merge(words_of(*api.description));
+    std::size_t score = 0;
+    for (const std::string& w : wanted)
+      score += words.count(w);
+    if (score == 0 || score < best_score) continue;
+    if (score > best_score) best.clear();
+    best_score = score;
+    best.push_back(api.name);
+  }
+  if (best.size() > 3) best.clear();
+  return best;
+}
+
 void CallRules::report_unknown_call(const Expr& call, const Expr& callee) {
   const std::string& name = call.name;
+  if (const std::optional<std::string> help = builtin_help(name)) {
+    context_.report(rules::unknown_function, callee.span,
+                    fmt::format("`{}` is a Python builtin, not an API of the library", name),
+                    *help);
+    return;
+  }
   std::vector<std::string> candidates = context_.apis().names();
   // Every unknown call weighs its name against the functions before it: the budget keeps a file
   // of thousands of functions and typos linear. Past it, only API names are suggested.
@@ -91,11 +178,22 @@ void CallRules::report_unknown_call(const Expr& call, const Expr& callee) {
   for (std::size_t f = current - considered; f < current; ++f)
     candidates.push_back(context_.functions()[f].name);
   const std::vector<std::string> close = closest_names(name, candidates);
+  std::string suggestion = did_you_mean(name, candidates);
+  std::string help =
+      close.empty() ? "use only the APIs you were given" : fmt::format("call `{}`", close[0]);
+  if (close.empty())
+    if (const std::vector<std::string> meant = similar_by_meaning(name); !meant.empty()) {
+      std::vector<std::string> quoted;
+      for (const std::string& api : meant)
+        quoted.push_back(fmt::format("`{}`", api));
+      suggestion = fmt::format("; by its description, did you mean {}?", fmt::join(quoted, " or "));
+      help = fmt::format("use the library's API for it: {}", fmt::join(quoted, " or "));
+    }
   Diagnostic& finding = context_.report(
       rules::unknown_function, callee.span,
       fmt::format("`{}` is neither an API of the library nor a function defined before{}", name,
-                  did_you_mean(name, candidates)),
-      close.empty() ? "use only the APIs you were given" : fmt::format("call `{}`", close[0]));
+                  suggestion),
+      help);
   if (close.size() == 1)
     context_.attach_fix(finding, fmt::format("call `{}`", close[0]), callee.span, close[0]);
 }

@@ -39,14 +39,24 @@ std::string_view kind_name(Api::Kind kind) {
 
 ApiIndex::ApiIndex(const domain::Domain& domain) {
   for (const auto& condition : domain.conditions)
-    add({Api::Kind::condition, condition.name, &condition.params, nullptr, {}});
+    add({Api::Kind::condition,
+         condition.name,
+         &condition.params,
+         nullptr,
+         {},
+         &condition.description});
   for (const auto& action : domain.actions)
-    add({Api::Kind::action, action.name, &action.params, nullptr, {}});
+    add({Api::Kind::action, action.name, &action.params, nullptr, {}, &action.description});
   if (domain.predicates_are_conditions)
     for (const auto& predicate : domain.predicates)
-      add({Api::Kind::condition, predicate.name, &predicate.params, nullptr, {}});
+      add({Api::Kind::condition,
+           predicate.name,
+           &predicate.params,
+           nullptr,
+           {},
+           &predicate.description});
   for (const auto& query : domain.queries)
-    add({Api::Kind::query, query.name, &query.params, &query, {}});
+    add({Api::Kind::query, query.name, &query.params, &query, {}, &query.description});
 }
 
 const Api* ApiIndex::find(const std::string& name) const {

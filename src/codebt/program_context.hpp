@@ -24,7 +24,8 @@ struct Api {
   std::string name;  // as the code calls it: python_identifier(domain name)
   const std::vector<domain::Parameter>* params = nullptr;
   const domain::Query* query = nullptr;
-  std::string domain_name;  // as the domain declares it: the tree's node type
+  std::string domain_name;                   // as the domain declares it: the tree's node type
+  const std::string* description = nullptr;  // the library's words for it (may be empty)
 };
 
 std::string_view kind_name(Api::Kind kind);
@@ -36,6 +37,7 @@ class ApiIndex {
 
   const Api* find(const std::string& name) const;
   const std::vector<std::string>& names() const { return names_; }
+  const std::vector<Api>& all() const { return apis_; }
 
  private:
   void add(Api api);

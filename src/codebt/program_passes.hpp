@@ -92,6 +92,7 @@ class CallRules {
  private:
   std::optional<tree::Node> subtree_call(const Expr& call, const Expr& callee, std::size_t f);
   void report_unknown_call(const Expr& call, const Expr& callee);
+  std::vector<std::string> similar_by_meaning(const std::string& name) const;
   std::optional<tree::Node> api_call(const Expr& call, const Api& api);
   void report_unselected(const Expr& call, const Api& api);
   // A call's arguments as they are bound to the API's parameters.

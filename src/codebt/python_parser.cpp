@@ -189,6 +189,12 @@ class AstConverter {
       const StatementLists lists = statement_lists(kind);
       if (lists.body) stmt.body = statements(node, "body");
       if (lists.orelse) stmt.orelse = statements(node, "orelse");
+      // A while loop's test, so that the help can give the if-else that replaces it.
+      if (kind == "While")
+        if (PyRef test = field(node, "test")) {
+          stmt.value = expression(test.get());
+          stmt.has_value = true;
+        }
     }
     return stmt;
   }
@@ -290,8 +296,20 @@ class AstConverter {
       expr.operands = expressions(node, "values");
     } else {
       expr.kind = Expr::Kind::other;
+      if (kind == "Compare") compare(node, expr);
     }
     return expr;
+  }
+
+  // `left op right ...`: the operands in order, and the operators' class names (Eq, IsNot, ...).
+  void compare(PyObject* node, Expr& expr) {
+    if (PyRef left = field(node, "left")) expr.operands.push_back(expression(left.get()));
+    for (Expr& right : expressions(node, "comparators"))
+      expr.operands.push_back(std::move(right));
+    PyRef ops = field(node, "ops");
+    if (!ops || !PyList_Check(ops.get())) return;
+    for (Py_ssize_t i = 0; i < PyList_GET_SIZE(ops.get()); ++i)
+      expr.compare_ops.push_back(kind_of(PyList_GET_ITEM(ops.get(), i)));
   }
 
   std::string operator_kind(PyObject* node, const char* name) {

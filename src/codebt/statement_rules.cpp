@@ -23,8 +23,14 @@ const std::map<std::string, ForbiddenKind, std::less<>>& forbidden_kinds() {
       {"For", {"`for` loop", "write each step as its own nested `if`; a BT has no loops here"}},
       {"AsyncFor", {"`for` loop", "write each step as its own nested `if`"}},
       {"While", {"`while` loop", "write each step as its own nested `if`"}},
-      {"Try", {"`try`", "a failing call returns False: test it with `if`"}},
-      {"TryStar", {"`try`", "a failing call returns False: test it with `if`"}},
+      {"Try",
+       {"`try`",
+        "remove `try:` and its `except` blocks and keep the body: a call that fails returns "
+        "False, and the `if` that tests it decides what happens next"}},
+      {"TryStar",
+       {"`try`",
+        "remove `try:` and its `except` blocks and keep the body: a call that fails returns "
+        "False, and the `if` that tests it decides what happens next"}},
       {"With", {"`with`", "call the APIs directly inside the if-else structure"}},
       {"AsyncWith", {"`with`", "call the APIs directly inside the if-else structure"}},
       {"Import", {"`import`", "the API functions are given; nothing is imported"}},
@@ -33,8 +39,14 @@ const std::map<std::string, ForbiddenKind, std::less<>>& forbidden_kinds() {
       {"Pass", {"`pass`", "end the path with `return True` or `return False`"}},
       {"Raise", {"`raise`", "report failure with `return False`"}},
       {"Assert", {"`assert`", "test the condition with `if` and `return False` otherwise"}},
-      {"Global", {"`global`", "Code-BT code keeps no state"}},
-      {"Nonlocal", {"`nonlocal`", "Code-BT code keeps no state"}},
+      {"Global",
+       {"`global`",
+        "remove it: Code-BT code keeps no state; where the code would read the variable, test "
+        "the world instead with a condition API (`if is_holding(...):`)"}},
+      {"Nonlocal",
+       {"`nonlocal`",
+        "remove it: Code-BT code keeps no state; where the code would read the variable, test "
+        "the world instead with a condition API (`if is_holding(...):`)"}},
       {"Delete", {"`del`", "Code-BT code keeps no state"}},
       {"Match", {"`match`", "use nested `if` / `if not`"}},
       {"Break", {"`break`", "Code-BT code has no loops"}},
@@ -66,6 +78,21 @@ void report_expression_statement(ProgramContext& context, CallRules& calls, cons
   context.report(rules::statement_not_allowed, stmt.span,
                  fmt::format("a `{}` expression statement is not allowed", value.python_kind),
                  "a block holds one if-else structure or a return");
+}
+
+// `while not f(): steps` means "make f hold": Fallback(f, steps), written as the if-else whose
+// body does the steps and whose else returns True.
+std::string while_help(const ProgramContext& context, const Stmt& loop) {
+  const Expr& test = loop.value;
+  if (!loop.has_value || test.kind != Expr::Kind::not_op || test.operands.empty() ||
+      test.operands[0].kind != Expr::Kind::call)
+    return "write each step as its own nested `if`; a tree here has no loops";
+  std::string call = context.source_text(test.operands[0].span);
+  if (call.empty()) call = test.operands[0].name + "(...)";
+  return fmt::format(
+      "to make `{0}` hold, write `if not {0}:` with the steps that achieve it in its body and "
+      "`else: return True` (the tree retries on its next tick, not in a loop)",
+      call);
 }
 
 }  // namespace
@@ -100,7 +127,7 @@ bool report_forbidden_statement(ProgramContext& context, const Stmt& stmt) {
   if (it == forbidden_kinds().end()) return false;
   context.report(rules::statement_not_allowed, stmt.span,
                  fmt::format("{} is not allowed in Code-BT code", it->second.what),
-                 it->second.help);
+                 stmt.python_kind == "While" ? while_help(context, stmt) : it->second.help);
   return true;
 }
 

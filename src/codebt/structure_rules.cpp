@@ -4,6 +4,8 @@
 // (CB012, and CB017 for `not` of an action), and docstrings (CB022). The converter calls these
 // where the code leaves the shapes it converts.
 #include <algorithm>
+#include <map>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -209,7 +211,81 @@ void report_not_in_and_or(ProgramContext& context, const Expr& operand, std::str
                  "only calls may be combined with `and` / `or`; nest the `if`s to negate one");
 }
 
+namespace {
+
+// `f() == False` and its kin: the call, and whether the comparison means `not f()`; nullopt
+// for any other comparison.
+std::optional<std::pair<const Expr*, bool>> boolean_comparison(const Expr& compare) {
+  if (compare.compare_ops.size() != 1 || compare.operands.size() != 2) return std::nullopt;
+  const Expr* call = &compare.operands[0];
+  const Expr* literal = &compare.operands[1];
+  if (literal->kind == Expr::Kind::call) std::swap(call, literal);  // `False == f()`
+  if (call->kind != Expr::Kind::call || literal->kind != Expr::Kind::constant ||
+      literal->constant != Expr::Constant::boolean)
+    return std::nullopt;
+  const std::string& op = compare.compare_ops[0];
+  if (op != "Eq" && op != "Is" && op != "NotEq" && op != "IsNot") return std::nullopt;
+  const bool equal = op == "Eq" || op == "Is";
+  return std::pair{call, equal != literal->bool_value};
+}
+
+// What Python calls an expression, in words ("a list comprehension"), for messages.
+std::string expression_in_words(const std::string& python_kind) {
+  static const std::map<std::string, std::string, std::less<>> kWords = {
+      {"ListComp", "a list comprehension"},
+      {"SetComp", "a set comprehension"},
+      {"DictComp", "a dict comprehension"},
+      {"GeneratorExp", "a generator expression"},
+      {"Lambda", "a lambda"},
+      {"BinOp", "arithmetic"},
+      {"UnaryOp", "a unary operator"},
+      {"IfExp", "a conditional expression (`a if c else b`)"},
+      {"List", "a list"},
+      {"Tuple", "a tuple"},
+      {"Set", "a set"},
+      {"Dict", "a dict"},
+      {"Subscript", "a subscript"},
+      {"Attribute", "an attribute"},
+      {"NamedExpr", "an assignment expression (`:=`)"},
+      {"Await", "`await`"},
+      {"JoinedStr", "an f-string"},
+  };
+  const auto it = kWords.find(python_kind);
+  return it != kWords.end() ? it->second : fmt::format("a `{}` expression", python_kind);
+}
+
+// CB003 on a comparison: `f() == False` is `not f()`, and the fix says so.
+void report_comparison(ProgramContext& context, const Expr& expr, bool in_bool_op) {
+  const std::string written = context.source_text(expr.span);
+  const std::string quoted = written.empty() ? "" : fmt::format(" `{}`", written);
+  const auto boolean = boolean_comparison(expr);
+  if (!boolean) {
+    context.report(rules::condition_not_allowed, expr.span,
+                   fmt::format("the comparison{} cannot be a condition{}", quoted,
+                               in_bool_op ? " operand" : ""),
+                   "an API call only succeeds or fails: test the call itself, `if f(...):` or "
+                   "`if not f(...):`");
+    return;
+  }
+  const auto [call, negated] = *boolean;
+  const std::string call_text = context.source_text(call->span);
+  const std::string rewrite = call_text.empty() ? std::string(negated ? "not f(...)" : "f(...)")
+                                                : (negated ? "not " : "") + call_text;
+  Diagnostic& finding = context.report(
+      rules::condition_not_allowed, expr.span,
+      fmt::format("the comparison{} cannot be a condition{}", quoted, in_bool_op ? " operand" : ""),
+      fmt::format("write `if {}:`: an `if` tests the call itself", rewrite));
+  if (!call_text.empty())
+    context.attach_fix(finding, fmt::format("write `{}`", rewrite), expr.span, rewrite);
+}
+
+}  // namespace
+
 void report_not_a_condition(ProgramContext& context, const Expr& expr, bool in_bool_op) {
+  if (expr.python_kind == "Compare") {
+    report_comparison(context, expr, in_bool_op);
+    return;
+  }
   std::string what;
   if (expr.kind == Expr::Kind::name)
     what = fmt::format("the name `{}`", expr.name);
@@ -218,13 +294,10 @@ void report_not_a_condition(ProgramContext& context, const Expr& expr, bool in_b
   else if (expr.kind == Expr::Kind::not_op)
     what = "`not` here";
   else
-    what = fmt::format("a `{}` expression", expr.python_kind);
-  context.report(
-      rules::condition_not_allowed, expr.span,
-      fmt::format("{} cannot be a condition{}", what, in_bool_op ? " operand" : ""),
-      expr.python_kind == "Compare"
-          ? "test the call itself: `if f():` (not `if f() == True:`)"
-          : "an `if` tests an API call or a subtask call: `if f(...):` or `if not f(...):`");
+    what = expression_in_words(expr.python_kind);
+  context.report(rules::condition_not_allowed, expr.span,
+                 fmt::format("{} cannot be a condition{}", what, in_bool_op ? " operand" : ""),
+                 "an `if` tests an API call or a subtask call: `if f(...):` or `if not f(...):`");
 }
 
 }  // namespace btcheck::codebt::detail

@@ -44,10 +44,11 @@ struct Expr {
   bool bool_value = false;
   std::string literal_text;  // a constant as Python prints it (repr), for messages
   // call: the callee expression (operands[0]); not/and/or: the operands; attribute: its value;
-  // keyword/starred: the value.
+  // keyword/starred: the value; a Compare (kind other): left, then the comparators.
   std::vector<Expr> operands;
-  std::vector<Expr> args;      // call: positional arguments (and starred ones)
-  std::vector<Expr> keywords;  // call: keyword arguments (kind keyword)
+  std::vector<std::string> compare_ops;  // a Compare's operators: "Eq", "NotEq", "Is", ...
+  std::vector<Expr> args;                // call: positional arguments (and starred ones)
+  std::vector<Expr> keywords;            // call: keyword arguments (kind keyword)
 
   const Expr& callee() const { return operands.front(); }
 };
@@ -71,7 +72,8 @@ struct Stmt {
   bool is_async = false;
   int decorator_count = 0;
   bool has_return_annotation = false;
-  // if_stmt: test; return_stmt: value (when has_value); expr_stmt: the expression
+  // if_stmt and While (kind other): test; return_stmt: value (when has_value); expr_stmt: the
+  // expression
   Expr value;
   bool has_value = false;
   bool is_elif = false;  // an If written as `elif` of its parent
