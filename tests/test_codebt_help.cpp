@@ -2,6 +2,7 @@
 // each test is one mistake LLMs make, with the exact message, help and (for raw code) fix.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
 
 #include "codebt_test_support.hpp"
@@ -152,6 +153,64 @@ TEST(CodeBtHelp, AnUnknownApiGetsSuggestionsByMeaning) {
   // Words that describe nothing in the library suggest nothing.
   EXPECT_EQ(only_finding(fetch_testing("juggle(\"cup\")")).message,
             "`juggle` is neither an API of the library nor a function defined before");
+}
+
+// One wrong object named on several lines is one finding that lists them, with the objects the
+// parameter accepts.
+TEST(CodeBtHelp, AnUnknownObjectIsOneFindingWithTheValidObjects) {
+  ProgramOptions options;
+  options.task = &testing::serve_task();
+  const testing::Checked checked = check_code(
+      "def fetch():\n"
+      "    \"\"\"Get the cup.\"\"\"\n"
+      "    if not is_holding(\"mug\"):\n"
+      "        if go_to(\"counter\"):\n"
+      "            if grasp(\"mug\"):\n"
+      "                if hand_over(\"mug\"):\n"
+      "                    return True\n"
+      "                else:\n"
+      "                    return False\n"
+      "            else:\n"
+      "                return False\n"
+      "        else:\n"
+      "            return False\n"
+      "    else:\n"
+      "        return True\n",
+      options);
+  ASSERT_EQ(checked.ids(), (std::vector<std::string>{"CB018@3", "CB018@4"}));
+  EXPECT_EQ(checked.findings[0].message, "`mug` is not an object of the task (also on lines 5, 6)");
+  EXPECT_EQ(checked.findings[0].help,
+            "parameter `obj` of `is_holding` takes an `item`: one of `cup`");
+  EXPECT_EQ(checked.findings[1].message, "`counter` is not an object of the task");
+  EXPECT_EQ(checked.findings[1].help,
+            "parameter `target` of `go_to` takes a `place`: one of `guest`, `table`, `kitchen`");
+}
+
+// Main written first: the advice is to move it to the end, not to call it from a helper.
+TEST(CodeBtHelp, TopDownCodeIsToldToMoveItsMainFunctionLast) {
+  const testing::Checked checked = check_code(
+      "def serve():\n"
+      "    \"\"\"Serve.\"\"\"\n"
+      "    if fetch():\n"
+      "        return True\n"
+      "    else:\n"
+      "        return False\n"
+      "\n"
+      "\n"
+      "def fetch():\n"
+      "    \"\"\"Get the cup.\"\"\"\n"
+      "    if grasp(\"cup\"):\n"
+      "        return True\n"
+      "    else:\n"
+      "        return False\n");
+  ASSERT_EQ(checked.ids(), (std::vector<std::string>{"CB024@1", "CB014@3"}));
+  const auto unused = std::find_if(checked.findings.begin(), checked.findings.end(),
+                                   [](const Diagnostic& d) { return d.rule_id == "CB024"; });
+  ASSERT_NE(unused, checked.findings.end());
+  EXPECT_EQ(unused->help,
+            "`serve` calls functions defined after it: the code is written top-down. Code-BT "
+            "writes bottom-up: move `serve` after the functions it calls, to the end, where it is "
+            "the main tree");
 }
 
 }  // namespace

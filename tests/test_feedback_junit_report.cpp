@@ -59,6 +59,19 @@ TEST(FeedbackReport, NumberedProblemsWithLineQuoteHelpFixThenAnswerFormat) {
             "Answer format: the whole corrected XML, nothing else\n");
 }
 
+// An edit that spans lines (a return moved under `else:`) is described by its message: its text
+// would break the one-line fix.
+TEST(FeedbackReport, AFixOverSeveralLinesIsItsMessageOnly) {
+  Diagnostic d = make_finding("CB009", Severity::error, "`if` without `else`", {"p.py", 5, 9});
+  d.fix = Fix{"move the return under `else:`",
+              {TextEdit{{"p.py", 10, 9}, {"p.py", 10, 9}, "else:\n            "}}};
+  const std::string out = report::render_feedback({d}, {}, {"Your code", ""});
+  EXPECT_EQ(out,
+            "Your code has 1 problem (1 error):\n"
+            "1. line 5, error CB009: `if` without `else`\n"
+            "   fix: move the return under `else:`\n");
+}
+
 TEST(FeedbackReport, NoFindingsIsOneLine) {
   EXPECT_EQ(report::render_feedback({}, {}, {"Your code", "a Python block"}),
             "Your code: no problems found.\n");

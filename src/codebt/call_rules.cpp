@@ -56,6 +56,7 @@ std::optional<tree::Node> CallRules::subtree_call(const Expr& call, const Expr& 
   const std::size_t current = context_.current_function();
   const std::string& caller = context_.function().name;
   if (f >= current) {
+    if (f > current) context_.functions()[current].later_callees.insert(name);
     context_.report(rules::call_before_definition, callee.span,
                     f == current
                         ? fmt::format("`{}` calls itself: recursion is not allowed", name)
@@ -426,6 +427,65 @@ std::optional<std::string> CallRules::query_value(const Expr& call, const Api& q
   return checked_object(object, call.span, outer.name, param);
 }
 
+namespace {
+
+// "a `place`", "an `object`".
+std::string a_type(const std::string& type) {
+  const bool vowel =
+      !type.empty() && std::string_view("aeiouAEIOU").find(type[0]) != std::string_view::npos;
+  return fmt::format("{} `{}`", vowel ? "an" : "a", type);
+}
+
+}  // namespace
+
+// The objects a parameter of `type` accepts, for the help: the domain's constants and the
+// task's objects, in declaration order, at most twelve.
+std::string CallRules::objects_of_type(const std::string& type) const {
+  std::vector<std::string> names;
+  auto add = [&](const std::string& name, const std::string& of) {
+    if (context_.domain().is_subtype(of, type)) names.push_back(fmt::format("`{}`", name));
+  };
+  for (const auto& c : context_.domain().constants)
+    add(c.name, c.type);
+  for (const auto& o : context_.options().task->objects)
+    add(o.name, o.type);
+  constexpr std::size_t kListed = 12;
+  if (names.size() <= kListed) return fmt::format("{}", fmt::join(names, ", "));
+  return fmt::format("{}, and {} more", fmt::join(names.begin(), names.begin() + kListed, ", "),
+                     names.size() - kListed);
+}
+
+// CB018 for a name that is no object: once per unit and name, with the valid objects; the
+// finding lists the other lines that use the name.
+void CallRules::report_unknown_object(const std::string& object, const Span& span,
+                                      const std::string& api, const domain::Parameter& param) {
+  const auto key = std::pair{context_.unit_index(), object};
+  if (const auto seen = unknown_objects_.find(key); seen != unknown_objects_.end()) {
+    UnknownObject& first = seen->second;
+    first.other_lines.push_back(span.line);
+    context_.finding(first.finding).message =
+        fmt::format("{} (also on line{} {})", first.message,
+                    first.other_lines.size() == 1 ? "" : "s", fmt::join(first.other_lines, ", "));
+    return;
+  }
+  std::vector<std::string> names;
+  for (const auto& c : context_.domain().constants)
+    names.push_back(c.name);
+  for (const auto& o : context_.options().task->objects)
+    names.push_back(o.name);
+  const std::string valid = objects_of_type(param.type);
+  std::string message =
+      fmt::format("`{}` is not an object of the task{}", object, did_you_mean(object, names));
+  context_.report(rules::wrong_object, span, message,
+                  valid.empty()
+                      ? fmt::format("parameter `{}` of `{}` takes {}, and the task has none",
+                                    param.name, api, a_type(param.type))
+                      : fmt::format("parameter `{}` of `{}` takes {}: one of {}", param.name, api,
+                                    a_type(param.type), valid));
+  unknown_objects_.emplace(key,
+                           UnknownObject{context_.findings().size() - 1, std::move(message), {}});
+}
+
 std::optional<std::string> CallRules::checked_object(const std::string& object, const Span& span,
                                                      const std::string& api,
                                                      const domain::Parameter& param) {
@@ -434,22 +494,13 @@ std::optional<std::string> CallRules::checked_object(const std::string& object, 
   const std::string type = known == nullptr ? std::string() : *known;
   if (type.empty()) {
     if (task == nullptr) return object;  // objects are known only with a task
-    // The candidates for the did-you-mean are collected only for the error.
-    std::vector<std::string> names;
-    for (const auto& c : context_.domain().constants)
-      names.push_back(c.name);
-    for (const auto& o : task->objects)
-      names.push_back(o.name);
-    context_.report(
-        rules::wrong_object, span,
-        fmt::format("`{}` is not an object of the task{}", object, did_you_mean(object, names)),
-        fmt::format("parameter `{}` of `{}` takes a `{}`", param.name, api, param.type));
+    report_unknown_object(object, span, api, param);
     return std::nullopt;
   }
   if (!context_.domain().is_subtype(type, param.type)) {
     context_.report(rules::wrong_object, span,
-                    fmt::format("parameter `{}` of `{}` takes a `{}`, but `{}` is a `{}`",
-                                param.name, api, param.type, object, type),
+                    fmt::format("parameter `{}` of `{}` takes {}, but `{}` is {}", param.name, api,
+                                a_type(param.type), object, a_type(type)),
                     "pass an object of the parameter's type");
     return std::nullopt;
   }

@@ -66,7 +66,13 @@ void collect_unit_functions(ProgramContext& context, std::size_t u) {
     }
     any_function = true;
     check_signature(context, stmt);
-    if (name_is_free(context, stmt)) context.add_function({stmt.name, u, &stmt, {}});
+    if (name_is_free(context, stmt)) {
+      FunctionEntry entry;
+      entry.name = stmt.name;
+      entry.unit = u;
+      entry.def = &stmt;
+      context.add_function(std::move(entry));
+    }
   }
   if (!any_function && context.units()[u].under_check)
     context.report(rules::no_function, {1, 1, 0, 0}, "the code defines no function",
@@ -102,10 +108,16 @@ void report_unused_functions(ProgramContext& context, const std::string& main) {
   for (const auto& f : functions) {
     if (used.count(f.name) != 0 || !context.units()[f.unit].under_check) continue;
     context.enter_unit(f.unit);
+    // Written top-down: this is the real main function, calling subtasks defined below it.
+    const bool top_down = f.later_callees.count(main) != 0;
     context.report(
         rules::unused_function, f.def->name_span,
         fmt::format("function `{}` is never called (the main tree is `{}`)", f.name, main),
-        fmt::format("call it from `{}` where the subtask belongs, or remove it", main));
+        top_down ? fmt::format("`{}` calls functions defined after it: the code is written "
+                               "top-down. Code-BT writes bottom-up: move `{}` after the "
+                               "functions it calls, to the end, where it is the main tree",
+                               f.name, f.name)
+                 : fmt::format("call it from `{}` where the subtask belongs, or remove it", main));
   }
 }
 

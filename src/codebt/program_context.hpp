@@ -53,6 +53,7 @@ struct FunctionEntry {
   std::size_t unit = 0;
   const Stmt* def = nullptr;
   std::set<std::string> callees;
+  std::set<std::string> later_callees;  // calls of functions defined after it (CB014)
 };
 
 class ProgramContext {
@@ -112,6 +113,8 @@ class ProgramContext {
   std::set<std::string>& called_apis() { return called_apis_; }
 
   const std::vector<Diagnostic>& findings() const { return findings_; }
+  Diagnostic& finding(std::size_t index) { return findings_[index]; }
+  std::size_t unit_index() const { return unit_; }
   std::vector<Diagnostic> take_findings() { return std::move(findings_); }
 
  private:

@@ -11,6 +11,7 @@
 // Private to src/codebt.
 #pragma once
 
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -115,9 +116,20 @@ class CallRules {
   std::optional<std::string> checked_object(const std::string& object, const Span& span,
                                             const std::string& api, const domain::Parameter& param);
 
+  void report_unknown_object(const std::string& object, const Span& span, const std::string& api,
+                             const domain::Parameter& param);
+  std::string objects_of_type(const std::string& type) const;
+
   ProgramContext& context_;
   // Function names an unknown call may still be compared with, for its did-you-mean (CB013).
   std::size_t suggestion_budget_ = 200'000;
+  // An unknown object is one CB018 per unit, which lists the other lines that name it.
+  struct UnknownObject {
+    std::size_t finding = 0;  // index in the context's findings
+    std::string message;      // without the lines
+    std::vector<int> other_lines;
+  };
+  std::map<std::pair<std::size_t, std::string>, UnknownObject> unknown_objects_;
 };
 
 // --- block_converter.cpp ---------------------------------------------------------------------

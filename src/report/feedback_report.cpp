@@ -49,9 +49,13 @@ std::string where_text(const Diagnostic& d, bool with_file) {
   return out;
 }
 
+// The fix in one line: its message, and the text to write when that is one line the message
+// does not already quote (an edit that spans lines, as moving a return under `else:`, is
+// described by its message alone).
 std::string fix_text(const Fix& fix) {
   std::string out = fix.message;
   if (fix.edits.size() == 1 && !fix.edits.front().replacement.empty() &&
+      fix.edits.front().replacement.find('\n') == std::string::npos &&
       out.find(fix.edits.front().replacement) == std::string::npos) {
     if (!out.empty()) out += ": ";
     out += "write `" + cut(fix.edits.front().replacement, kMaxQuoteCharacters) + "`";
