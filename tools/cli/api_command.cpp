@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "btcheck/codebt/api_library.hpp"
+#include "btcheck/codebt/prompt.hpp"
 #include "btcheck/codebt/response.hpp"
 #include "btcheck/diagnostics/files.hpp"
 #include "btcheck/domain/domain.hpp"
@@ -25,6 +26,7 @@ struct ApiArgs {
   std::string format = "python";
   std::vector<std::string> only;
   std::string selection;
+  std::string prompt;  // "selection" or "code": the phase's whole prompt
   bool nodes = false;
   domain::DomainOptions domain_options;
 };
@@ -87,6 +89,15 @@ int run_api(const ApiArgs& args) {
   }
   options.only_where = SourceLocation{"--only", 0, 0};
   options.task = task ? &*task : nullptr;
+  if (!args.prompt.empty()) {
+    codebt::PromptOptions prompt;
+    prompt.phase =
+        args.prompt == "selection" ? codebt::PromptPhase::selection : codebt::PromptPhase::code;
+    prompt.task = options.task;
+    prompt.only = options.only;
+    std::cout << codebt::render_prompt(domain, prompt);
+    return kExitGood;
+  }
   std::cout << (args.format == "markdown" ? codebt::render_api_markdown(domain, options)
                                           : codebt::render_api_python(domain, options));
   return kExitGood;
@@ -116,6 +127,10 @@ Command add_api_command(CLI::App& app) {
   api->add_option("--selection", args->selection,
                   "a phase-1 answer ({\"conditions\": [...], \"actions\": [...]}): only its "
                   "APIs, and the queries");
+  api->add_option("--prompt", args->prompt,
+                  "print the whole prompt of a Code-BT phase instead: `selection` (phase 1) or "
+                  "`code` (phase 2: the paper's rules, an example, the answer format)")
+      ->check(CLI::IsMember({"selection", "code"}));
   add_domain_options(*api, args->domain_options);
   return {api, [args] { return run_api(*args); }};
 }
