@@ -200,10 +200,8 @@ void CallRules::report_unknown_call(const Expr& call, const Expr& callee) {
 }
 
 std::optional<tree::Node> CallRules::api_call(const Expr& call, const Api& api) {
-  if (context_.unit().under_check) {
-    context_.called_apis().insert(api.domain_name);
-    report_unselected(call, api);
-  }
+  context_.called_apis().insert(api.domain_name);
+  if (context_.unit().under_check) report_unselected(call, api);
   tree::Node node;
   node.type = api.domain_name;
   node.tag = api.kind == Api::Kind::action ? "Action" : "Condition";
@@ -239,7 +237,7 @@ void CallRules::report_unselected(const Expr& call, const Api& api) {
 
 void report_unused_selection(ProgramContext& context) {
   const std::optional<ApiSelection>& selection = context.options().selection;
-  if (!selection) return;
+  if (!selection || !context.options().report_unused_selection) return;
   for (const auto* list : {&selection->conditions, &selection->actions})
     for (const SelectedApi& api : *list)
       if (!context.called_apis().count(api.name))

@@ -247,7 +247,8 @@ inline constexpr Rule api_not_selected{
 inline constexpr Rule selected_api_unused{
     .code = "CB026",
     .name = "Selected API not used",
-    .summary = "An API of the selection is never called by the code under check.",
+    .summary =
+        "An API of the selection is never called by the program (this round or an earlier one).",
     .fix = "",
     .severity = Severity::warning,
     .docs = kRulesPage};

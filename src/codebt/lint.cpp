@@ -55,7 +55,11 @@ void report_function_key(const ExtractedCode& response, const ProgramResult& pro
 }  // namespace
 
 SelectionAnswer read_selection_answer(const std::string& path, const domain::Domain& domain) {
-  CodeFile file = read_code_file(path);
+  return selection_answer_of(read_code_file(path), domain);
+}
+
+SelectionAnswer selection_answer_of(CodeFile file, const domain::Domain& domain) {
+  const std::string& path = file.path;
   ExtractedCode answer = extract_code(file.text, file.path, &domain);
   for (const Diagnostic& finding : answer.findings)
     if (finding.severity == Severity::error)
@@ -68,6 +72,16 @@ SelectionAnswer read_selection_answer(const std::string& path, const domain::Dom
     throw InputError({path, 1, 1}, fmt::format("`{}` holds no API selection", path),
                      "give phase 1's answer, {\"conditions\": [...], \"actions\": [...]}");
   return {std::move(file), std::move(*answer.selection)};
+}
+
+Diagnostic subtask_not_defined(const std::string& file, const std::string& name,
+                               const std::vector<std::string>& defined) {
+  return rules::function_not_defined.finding(
+      {file, 1, 1},
+      fmt::format("this round asks for the function `{}`, but the code defines no such "
+                  "function{}",
+                  name, did_you_mean(name, defined)),
+      fmt::format("write `def {}():` with its docstring", name));
 }
 
 CodeFile read_code_file(const std::string& path, std::size_t max_bytes) {

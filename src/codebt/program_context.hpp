@@ -109,7 +109,7 @@ class ProgramContext {
   void attach_fix(Diagnostic& finding, std::string message, const Span& span,
                   std::string replacement, bool insertion = false) const;
 
-  // Conditions and actions (domain names) the code under check calls.
+  // Conditions and actions (domain names) the program calls, in any round.
   std::set<std::string>& called_apis() { return called_apis_; }
 
   const std::vector<Diagnostic>& findings() const { return findings_; }

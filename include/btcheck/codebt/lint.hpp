@@ -40,6 +40,13 @@ struct SelectionAnswer {
 // Reads phase 1's answer. Its format errors make it unusable (InputError, like an earlier
 // round's), as does an answer without a selection.
 SelectionAnswer read_selection_answer(const std::string& path, const domain::Domain& domain);
+// The same for an answer already in memory (a generation loop's).
+SelectionAnswer selection_answer_of(CodeFile file, const domain::Domain& domain);
+
+// CB109 for a generation loop's round that was asked for the function `name` and defines only
+// `defined`.
+Diagnostic subtask_not_defined(const std::string& file, const std::string& name,
+                               const std::vector<std::string>& defined);
 
 struct CodeLintOptions {
   ProgramOptions program;

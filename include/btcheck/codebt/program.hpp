@@ -66,6 +66,9 @@ struct ProgramOptions {
   // Set: the conditions and actions phase 1 selected (response.hpp reads them). The code under
   // check may call no other (CB025), and should call each (CB026). Queries are never selected.
   std::optional<ApiSelection> selection;
+  // CB026 counts the calls of every round; false skips it (a loop's subtask rounds, which use
+  // part of the selection each).
+  bool report_unused_selection = true;
 };
 
 struct ProgramResult {
