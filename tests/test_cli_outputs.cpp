@@ -166,11 +166,11 @@ namespace {
 TEST(CliCommands, AnUnknownCommandIsNamedWithADidYouMean) {
   const CliRun run = run_cli({"simulat", "x.xml"});
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_EQ(
-      run.err,
-      "btcheck: error: unknown command `simulat`; did you mean `simulate`?\n"
-      "  help: the commands are simulate, api, lint, convert, score, check, plan; see btcheck "
-      "--help\n");
+  EXPECT_EQ(run.err,
+            "btcheck: error: unknown command `simulat`; did you mean `simulate`?\n"
+            "  help: the commands are simulate, api, lint, convert, score, check, plan, generate; "
+            "see btcheck "
+            "--help\n");
   const CliRun other = run_cli({"frobnicate"});
   EXPECT_EQ(other.exit_code, 2);
   EXPECT_EQ(other.err.rfind("btcheck: error: unknown command `frobnicate`\n", 0), 0u) << other.err;

@@ -292,8 +292,12 @@ bool synthesize_domain(const tree::TreeDocument& document, domain::Domain& domai
     }
     if (is_condition[type])
       domain.conditions.push_back({type, "", params, domain::Formula::truth(), {}});
-    else
-      domain.actions.push_back({type, "", params, domain::Formula::truth(), {}, 0, {}, {}});
+    else {
+      domain::Action action;
+      action.name = type;
+      action.params = params;
+      domain.actions.push_back(std::move(action));
+    }
   }
   return true;
 }

@@ -1538,5 +1538,17 @@ TEST(NodeKindSubtle, KeepRunningUntilFailureOverASuccessIsStuckAcrossTicks) {
   EXPECT_EQ(simulate(b.compiled(), options).verdict, Verdict::stuck);
 }
 
+// ReplanTasks (the TAMP paper's task-level recovery, src/sim/tamp_nodes.cpp): the simulator does
+// not replan yet (docs/generate.md), so it fails at once and changes nothing; a Fallback after
+// it goes on to its next child.
+TEST(NodeKindReplanTasks, FailsAtOnceAndChangesNothing) {
+  Bench b({kSync, "<Fallback><ReplanTasks/><a/></Fallback>"});
+  EXPECT_EQ(b.tick(), success);
+  EXPECT_EQ(b.of("ReplanTasks"), Statuses{failure});
+  EXPECT_EQ(b.of("a()"), Statuses{success});
+  EXPECT_TRUE(b.holds("(done-a)"));
+  EXPECT_FALSE(b.holds("(done-b)"));
+}
+
 }  // namespace
 }  // namespace btcheck::sim

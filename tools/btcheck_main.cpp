@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   commands.push_back(add_score_command(app));
   commands.push_back(add_check_command(app));
   commands.push_back(add_plan_command(app));
+  commands.push_back(add_generate_command(app));
 
   // CLI11 says only "A subcommand is required" for a misspelt command; name it.
   if (argc > 1 && argv[1][0] != '-') {

@@ -89,6 +89,13 @@ std::string to_string(const GroundAtom& atom) {
   return out + ")";
 }
 
+std::string to_string(const ActionCall& call) {
+  std::string out = "(" + call.action;
+  for (const auto& arg : call.args)
+    out += (arg.kind == Term::Kind::variable ? " ?" : " ") + arg.name;
+  return out + ")";
+}
+
 std::string annotation_help(const std::string& library, std::size_t names) {
   const std::string task = library.empty() ? "the BeSimulator task" : "`" + library + "`";
   return task + " gives only names and descriptions; give " + (names == 1 ? "it" : "them") +

@@ -30,6 +30,7 @@
 #include "btcheck/domain/domain.hpp"
 #include "btcheck/domain/json.hpp"
 #include "domain/readers.hpp"
+#include "domain/text.hpp"
 #include "json/located_json.hpp"
 
 namespace btcheck::domain {
@@ -202,13 +203,14 @@ class DomainReader {
   }
 
   Predicate predicate(const Node& node) const {
-    const auto obj =
-        w_.object(node, "a predicate", {"name", "params", "description", "true_for_types"});
+    const auto obj = w_.object(node, "a predicate",
+                               {"name", "params", "description", "true_for_types", "geometric"});
     Predicate p;
     p.name = w_.name(obj, "a predicate");
     p.where = w_.at(*obj.get("name"));
     p.params = params(obj);
     p.description = w_.optional_string(obj, "description");
+    p.geometric = w_.optional_bool(obj, "geometric", false);
     for (const auto& type : w_.optional_array(obj, "true_for_types"))
       p.true_for_types.push_back(w_.string(type));
     if (obj.get("true_for_types") && p.true_for_types.empty())
@@ -243,9 +245,10 @@ class DomainReader {
   }
 
   Action action(const Node& node) const {
-    const auto obj = w_.object(node, "an action",
-                               {"name", "description", "params", "precondition", "effect",
-                                "duration", "failure_outcomes"});
+    const auto obj =
+        w_.object(node, "an action",
+                  {"name", "description", "params", "precondition", "effect", "duration",
+                   "failure_outcomes", "recovery", "decomposition", "primitive"});
     Action a;
     a.name = w_.name(obj, "an action");
     a.where = w_.at(*obj.get("name"));
@@ -257,7 +260,64 @@ class DomainReader {
     for (const auto& n : w_.optional_array(obj, "failure_outcomes")) {
       a.failure_outcomes.push_back(failure_outcome(n));
     }
+    // A recovery entry is one call or an array of calls run in order (docs/generate.md).
+    for (const auto& n : w_.optional_array(obj, "recovery")) {
+      std::vector<ActionCall> steps;
+      if (n.value->is_array()) {
+        for (const auto& step : w_.array(n))
+          steps.push_back(call(step));
+        if (steps.empty()) w_.fail(n, "an alternative of `recovery` needs at least one call");
+      } else {
+        steps.push_back(call(n));
+      }
+      a.recovery.push_back(std::move(steps));
+    }
+    for (const auto& n : w_.optional_array(obj, "decomposition"))
+      a.decomposition.push_back(call(n));
+    a.primitive = w_.optional_bool(obj, "primitive", false);
     return a;
+  }
+
+  // "(detect_pose ?drink)": an action's name, then its arguments, `?`-variables or constants.
+  ActionCall call(const Node& node) const {
+    if (!node.value->is_string()) {
+      w_.fail(node, "a call in `" + node.label + "` must be a string such as `(pick ?obj)`, got " +
+                        std::string(type_name(*node.value)));
+    }
+    const std::string text = node.value->get<std::string>();
+    ActionCall c;
+    c.where = w_.at(node);
+    std::string_view rest(text);
+    const auto trim = [](std::string_view v) {
+      while (!v.empty() && (v.front() == ' ' || v.front() == '\t' || v.front() == '\n'))
+        v.remove_prefix(1);
+      while (!v.empty() && (v.back() == ' ' || v.back() == '\t' || v.back() == '\n'))
+        v.remove_suffix(1);
+      return v;
+    };
+    rest = trim(rest);
+    if (rest.size() < 2 || rest.front() != '(' || rest.back() != ')') {
+      w_.fail(node, "expected a call such as `(pick ?obj)`, found " + quoted(text));
+    }
+    rest = trim(rest.substr(1, rest.size() - 2));
+    std::vector<std::string> words;
+    while (!rest.empty()) {
+      const std::size_t end = rest.find_first_of(" \t\n");
+      words.emplace_back(rest.substr(0, end));
+      rest = end == std::string_view::npos ? std::string_view{} : trim(rest.substr(end));
+    }
+    if (words.empty())
+      w_.fail(node, "expected a call such as `(pick ?obj)`, found " + quoted(text));
+    for (const auto& word : words) {
+      if (word.find_first_of("()") != std::string::npos)
+        w_.fail(node, "a call's arguments are names, not formulas: " + quoted(text));
+    }
+    c.action = words[0];
+    for (std::size_t i = 1; i < words.size(); ++i) {
+      c.args.push_back(words[i][0] == '?' ? Term::variable(words[i].substr(1), c.where)
+                                          : Term::constant(words[i], c.where));
+    }
+    return c;
   }
 
   ExogenousEvent event(const Node& node) const {

@@ -153,6 +153,7 @@ class DomainValidator {
   void query_answers_exist(const Task& t) const;
   void bind(Scope& scope, const std::vector<Parameter>& vars, const SourceLocation& fallback) const;
   std::string term(const Term& t, const Scope& scope, const SourceLocation& fallback) const;
+  void call(const ActionCall& c, const Action& caller, const Scope& scope) const;
   void atom(const std::string& predicate, const std::vector<Term>& args,
             const SourceLocation& where, const Scope& scope) const;
   void formula(const Formula& f, Scope& scope, const SourceLocation& fallback) const;
@@ -572,6 +573,18 @@ void DomainValidator::domain() {
     }
   }
 
+  for (const auto& a : d_.actions) {
+    Scope scope;
+    for (const auto& p : a.params)
+      scope.push_back({p.name, p.type});
+    for (const auto& alternative : a.recovery) {
+      for (const auto& c : alternative)
+        call(c, a, scope);
+    }
+    for (const auto& c : a.decomposition)
+      call(c, a, scope);
+  }
+
   // With the PDDL binding rule a predicate is a condition too, so it must not clash with a
   // declared condition, nor with an action: a compact leaf `<open/>` (or a Code-BT call
   // `open()`) would silently mean one of them.
@@ -609,6 +622,40 @@ void DomainValidator::domain() {
   }
 
   queries(conditions, actions, predicates);
+}
+
+// A call in the recovery or decomposition of `caller`: an action of the domain other than the
+// caller, with one argument per parameter, each a parameter of the caller or a constant whose
+// type fits.
+void DomainValidator::call(const ActionCall& c, const Action& caller, const Scope& scope) const {
+  const Action* callee = d_.find_action(c.action);
+  if (callee == nullptr) {
+    std::vector<std::string> names;
+    for (const auto& a : d_.actions)
+      names.push_back(a.name);
+    fail(at(c.where, caller.where), "unknown action " + quoted(c.action) + " in " +
+                                        quoted(to_string(c)) + did_you_mean(c.action, names));
+  }
+  if (callee == &caller) {
+    fail(at(c.where, caller.where), quoted(caller.name) + " cannot call itself in its recovery " +
+                                        "or decomposition: " + quoted(to_string(c)));
+  }
+  if (c.args.size() != callee->params.size()) {
+    fail(at(c.where, caller.where), quoted(to_string(c)) + ": " + quoted(callee->name) + " takes " +
+                                        arguments(callee->params.size()) + ", but " +
+                                        std::to_string(c.args.size()) +
+                                        (c.args.size() == 1 ? " is" : " are") + " given");
+  }
+  for (std::size_t i = 0; i < c.args.size(); ++i) {
+    const std::string type = term(c.args[i], scope, at(c.where, caller.where));
+    const std::string& wanted = callee->params[i].type;
+    if (!is_sub(type, wanted)) {
+      fail(at(c.where, caller.where), quoted(to_string(c)) + ": argument " + std::to_string(i + 1) +
+                                          " of " + quoted(callee->name) + " must be of type " +
+                                          quoted(wanted) + ", but " + quoted(c.args[i].name) +
+                                          " is of type " + quoted(type));
+    }
+  }
 }
 
 void DomainValidator::query_answers_exist(const Task& t) const {

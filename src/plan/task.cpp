@@ -115,6 +115,7 @@ void PlanningTask::ground_all(const GroundingLimits& limits) {
     }
   }
   for (std::size_t a = 0; a < domain_->actions.size(); ++a) {
+    if (domain_->actions[a].primitive) continue;  // run only inside other actions' behaviours
     if (!domain_->actions[a].failure_outcomes.empty()) {
       notes_.push_back("the plan assumes that `" + domain_->actions[a].name +
                        "` succeeds; its failure outcomes are not planned for");

@@ -59,6 +59,7 @@ void check_nodes(TreeLintContext& context);            // node_checks.cpp: BT002
 void check_tree_graph(TreeLintContext& context);       // tree_graph.cpp: BT009-016
 void check_blackboard_flow(TreeLintContext& context);  // dataflow.cpp: BT018
 void check_with_task(TreeLintContext& context);        // task_checks.cpp: BT027-031
+void check_tamp_profile(TreeLintContext& context);     // tamp_profile.cpp: TP001-005
 // xml_wellformed.cpp: BT001 for what XML forbids but tinyxml2 accepts.
 void check_xml_wellformed(std::string_view text, const std::string& file,
                           std::vector<Diagnostic>& findings);

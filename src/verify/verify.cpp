@@ -120,6 +120,7 @@ TreeLint lint_document(const tree::TreeDocument& document, const VerifyOptions& 
   detail::check_nodes(context);
   detail::check_blackboard_flow(context);
   detail::check_with_task(context);
+  if (options.tamp_profile) detail::check_tamp_profile(context);
   return out;
 }
 

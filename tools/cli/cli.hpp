@@ -27,5 +27,6 @@ Command add_convert_command(CLI::App& app);
 Command add_score_command(CLI::App& app);
 Command add_check_command(CLI::App& app);
 Command add_plan_command(CLI::App& app);
+Command add_generate_command(CLI::App& app);
 
 }  // namespace btcheck::cli

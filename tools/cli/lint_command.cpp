@@ -46,7 +46,8 @@ struct LintArgs {
   std::string output;
   int max_depth = 32;
   std::vector<std::string> include_roots;
-  CodeInputArgs code;  // Code-BT inputs: earlier rounds, --allow-and-or, --main
+  std::string profile;  // "tamp": also the TP rules
+  CodeInputArgs code;   // Code-BT inputs: earlier rounds, --allow-and-or, --main
   domain::DomainOptions domain_options;
 };
 
@@ -185,6 +186,7 @@ LintContext load_context(const LintArgs& args) {
   if (!args.model.empty()) context.tree_options.models = verify::load_node_models(args.model);
   context.tree_options.max_depth = args.max_depth;
   context.tree_options.include_roots = args.include_roots;
+  context.tree_options.tamp_profile = args.profile == "tamp";
   return context;
 }
 
@@ -209,6 +211,7 @@ Severity severity_named(const std::string& name) {
 
 std::vector<RuleInfo> rules_of_run() {
   std::vector<RuleInfo> rules = verify::tree_rules();
+  rules.insert(rules.end(), verify::tamp_rules().begin(), verify::tamp_rules().end());
   for (const auto* code_rules : {&codebt::program_rules(), &codebt::response_rules()})
     rules.insert(rules.end(), code_rules->begin(), code_rules->end());
   return rules;
@@ -311,6 +314,9 @@ Command add_lint_command(CLI::App& app) {
       ->check(CLI::IsMember({"error", "warning", "note"}));
   lint->add_option("--output,-o", args->output, "write the report to this file, not stdout");
   add_include_root_option(*lint, args->include_roots);
+  lint->add_option("--profile", args->profile,
+                   "also check a structure: tamp, the TAMP paper's (rules TP001-TP005)")
+      ->check(CLI::IsMember({"tamp"}));
   lint->add_option("--max-depth", args->max_depth, "nesting depth over which BT022 is reported")
       ->check(CLI::Range(1, 1000));
   add_domain_options(*lint, args->domain_options);

@@ -44,6 +44,10 @@ struct Predicate {
   // such things. The types need not be declared: a BDDL activity declares its synsets itself.
   // No effect may change a trait and a task may not set one.
   std::vector<std::string> true_for_types;
+  // A motion-level fact (a planned grasp or pose that still fits): the generator assumes it
+  // true in the state it plans from, checks it at action level and leaves it to the actions'
+  // recoveries (docs/generate.md). JSON `"geometric": true`.
+  bool geometric = false;
 
   bool is_trait() const { return !true_for_types.empty(); }
   // Whether the trait holds for an object of `type` (false for predicates that are no trait).
@@ -137,6 +141,14 @@ struct Condition {
   bool annotated = true;
 };
 
+// A call of an action inside another action's recovery or decomposition, e.g.
+// `(detect_pose ?drink)`: the callee's arguments are the caller's parameters or constants.
+struct ActionCall {
+  std::string action;
+  std::vector<Term> args;
+  SourceLocation where;
+};
+
 struct Action {
   std::string name;
   std::string description;
@@ -148,6 +160,14 @@ struct Action {
   SourceLocation where;
   // False when nothing says what the action needs and changes (see Condition::annotated).
   bool annotated = true;
+  // What a generated behaviour tree runs when the precondition does not hold (the TAMP
+  // paper's `ReplanMotion` for Pick): alternatives tried in order, each a sequence of calls.
+  std::vector<std::vector<ActionCall>> recovery;
+  // The primitive actions that carry the action out, in order (the paper's Pick: move the arm
+  // to the grasp, close the gripper, move the arm home); empty: the action itself.
+  std::vector<ActionCall> decomposition;
+  // Run only inside a recovery or decomposition: the planner does not use it.
+  bool primitive = false;
 };
 
 // Something the environment may do between two ticks when its guard holds, at most
@@ -217,6 +237,9 @@ struct GroundAtom {
     return predicate != o.predicate ? predicate < o.predicate : args < o.args;
   }
 };
+
+// "(detect_pose ?drink)": a call as the domain writes it.
+std::string to_string(const ActionCall& call);
 
 // "(pred a b)" — PDDL syntax, used in messages, traces and the CLI's --vary.
 std::string to_string(const GroundAtom& atom);

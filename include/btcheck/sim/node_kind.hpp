@@ -179,6 +179,8 @@ const NodeKindRegistry& builtin_node_kinds();
 void register_control_nodes(NodeKindRegistry& registry);
 void register_decorator_nodes(NodeKindRegistry& registry);
 void register_leaf_nodes(NodeKindRegistry& registry);
+// The TAMP paper's task-level node, ReplanTasks (tamp_nodes.cpp; docs/generate.md).
+void register_tamp_nodes(NodeKindRegistry& registry);
 
 // The manifest as the markdown table of docs/bt-semantics.md (and `btcheck api --nodes`):
 // one row per public kind, in declaration order.

@@ -27,6 +27,8 @@ struct VerifyOptions {
   int max_depth = 32;                      // BT022: deeper nesting (within one tree) is reported
   sim::SimulationOptions simulation;       // for the --task checks
   std::vector<std::string> include_roots;  // --include-root (tree::ReadOptions::include_roots)
+  // --profile tamp: also the `TP` rules, the TAMP paper's structure (tamp_rule_catalogue()).
+  bool tamp_profile = false;
 };
 
 struct TreeLint {
@@ -44,6 +46,9 @@ TreeLint lint_tree_text(const std::string& text, const std::string& file_name,
 // by code).
 const RuleCatalogue& tree_rule_catalogue();
 const std::vector<RuleInfo>& tree_rules();
+// The `TP` rules of `--profile tamp` (docs/rules.md, docs/generate.md).
+const RuleCatalogue& tamp_rule_catalogue();
+const std::vector<RuleInfo>& tamp_rules();
 
 // Reads the <TreeNodesModel> of a file (e.g. Nav2's nav2_tree_nodes.xml) for `--model`.
 // Throws InputError when the file is unusable or holds no node model.
