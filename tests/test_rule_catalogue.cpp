@@ -35,7 +35,8 @@ struct NamedCatalogue {
 std::vector<NamedCatalogue> catalogues() {
   return {{"BT", &verify::tree_rule_catalogue()},
           {"CB0", &codebt::program_rule_catalogue()},
-          {"CB1", &codebt::response_rule_catalogue()}};
+          {"CB1", &codebt::response_rule_catalogue()},
+          {"TP", &verify::tamp_rule_catalogue()}};
 }
 
 std::vector<const Rule*> every_rule() {
@@ -115,7 +116,7 @@ TEST(RuleCatalogue, SarifHelpIsTheFixOrTheDocsEntry) {
     EXPECT_EQ(info.short_description, rule->name);
     EXPECT_EQ(info.full_description, rule->summary);
     EXPECT_EQ(info.default_severity, rule->severity);
-    if (rule->code.starts_with("BT")) {
+    if (rule->code.starts_with("BT") || rule->code.starts_with("TP")) {
       EXPECT_FALSE(rule->fix.empty()) << rule->code;
       EXPECT_EQ(info.help_uri_or_text, rule->fix);
     } else {
@@ -157,7 +158,7 @@ TEST(RuleCatalogue, TheDocsMentionOnlyRegisteredCodes) {
   std::set<std::string> registered;
   for (const Rule* rule : every_rule())
     registered.emplace(rule->code);
-  static const std::regex code("\\b(BT|CB)[0-9]{3}\\b");
+  static const std::regex code("\\b(BT|CB|TP)[0-9]{3}\\b");
   std::vector<std::string> pages{"README.md"};
   for (const auto& entry : std::filesystem::directory_iterator(BTCHECK_SOURCE_DIR "/docs"))
     if (entry.path().extension() == ".md")

@@ -637,6 +637,9 @@ class Generator {
     std::vector<std::pair<int, Node>> pre;
     for (const auto& part : conjuncts(substitute(action.precondition, values))) {
       const int supplier = supplier_of(part, step);
+      // What no step supplies is checked on its own only when no recovery follows to make it
+      // hold (the recovery's Fallback checks the whole pre-condition).
+      if (supplier < 0 && !action.recovery.empty()) continue;
       pre.emplace_back(supplier, achieve(part, step));
     }
     // In plan order: what is achieved first is checked first.
