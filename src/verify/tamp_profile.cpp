@@ -230,7 +230,15 @@ class TampChecks {
                                t.id, action));
       return;
     }
-    if (!behaviour_last && !decomposed) {
+    // An action whose add effects are all conditional has no post-condition its type can state:
+    // its behaviour alone is the last step (docs/generate.md).
+    const domain::Domain* d = context_.options().domain;
+    const domain::Action* a = d != nullptr ? d->find_action(action) : nullptr;
+    bool states_post = a == nullptr;
+    for (const auto& e : a != nullptr ? a->effects : std::vector<domain::Effect>{})
+      states_post = states_post || (e.forall.empty() && e.condition.is_truth() && !e.add.empty());
+    const bool bare = !states_post && last.children.empty() && last.type == action;
+    if (!behaviour_last && !decomposed && !bare) {
       context_.add(rules::action_level_shape, last.where,
                    fmt::format("the last step of `{}` is not a Fallback of the post-condition "
                                "and the behaviour (`{}`, or a Sequence of primitive actions)",

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <root BTCPP_format="4" main_tree_to_execute="MainTree">
-  <!-- the generated tamp tree for place_one (generated/place_one), merged into one file, with one change: the plan lost its third action, move_arm to b -->
+  <!-- the generated tamp tree for place_one (generated/place_one), merged into one file, with one change: the plan lost its third action, move_arm to b (the others keep their indices) -->
   <BehaviorTree ID="MainTree">
     <SubTree ID="TaskLevelBehavior"/>
   </BehaviorTree>
@@ -20,7 +20,7 @@
     <Sequence>
       <SubTree ID="move_arm_behavior" name="move_arm_1" region="a"/>
       <SubTree ID="pick_behavior" name="pick_2" obj="cube" region="a"/>
-      <SubTree ID="place_behavior" name="place_3" obj="cube" region="b"/>
+      <SubTree ID="place_behavior" name="place_4" obj="cube" region="b"/>
     </Sequence>
   </BehaviorTree>
   <BehaviorTree ID="InitialStateHolds">

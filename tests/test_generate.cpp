@@ -1,0 +1,404 @@
+// `btcheck generate` (plan -> behaviour tree, docs/generate.md): the checked-in trees of
+// domains/tamp are exactly what the generator writes, they lint clean under --profile tamp, the
+// domain format's recovery and decomposition, and the `TP` rules' fixtures
+// (fixtures/verify/tamp/, each ending with `<!-- expect: TP002@8 -->`).
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "btcheck/domain/load.hpp"
+#include "btcheck/plan/generate.hpp"
+#include "btcheck/plan/planner.hpp"
+#include "btcheck/sim/compiled_tree.hpp"
+#include "btcheck/sim/simulate.hpp"
+#include "btcheck/tree/tree.hpp"
+#include "btcheck/verify/verify.hpp"
+#include "cli_test_support.hpp"
+#include "input_error_text.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace btcheck;
+using btcheck::testing::input_error_text;
+using btcheck::testing::run_cli;
+
+const std::string kSource = BTCHECK_SOURCE_DIR;
+const std::string kTamp = kSource + "/domains/tamp/";
+
+std::string read(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+struct Generated {
+  domain::DomainAndTask loaded;
+  std::vector<domain::GroundAtom> nominal;
+  plan::PlanResult plan;
+};
+
+Generated plan_for(const std::string& domain, const std::string& task) {
+  Generated g{domain::load_domain_and_task(domain, task), {}, {}};
+  g.nominal = plan::nominal_initial_state(g.loaded.domain, g.loaded.task);
+  plan::PlanOptions options;
+  options.initial_state = g.nominal;
+  g.plan = plan::find_plan(g.loaded.domain, g.loaded.task, options);
+  return g;
+}
+
+plan::GeneratedTrees generate(const Generated& g, plan::TreeStyle style) {
+  return plan::generate_trees(g.loaded.domain, g.loaded.task, g.nominal, g.plan.steps, style);
+}
+
+struct WorldTask {
+  std::string world;
+  std::string task;
+};
+
+const std::vector<WorldTask> kGenerated = {{"pick_place", "place_one"},
+                                           {"pick_place", "place_two"},
+                                           {"bartender", "full_order"},
+                                           {"bartender", "gin_and_tonic"}};
+
+}  // namespace
+
+TEST(Generate, TheCheckedInTreesAreWhatTheGeneratorWrites) {
+  for (const auto& [world, task] : kGenerated) {
+    const Generated g =
+        plan_for(kTamp + world + "/domain.json", kTamp + world + "/tasks/" + task + ".json");
+    ASSERT_EQ(g.plan.status, plan::PlanStatus::solved) << task;
+    const std::string dir = kTamp + world + "/generated/" + task + "/";
+    std::set<std::string> written;
+    for (auto style : {plan::TreeStyle::tamp, plan::TreeStyle::sequence, plan::TreeStyle::ppa}) {
+      for (const auto& file : generate(g, style).files) {
+        written.insert(file.name);
+        EXPECT_TRUE(read(dir + file.name) == file.text)
+            << dir + file.name << " differs from what btcheck generate writes:\n"
+            << file.text;
+      }
+    }
+    std::set<std::string> present;
+    for (const auto& entry : fs::directory_iterator(dir))
+      present.insert(entry.path().filename().string());
+    EXPECT_EQ(present, written) << dir;
+  }
+}
+
+TEST(Generate, TheTaskLevelFileIsTheSameForEveryProblem) {
+  const std::string first = read(kTamp + "pick_place/generated/place_one/task_level.xml");
+  for (const auto& [world, task] : kGenerated)
+    EXPECT_TRUE(read(kTamp + world + "/generated/" + task + "/task_level.xml") == first) << task;
+  EXPECT_NE(first.find("<include path=\"execute_action_plan.xml\"/>"), std::string::npos);
+}
+
+TEST(Generate, NominalStateTakesEachOneOfGroupsFirstAtomAndGeometricUnknownsAsTrue) {
+  const Generated g =
+      plan_for(kTamp + "bartender/domain.json", kTamp + "bartender/tasks/full_order.json");
+  std::vector<std::string> atoms;
+  for (const auto& a : g.nominal)
+    atoms.push_back(domain::to_string(a));
+  EXPECT_EQ(atoms, (std::vector<std::string>{"(drink-at gin shelf)", "(pose-valid gin)",
+                                             "(robot-at bar)"}));
+  ASSERT_EQ(g.plan.status, plan::PlanStatus::solved);
+  std::vector<std::string> steps;
+  for (const auto& s : g.plan.steps)
+    steps.push_back(s.text);
+  EXPECT_EQ(steps, (std::vector<std::string>{"(go_to shelf)", "(pick gin)", "(go_to bar)",
+                                             "(serve gin)"}));
+}
+
+TEST(Generate, SequenceIsThePlanAsOneSequence) {
+  const Generated g =
+      plan_for(kTamp + "pick_place/domain.json", kTamp + "pick_place/tasks/place_one.json");
+  const auto trees = generate(g, plan::TreeStyle::sequence);
+  ASSERT_EQ(trees.files.size(), 1u);
+  EXPECT_EQ(trees.files[0].name, "sequence.xml");
+  EXPECT_EQ(trees.files[0].text,
+            "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+            "<root BTCPP_format=\"4\" main_tree_to_execute=\"MainTree\">\n"
+            "  <!-- written by btcheck generate, style sequence, for task `place_one` of domain "
+            "`tamp_pick_place`; plan: (move_arm a) (pick cube a) (move_arm b) (place cube b) "
+            "-->\n"
+            "  <BehaviorTree ID=\"MainTree\">\n"
+            "    <Sequence>\n"
+            "      <move_arm region=\"a\"/>\n"
+            "      <pick obj=\"cube\" region=\"a\"/>\n"
+            "      <move_arm region=\"b\"/>\n"
+            "      <place obj=\"cube\" region=\"b\"/>\n"
+            "    </Sequence>\n"
+            "  </BehaviorTree>\n"
+            "</root>\n");
+}
+
+TEST(Generate, TampFilesAreSeparateAndTheStructureOfThePaper) {
+  const Generated g =
+      plan_for(kTamp + "pick_place/domain.json", kTamp + "pick_place/tasks/place_one.json");
+  const auto trees = generate(g, plan::TreeStyle::tamp);
+  std::vector<std::string> names;
+  for (const auto& f : trees.files)
+    names.push_back(f.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"task_level.xml", "execute_action_plan.xml",
+                                             "move_arm_behavior.xml", "pick_behavior.xml",
+                                             "place_behavior.xml"}));
+  const std::string& plan_file = trees.files[1].text;
+  EXPECT_NE(plan_file.find("<SubTree ID=\"move_arm_behavior\" name=\"move_arm_3\" region=\"b\"/>"),
+            std::string::npos)
+      << plan_file;
+  // The Task Level pre-condition is what the plan takes from the initial state, without the
+  // geometric grasp pose and without the arm's start, which no step needs.
+  EXPECT_NE(plan_file.find("  <BehaviorTree ID=\"InitialStateHolds\">\n"
+                           "    <Sequence>\n"
+                           "      <object_at obj=\"cube\" region=\"a\"/>\n"
+                           "      <hand_is_empty/>\n"
+                           "    </Sequence>\n"),
+            std::string::npos)
+      << plan_file;
+  // place's post-condition is what the rest of the plan needs: the goal's (at cube b) only.
+  EXPECT_NE(trees.files[4].text.find("      <Fallback>\n"
+                                     "        <object_at obj=\"{obj}\" region=\"{region}\"/>\n"
+                                     "        <place obj=\"{obj}\" region=\"{region}\"/>\n"),
+            std::string::npos)
+      << trees.files[4].text;
+}
+
+TEST(Generate, GeneratedTreesLintCleanUnderTheTampProfile) {
+  for (const auto& [world, task] : kGenerated) {
+    const domain::Domain d = domain::load_domain(kTamp + world + "/domain.json");
+    verify::VerifyOptions options;
+    options.domain = &d;
+    options.tamp_profile = true;
+    const std::string dir = kTamp + world + "/generated/" + task + "/";
+    for (const char* file : {"task_level.xml", "sequence.xml", "ppa.xml"}) {
+      const auto lint = verify::lint_tree_file(dir + file, options);
+      std::string listed;
+      for (const auto& f : lint.findings)
+        if (std::string(file) == "task_level.xml" || !f.rule_id.starts_with("TP"))
+          listed += f.rule_id + " " + to_string(f.begin) + " " + f.message + "\n";
+      EXPECT_EQ(listed, "") << dir + file;
+    }
+  }
+}
+
+// The paper's Fig. 6 Pick: recovery = update the geometry, then replan the motion (a Sequence);
+// behaviour = three primitive actions; primitives are never planned.
+TEST(Generate, RecoveryAndDecompositionAreThePapersPick) {
+  const std::string dir = kSource + "/fixtures/generate/";
+  const Generated g = plan_for(dir + "paper_pick.json", dir + "paper_pick_task.json");
+  ASSERT_EQ(g.plan.status, plan::PlanStatus::solved);
+  ASSERT_EQ(g.plan.steps.size(), 1u);
+  EXPECT_EQ(g.plan.steps[0].text, "(pick cup)");
+  const auto trees = generate(g, plan::TreeStyle::tamp);
+  ASSERT_EQ(trees.files.size(), 3u);
+  EXPECT_EQ(trees.files[2].text,
+            "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+            "<root BTCPP_format=\"4\">\n"
+            "  <!-- Action Level behavior of `pick` (written by btcheck generate, style tamp) "
+            "-->\n"
+            "  <BehaviorTree ID=\"pick_behavior\">\n"
+            "    <Sequence>\n"
+            "      <Fallback>\n"
+            "        <Sequence>\n"
+            "          <pose_is_nominal obj=\"{obj}\"/>\n"
+            "          <hand_is_empty/>\n"
+            "        </Sequence>\n"
+            "        <Sequence>\n"
+            "          <update_geometry obj=\"{obj}\"/>\n"
+            "          <replan_motion obj=\"{obj}\"/>\n"
+            "        </Sequence>\n"
+            "      </Fallback>\n"
+            "      <Fallback>\n"
+            "        <gripper_holds obj=\"{obj}\"/>\n"
+            "        <Sequence>\n"
+            "          <move_arm_to_grasp obj=\"{obj}\"/>\n"
+            "          <close_gripper obj=\"{obj}\"/>\n"
+            "          <move_arm_home/>\n"
+            "        </Sequence>\n"
+            "      </Fallback>\n"
+            "    </Sequence>\n"
+            "  </BehaviorTree>\n"
+            "</root>\n");
+  // Planning from a state whose pose is not nominal: only primitives could fix it, and the
+  // planner does not use them.
+  plan::PlanOptions options;
+  options.initial_state = std::vector<domain::GroundAtom>{{"hand-empty", {}, {}}};
+  EXPECT_EQ(plan::find_plan(g.loaded.domain, g.loaded.task, options).status,
+            plan::PlanStatus::unsolvable);
+}
+
+TEST(Generate, TheGeneratedPaperPickIsGoodWhateverThePerceivedPose) {
+  const fs::path out = fs::temp_directory_path() / ("btcheck_generate_" + std::to_string(getpid()));
+  const auto run = run_cli({"generate", "-d", "fixtures/generate/paper_pick.json", "-t",
+                            "fixtures/generate/paper_pick_task.json", "-o", out.string()});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto sim = run_cli({"simulate", (out / "task_level.xml").string(), "-d",
+                            "fixtures/generate/paper_pick.json", "-t",
+                            "fixtures/generate/paper_pick_task.json"});
+  EXPECT_EQ(sim.exit_code, 0) << sim.out;
+  EXPECT_NE(sim.out.find("good in all 2 initial states"), std::string::npos) << sim.out;
+  fs::remove_all(out);
+}
+
+TEST(Generate, CommandLineRefusals) {
+  const auto no_dir = run_cli({"generate", "-d", "domains/tamp/pick_place/domain.json", "-t",
+                               "domains/tamp/pick_place/tasks/place_one.json"});
+  EXPECT_EQ(no_dir.exit_code, 2);
+  EXPECT_NE(no_dir.err.find("--style tamp writes several files: give -o DIR"), std::string::npos)
+      << no_dir.err;
+  const fs::path plan = fs::temp_directory_path() / ("btcheck_bad_" + std::to_string(getpid()));
+  std::ofstream(plan) << "(pick cube a)\n";
+  const auto bad = run_cli({"generate", "-d", "domains/tamp/pick_place/domain.json", "-t",
+                            "domains/tamp/pick_place/tasks/place_one.json", "--style", "sequence",
+                            "--plan", plan.string()});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find(plan.string() +
+                         ":1:1: error: the plan is not valid from the state it is generated "
+                         "for: step 1 `(pick cube a)`: the precondition `(arm-at a)` does not "
+                         "hold"),
+            std::string::npos)
+      << bad.err;
+  std::ofstream(plan) << "(move_arm a)\n(pick cube a)\n(move_arm b)\n(place cube b)\n";
+  const auto good = run_cli({"generate", "-d", "domains/tamp/pick_place/domain.json", "-t",
+                             "domains/tamp/pick_place/tasks/place_one.json", "--style", "sequence",
+                             "--plan", plan.string()});
+  EXPECT_EQ(good.exit_code, 0) << good.err;
+  EXPECT_TRUE(good.out == read(kTamp + "pick_place/generated/place_one/sequence.xml")) << good.out;
+  fs::remove(plan);
+}
+
+TEST(Generate, AFormulaWithoutAConditionIsRefusedAtItsPlace) {
+  // detect_grasp_pose's precondition (an `exists`) is tested by no condition of the domain.
+  const std::string d = kTamp + "pick_place/domain.json";
+  const auto loaded = domain::load_domain_and_task(d, kTamp + "pick_place/tasks/place_one.json");
+  std::vector<plan::PlanStep> steps{{1, {"cube"}, "(detect_grasp_pose cube)"}};
+  std::string domain_file = d;
+  EXPECT_EQ(input_error_text([&] {
+              plan::generate_trees(loaded.domain, loaded.task,
+                                   plan::nominal_initial_state(loaded.domain, loaded.task), steps,
+                                   plan::TreeStyle::tamp);
+            }),
+            domain_file +
+                ":45:23: no condition of domain `tamp_pick_place` tests `(exists (?r - region) "
+                "(and (at ?obj ?r) (arm-at ?r)))`, which the generated tree must check");
+}
+
+TEST(DomainFormat, RecoveryAndDecompositionCallsAreValidated) {
+  const std::string head =
+      R"j({"domain": "d", "types": [{"name": "t"}], "predicates": [{"name": "p", "params": [{"name": "x", "type": "t"}]}],
+ "actions": [{"name": "b", "params": [{"name": "x", "type": "t"}]},
+             {"name": "a", "params": [{"name": "x", "type": "t"}], )j";
+  const auto error = [&](const std::string& rest) {
+    return input_error_text([&] { domain::parse_domain_json(head + rest + "}]}", "d.json"); });
+  };
+  EXPECT_EQ(error(R"j("recovery": ["(c ?x)"])j"),
+            "d.json:3:81: unknown action `c` in `(c ?x)`; did you mean `a` or `b`?");
+  EXPECT_EQ(error(R"j("recovery": ["(b)"])j"),
+            "d.json:3:81: `(b)`: `b` takes 1 argument, but 0 are given");
+  EXPECT_EQ(error(R"j("decomposition": ["(b ?y)"])j"),
+            "d.json:3:86: unbound variable `?y`; did you mean `?x`?");
+  EXPECT_EQ(error(R"j("decomposition": ["(a ?x)"])j"),
+            "d.json:3:86: `a` cannot call itself in its recovery or decomposition: `(a ?x)`");
+  EXPECT_EQ(error(R"j("recovery": [3])j"),
+            "d.json:3:81: a call in `recovery` must be a string such as `(pick ?obj)`, got number");
+  EXPECT_EQ(error(R"j("recovery": ["b ?x"])j"),
+            "d.json:3:81: expected a call such as `(pick ?obj)`, found `b ?x`");
+  EXPECT_EQ(error(R"j("recovery": [[]])j"),
+            "d.json:3:81: an alternative of `recovery` needs at least one call");
+  const domain::Domain ok = domain::parse_domain_json(
+      head +
+          R"j("recovery": ["(b ?x)", ["(b ?x)", "(b ?x)"]], "decomposition": ["(b ?x)"], "primitive": true}]})j",
+      "d.json");
+  const domain::Action& a = ok.actions[1];
+  ASSERT_EQ(a.recovery.size(), 2u);
+  EXPECT_EQ(a.recovery[1].size(), 2u);
+  EXPECT_EQ(domain::to_string(a.recovery[0][0]), "(b ?x)");
+  EXPECT_EQ(a.decomposition.size(), 1u);
+  EXPECT_TRUE(a.primitive);
+}
+
+// ---------------------------------------------------------------------------------------------
+// The TP rules, one fixture pair each
+
+namespace {
+
+const std::string kFixtures = kSource + "/fixtures/verify/tamp/";
+
+std::vector<std::string> expected_of(const std::string& text) {
+  static const std::regex comment("<!-- expect:([^>]*)-->");
+  std::smatch m;
+  EXPECT_TRUE(std::regex_search(text, m, comment));
+  std::istringstream in(m[1].str());
+  std::vector<std::string> out;
+  for (std::string w; in >> w;)
+    out.push_back(w);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::vector<std::string> tp_fixtures() {
+  std::vector<std::string> out;
+  for (const auto& entry : fs::directory_iterator(kFixtures))
+    out.push_back(entry.path().filename().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::vector<std::string> found_in(const std::string& path) {
+  verify::VerifyOptions options;
+  options.tamp_profile = true;
+  std::vector<std::string> found;
+  for (const auto& d : verify::lint_tree_file(path, options).findings)
+    found.push_back(d.rule_id + "@" + std::to_string(d.begin.line));
+  std::sort(found.begin(), found.end());
+  return found;
+}
+
+class TampRuleFixtures : public ::testing::TestWithParam<std::string> {};
+
+}  // namespace
+
+TEST_P(TampRuleFixtures, GiveExactlyTheirExpectedFindings) {
+  const std::string path = kFixtures + GetParam();
+  EXPECT_EQ(found_in(path), expected_of(read(path)));
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryFixture, TampRuleFixtures, ::testing::ValuesIn(tp_fixtures()),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                           return info.param.substr(0, info.param.find('.'));
+                         });
+
+TEST(TampRules, EveryRuleHasAFixturePairAndTheProfileIsOffByDefault) {
+  for (const Rule* rule : verify::tamp_rule_catalogue().rules()) {
+    const std::string code(rule->code);
+    const std::string bad = kFixtures + code + "_bad.xml";
+    ASSERT_TRUE(fs::exists(bad)) << code;
+    ASSERT_TRUE(fs::exists(kFixtures + code + "_good.xml")) << code;
+    const auto expected = expected_of(read(bad));
+    EXPECT_TRUE(std::any_of(expected.begin(), expected.end(), [&](const std::string& e) {
+      return e.starts_with(code + "@");
+    })) << code;
+    EXPECT_TRUE(verify::lint_tree_file(bad).findings.empty()) << code;
+  }
+}
+
+TEST(TampRules, MutantsOfTheGeneratedTreesBreakTheStructureTheyName) {
+  const std::vector<std::pair<std::string, std::vector<std::string>>> mutants = {
+      {"pick_place/mutants/tamp_no_recovery.xml", {}},
+      {"pick_place/mutants/tamp_post_first.xml", {"TP002@9"}},
+      {"pick_place/mutants/tamp_behaviour_first.xml", {"TP004@44"}},
+      {"pick_place/mutants/tamp_skipped_action.xml", {"TP003@23"}},
+      {"pick_place/mutants/tamp_wrong_goal.xml", {}},
+      {"bartender/mutants/tamp_no_occlusion_recovery.xml", {}},
+      {"bartender/mutants/tamp_no_pose_recovery.xml", {}},
+      {"bartender/mutants/tamp_post_first.xml", {"TP002@9"}},
+      {"bartender/mutants/tamp_wrong_goal.xml", {}},
+      {"bartender/mutants/tamp_copied_behaviour.xml", {"TP005@23"}}};
+  for (const auto& [file, expected] : mutants)
+    EXPECT_EQ(found_in(kTamp + file), expected) << file;
+}
