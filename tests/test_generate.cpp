@@ -14,14 +14,17 @@
 #include <gtest/gtest.h>
 
 #include "btcheck/domain/load.hpp"
+#include "btcheck/domain/pddl.hpp"
 #include "btcheck/plan/generate.hpp"
 #include "btcheck/plan/planner.hpp"
 #include "btcheck/sim/compiled_tree.hpp"
+#include "btcheck/sim/problem.hpp"
 #include "btcheck/sim/simulate.hpp"
 #include "btcheck/tree/tree.hpp"
 #include "btcheck/verify/verify.hpp"
 #include "cli_test_support.hpp"
 #include "input_error_text.hpp"
+#include "plan_instances.hpp"
 
 namespace {
 
@@ -184,6 +187,70 @@ TEST(Generate, GeneratedTreesLintCleanUnderTheTampProfile) {
       EXPECT_EQ(listed, "") << dir + file;
     }
   }
+}
+
+// The IPC instances of fixtures/pddl/ipc, generated in every style from their own plans and
+// simulated from their one initial state: tamp and sequence always succeed; ppa, plain backward
+// chaining that chains a step in once, fails where the plan re-achieves a fact (docs/generate.md).
+TEST(Generate, EveryStyleOnTheIpcInstances) {
+  const std::string ipc = kSource + "/fixtures/pddl/ipc/";
+  const fs::path out =
+      fs::temp_directory_path() / ("btcheck_generate_ipc_" + std::to_string(getpid()));
+  struct Case {
+    std::string domain, task;
+    sim::Verdict ppa;
+  };
+  for (const Case& c : std::vector<Case>{{"blocksworld", "blocksworld-4-0", sim::Verdict::good},
+                                         {"blocksworld", "blocksworld-5-1", sim::Verdict::good},
+                                         {"logistics", "logistics-4-0", sim::Verdict::bad_logic},
+                                         {"gripper", "gripper-4", sim::Verdict::bad_logic},
+                                         {"zenotravel", "zenotravel-2", sim::Verdict::good}}) {
+    const Generated g = plan_for(ipc + c.domain + "-domain.pddl", ipc + c.task + ".pddl");
+    ASSERT_EQ(g.plan.status, plan::PlanStatus::solved) << c.task;
+    for (auto style : {plan::TreeStyle::tamp, plan::TreeStyle::sequence, plan::TreeStyle::ppa}) {
+      fs::remove_all(out);
+      fs::create_directories(out);
+      const auto trees = generate(g, style);
+      for (const auto& file : trees.files)
+        std::ofstream(out / file.name, std::ios::binary) << file.text;
+      const tree::TreeDocument doc = tree::load_tree_file((out / trees.files[0].name).string());
+      domain::DomainAndTask copy = g.loaded;
+      sim::GroundProblem problem(copy.domain, copy.task);
+      sim::SimulationOptions options;
+      options.threads = 1;
+      const auto run = sim::simulate_tree(doc, problem, {}, options);
+      const sim::Verdict wanted = style == plan::TreeStyle::ppa ? c.ppa : sim::Verdict::good;
+      EXPECT_EQ(run.result.verdict, wanted) << c.task << " " << trees.files[0].name;
+      // Linear in the plan: no SubTree expansion past the verifier's bound (BT032).
+      verify::VerifyOptions lint_options;
+      lint_options.domain = &copy.domain;
+      lint_options.tamp_profile = style == plan::TreeStyle::tamp;
+      EXPECT_TRUE(verify::lint_tree_file((out / trees.files[0].name).string(), lint_options)
+                      .findings.empty())
+          << c.task << " " << trees.files[0].name;
+    }
+  }
+  fs::remove_all(out);
+}
+
+// A step supplying several later steps is chained in once: for a 40-block blocksworld plan the
+// ppa tree has one subtree per step it chains, and it lints clean (a subtree referenced from
+// every consumer expanded to 13,709,451,315 nodes, BT032).
+TEST(Generate, PpaStaysLinearInThePlan) {
+  const std::string ipc = kSource + "/fixtures/pddl/ipc/";
+  Generated g{{domain::load_domain(ipc + "blocksworld-domain.pddl"), {}}, {}, {}};
+  g.loaded.task = domain::parse_task_pddl(btcheck::testing::blocksworld_problem(40, 1), "b40.pddl",
+                                          g.loaded.domain);
+  g.nominal = plan::nominal_initial_state(g.loaded.domain, g.loaded.task);
+  g.plan = plan::find_plan(g.loaded.domain, g.loaded.task);
+  ASSERT_EQ(g.plan.status, plan::PlanStatus::solved);
+  const auto trees = generate(g, plan::TreeStyle::ppa);
+  const tree::TreeDocument doc = tree::parse_tree_string(trees.files[0].text, "ppa.xml");
+  EXPECT_LE(doc.trees.size(), g.plan.steps.size() + 1);
+  EXPECT_LT(tree::expanded_size(doc, doc.trees[0]).nodes, 20 * g.plan.steps.size());
+  verify::VerifyOptions options;
+  options.domain = &g.loaded.domain;
+  EXPECT_TRUE(verify::lint_tree_text(trees.files[0].text, "ppa.xml", options).findings.empty());
 }
 
 // The paper's Fig. 6 Pick: recovery = update the geometry, then replan the motion (a Sequence);

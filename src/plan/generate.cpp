@@ -2,10 +2,13 @@
 #include "btcheck/plan/generate.hpp"
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <set>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -252,23 +255,27 @@ class PlanReplay {
     CausalLinks out;
     out.supplied.resize(n);
     out.consumed.resize(n + 1);
-    const int atoms = task_.problem().atom_count();
+    // The step that last made each atom true (-1: true from the start).
+    std::vector<int> risen(static_cast<std::size_t>(task_.problem().atom_count()), -1);
     for (std::size_t j = 0; j <= n; ++j) {
       const State& s = states_[j];
-      for (AtomId a = 0; a < atoms; ++a) {
+      if (j > 0) {
+        for (std::size_t w = 0; w < s.size(); ++w) {
+          for (uint64_t bits = s[w] & ~states_[j - 1][w]; bits != 0; bits &= bits - 1) {
+            const auto atom = static_cast<std::size_t>(w * 64 + std::countr_zero(bits));
+            if (atom < risen.size()) risen[atom] = static_cast<int>(j - 1);
+          }
+        }
+      }
+      // Only an atom the precondition (or goal) mentions can be needed by it.
+      for (AtomId a : atoms_of(j < n ? ops_[j].precondition : task_.goal())) {
         if (!holds(s.data(), a)) continue;
         State cleared = s;
         clear_atom(cleared.data(), a);
         const bool breaks =
             j < n ? !task_.applicable(ops_[j], cleared.data()) : !task_.is_goal(cleared.data());
         if (!breaks) continue;
-        int supplier = -1;
-        for (std::size_t k = j; k-- > 0;) {
-          if (!holds(states_[k].data(), a)) {
-            supplier = static_cast<int>(k);
-            break;
-          }
-        }
+        const int supplier = risen[static_cast<std::size_t>(a)];
         out.consumed[j].emplace_back(a, supplier);
         if (supplier < 0)
           out.from_initial.insert(a);
@@ -280,6 +287,18 @@ class PlanReplay {
   }
 
  private:
+  // The atoms a ground formula mentions, in increasing order.
+  std::vector<AtomId> atoms_of(FormulaId formula) const {
+    std::set<AtomId> out;
+    if (formula != sim::kNoFormula) {
+      const auto& nodes = task_.problem().formula_nodes();
+      const auto first = static_cast<std::size_t>(formula);
+      for (std::size_t i = first; i < first + static_cast<std::size_t>(nodes[first].size); ++i)
+        if (nodes[i].op == sim::FormulaNode::Op::atom) out.insert(nodes[i].arg);
+    }
+    return {out.begin(), out.end()};
+  }
+
   GroundingLimits limits_;
   PlanningTask task_;
   std::vector<Operator> ops_;
@@ -351,6 +370,7 @@ class Generator {
     std::vector<Node> steps;
     for (const auto& step : plan_)
       steps.push_back(step_call(step));
+    if (steps.empty()) steps.push_back(element("AlwaysSuccess"));
     tree::TreeDocument doc;
     doc.main_tree = kMainTreeId;
     doc.trees.push_back(behavior_tree(kMainTreeId, element("Sequence", {}, std::move(steps))));
@@ -413,22 +433,14 @@ class Generator {
     // The goal's parts, each checked and, when false, achieved by the step that supplies it.
     const std::size_t n = plan_.size();
     std::vector<Node> goal_parts;
-    const std::vector<Formula> parts = conjuncts(task_.goal);
-    for (const auto& part : parts)
-      goal_parts.push_back(achieve(part, n));
+    for (const auto& [first, part, suppliers] : in_plan_order(conjuncts(task_.goal), n, false))
+      goal_parts.push_back(achieve(part, suppliers));
+    if (goal_parts.empty()) goal_parts.push_back(element("AlwaysSuccess"));
     doc.trees.push_back(behavior_tree(kMainTreeId, group("Sequence", std::move(goal_parts))));
-    std::set<int> written;
-    std::vector<int> pending = used_;
-    while (!pending.empty()) {
-      const int step = pending.back();
-      pending.pop_back();
-      if (!written.insert(step).second) continue;
-      doc.trees.push_back(ppa_step(static_cast<std::size_t>(step)));
-      for (int s : used_)
-        if (written.count(s) == 0) pending.push_back(s);
-    }
-    std::sort(doc.trees.begin() + 1, doc.trees.end(),
+    std::sort(step_trees_.begin(), step_trees_.end(),
               [](const auto& a, const auto& b) { return step_of(a.id) < step_of(b.id); });
+    for (auto& t : step_trees_)
+      doc.trees.push_back(std::move(t));
     GeneratedTrees out;
     out.files.push_back({"ppa.xml", btcpp_xml(doc, {}, header("ppa"), true)});
     return out;
@@ -599,29 +611,52 @@ class Generator {
     return {f};
   }
 
-  // The step (latest first) that supplies an atom `part` needs at consumer `j`: clearing the
-  // atom before j makes `part` false.
-  int supplier_of(const Formula& part, std::size_t j) const {
-    int best = -1;
+  // The steps that supply an atom `part` needs at consumer `j`: clearing the atom before `j`
+  // makes `part` false. In plan order.
+  std::vector<int> suppliers_of(const Formula& part, std::size_t j) const {
+    std::set<int> out;
     auto& task = replay_.task();
-    auto& problem = task.problem();
-    const FormulaId ground = problem.ground_formula(part, {});
+    const FormulaId ground = task.problem().ground_formula(part, {});
     for (const auto& [atom, supplier] : links_.consumed[j]) {
       if (supplier < 0) continue;
       State cleared = replay_.state_before(j);
+      cleared.resize(static_cast<std::size_t>(task.current_words()), 0);
       clear_atom(cleared.data(), atom);
-      if (!task.evaluate(ground, cleared.data())) best = std::max(best, supplier);
+      if (!task.evaluate(ground, cleared.data())) out.insert(supplier);
     }
-    return best;
+    return {out.begin(), out.end()};
   }
 
-  // Checks `part` (ground) and, when it is false, runs the subtree of the step supplying it.
-  Node achieve(const Formula& part, std::size_t consumer) const {
+  // The conjuncts `parts` needed at consumer `j` with their suppliers, in the order their
+  // first supplier comes in the plan (what is achieved first is checked and chained in
+  // first); with `drop_unsupplied`, those no step supplies are left out.
+  std::vector<std::tuple<int, Formula, std::vector<int>>> in_plan_order(
+      const std::vector<Formula>& parts, std::size_t j, bool drop_unsupplied) const {
+    std::vector<std::tuple<int, Formula, std::vector<int>>> out;
+    for (const auto& part : parts) {
+      std::vector<int> suppliers = suppliers_of(part, j);
+      if (suppliers.empty() && drop_unsupplied) continue;
+      out.emplace_back(suppliers.empty() ? -1 : suppliers.front(), part, std::move(suppliers));
+    }
+    std::stable_sort(out.begin(), out.end(),
+                     [](const auto& a, const auto& b) { return std::get<0>(a) < std::get<0>(b); });
+    return out;
+  }
+
+  // Checks `part` (ground) and, when it is false, runs the subtrees of the steps supplying it.
+  // A step is chained in where backward chaining first meets it, and its subtree is written
+  // then; where it is met again, `part` is only checked. So every subtree is used once and the
+  // tree stays linear in the plan.
+  Node achieve(const Formula& part, const std::vector<int>& suppliers) const {
     Node check = conditions_.tree(part, {});
-    const int supplier = supplier_of(part, consumer);
-    if (supplier < 0) return check;
-    if (std::find(used_.begin(), used_.end(), supplier) == used_.end()) used_.push_back(supplier);
-    return element("Fallback", {}, {std::move(check), subtree(step_id(supplier))});
+    std::vector<Node> steps;
+    for (int supplier : suppliers) {
+      if (!chained_.insert(supplier).second) continue;
+      steps.push_back(subtree(step_id(supplier)));
+      step_trees_.push_back(ppa_step(static_cast<std::size_t>(supplier)));
+    }
+    if (steps.empty()) return check;
+    return element("Fallback", {}, {std::move(check), group("Sequence", std::move(steps))});
   }
 
   std::string step_id(int step) const {
@@ -634,20 +669,12 @@ class Generator {
     std::map<std::string, std::string> values;
     for (std::size_t i = 0; i < action.params.size(); ++i)
       values[action.params[i].name] = plan_[step].args[i];
-    std::vector<std::pair<int, Node>> pre;
-    for (const auto& part : conjuncts(substitute(action.precondition, values))) {
-      const int supplier = supplier_of(part, step);
-      // What no step supplies is checked on its own only when no recovery follows to make it
-      // hold (the recovery's Fallback checks the whole pre-condition).
-      if (supplier < 0 && !action.recovery.empty()) continue;
-      pre.emplace_back(supplier, achieve(part, step));
-    }
-    // In plan order: what is achieved first is checked first.
-    std::stable_sort(pre.begin(), pre.end(),
-                     [](const auto& a, const auto& b) { return a.first < b.first; });
     std::vector<Node> sequence;
-    for (auto& [supplier, node] : pre)
-      sequence.push_back(std::move(node));
+    // What no step supplies is checked on its own only when no recovery follows to make it
+    // hold (the recovery's Fallback checks the whole pre-condition).
+    for (const auto& [first, part, suppliers] : in_plan_order(
+             conjuncts(substitute(action.precondition, values)), step, !action.recovery.empty()))
+      sequence.push_back(achieve(part, suppliers));
     // The domain's recovery, when the pre-conditions still fail (a stale grasp pose).
     if (!action.recovery.empty())
       sequence.push_back(
@@ -674,7 +701,8 @@ class Generator {
   mutable PlanReplay replay_;
   ConditionTrees conditions_;
   CausalLinks links_;
-  mutable std::vector<int> used_;  // ppa: steps whose subtrees are referenced
+  mutable std::set<int> chained_;                       // ppa: steps already chained in
+  mutable std::vector<tree::BehaviorTree> step_trees_;  // ppa: their subtrees
 };
 
 }  // namespace

@@ -84,10 +84,7 @@
     <Fallback>
       <drink_pose_valid drink="tonic"/>
       <Sequence>
-        <Fallback>
-          <drink_in_reach drink="tonic"/>
-          <SubTree ID="go_to_5"/>
-        </Fallback>
+        <drink_in_reach drink="tonic"/>
         <detect_pose drink="tonic"/>
       </Sequence>
     </Fallback>

@@ -75,10 +75,7 @@
     <Fallback>
       <is_holding obj="cylinder"/>
       <Sequence>
-        <Fallback>
-          <hand_is_empty/>
-          <SubTree ID="place_4"/>
-        </Fallback>
+        <hand_is_empty/>
         <Fallback>
           <arm_at region="b"/>
           <SubTree ID="move_arm_5"/>
