@@ -13,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include "btcheck/domain/json.hpp"
 #include "btcheck/domain/load.hpp"
 #include "btcheck/domain/pddl.hpp"
 #include "btcheck/plan/generate.hpp"
@@ -353,6 +354,33 @@ TEST(Generate, AFormulaWithoutAConditionIsRefusedAtItsPlace) {
             domain_file +
                 ":45:23: no condition of domain `tamp_pick_place` tests `(exists (?r - region) "
                 "(and (at ?obj ?r) (arm-at ?r)))`, which the generated tree must check");
+}
+
+// Names from the domain and task end up in comments and file names: `--` is spaced out of the
+// comments (XML forbids it there), and characters a file name cannot keep become `_`.
+TEST(Generate, HostileNamesMakeWellFormedFilesInTheOutputFolder) {
+  const domain::Domain d = domain::parse_domain_json(
+      R"j({"domain": "evil--d", "predicates": [{"name": "done"}],
+ "conditions": [{"name": "is--done", "formula": "(done)"}],
+ "actions": [{"name": "x--y:z", "effect": "(done)"}]})j",
+      "d.json");
+  const domain::Task t = domain::parse_task_json(
+      R"j({"task": "t-->", "domain": "evil--d", "init": [], "goal": "(done)"})j", "t.json", d);
+  const auto plan = plan::find_plan(d, t);
+  ASSERT_EQ(plan.status, plan::PlanStatus::solved);
+  const auto trees = plan::generate_trees(d, t, {}, plan.steps, plan::TreeStyle::tamp);
+  ASSERT_EQ(trees.files.size(), 3u);
+  EXPECT_EQ(trees.files[2].name, "x--y_z_behavior.xml");
+  EXPECT_NE(
+      trees.files[1].text.find("<!-- written by btcheck generate, style tamp, for task `t- ->` "
+                               "of domain `evil- -d`; plan: (x- -y:z);"),
+      std::string::npos)
+      << trees.files[1].text;
+  for (const auto& f : trees.files) {
+    const auto lint = verify::lint_tree_text(f.text, f.name);
+    for (const auto& finding : lint.findings)
+      EXPECT_NE(finding.rule_id, "BT001") << f.name << ": " << finding.message;
+  }
 }
 
 TEST(DomainFormat, RecoveryAndDecompositionCallsAreValidated) {

@@ -330,6 +330,28 @@ GroundAtom ground(const domain::AtomTemplate& t, const Action& action,
   return g;
 }
 
+// A file name for a tree ID that a domain named: letters, digits, `_`, `-` and `.` kept, any
+// other byte `_`, and no leading `.`, so that a hostile action name such as `../x` cannot
+// write outside the output folder.
+std::string file_stem(const std::string& id) {
+  std::string out;
+  for (char c : id) {
+    const bool keep = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                      c == '_' || c == '-' || c == '.';
+    out += keep ? c : '_';
+  }
+  if (out.empty() || out.front() == '.') out.insert(out.begin(), '_');
+  return out;
+}
+
+// XML comments may not hold `--` (nor end in `-`): names from the domain and task are spaced.
+std::string comment_text(std::string text) {
+  for (std::size_t at = text.find("--"); at != std::string::npos; at = text.find("--", at))
+    text.insert(at + 1, " ");
+  if (!text.empty() && text.back() == '-') text += ' ';
+  return text;
+}
+
 std::string btcpp_xml(const tree::TreeDocument& document, const std::vector<std::string>& includes,
                       const std::string& comment, bool main_file) {
   std::string xml = tree::write_tree_xml(document, tree::Dialect::btcpp_v4);
@@ -342,7 +364,7 @@ std::string btcpp_xml(const tree::TreeDocument& document, const std::vector<std:
       head.erase(attribute, end - attribute);
     }
   }
-  std::string inserted = "\n  <!-- " + comment + " -->";
+  std::string inserted = "\n  <!-- " + comment_text(comment) + " -->";
   for (const auto& path : includes)
     inserted += "\n  <include path=\"" + path + "\"/>";
   return head + inserted + xml.substr(root_end);
@@ -387,9 +409,17 @@ class Generator {
       if (std::find(types.begin(), types.end(), step.action) == types.end())
         types.push_back(step.action);
     std::vector<std::string> includes;
-    for (int type : types)
-      includes.push_back(domain_.actions[static_cast<std::size_t>(type)].name + kActionLevelSuffix +
-                         ".xml");
+    for (int type : types) {
+      std::string name =
+          file_stem(domain_.actions[static_cast<std::size_t>(type)].name + kActionLevelSuffix);
+      // Names that differ only in characters a file name cannot keep get a number.
+      for (int n = 2; std::find(includes.begin(), includes.end(), name + ".xml") != includes.end();
+           ++n)
+        name =
+            file_stem(domain_.actions[static_cast<std::size_t>(type)].name + kActionLevelSuffix) +
+            "_" + std::to_string(n);
+      includes.push_back(name + ".xml");
+    }
 
     tree::TreeDocument plan_doc;
     std::vector<Node> indexed;
