@@ -383,6 +383,23 @@ TEST(Generate, HostileNamesMakeWellFormedFilesInTheOutputFolder) {
   }
 }
 
+TEST(Generate, ATreeIdThatIsAnApiNameIsRefused) {
+  const domain::Domain d = domain::parse_domain_json(
+      R"j({"domain": "d", "predicates": [{"name": "done"}],
+ "conditions": [{"name": "go_behavior", "formula": "(done)"}],
+ "actions": [{"name": "go", "effect": "(done)"}]})j",
+      "d.json");
+  const domain::Task t =
+      domain::parse_task_json(R"j({"task": "t", "domain": "d", "goal": "(done)"})j", "t.json", d);
+  const auto plan = plan::find_plan(d, t);
+  ASSERT_EQ(plan.status, plan::PlanStatus::solved);
+  EXPECT_EQ(
+      input_error_text([&] { plan::generate_trees(d, t, {}, plan.steps, plan::TreeStyle::tamp); }),
+      "d.json:3:23: the generated tree `go_behavior` would have the name of an API of the "
+      "domain, which BehaviorTree.CPP refuses as a tree ID");
+  EXPECT_EQ(plan::generate_trees(d, t, {}, plan.steps, plan::TreeStyle::sequence).files.size(), 1u);
+}
+
 TEST(DomainFormat, RecoveryAndDecompositionCallsAreValidated) {
   const std::string head =
       R"j({"domain": "d", "types": [{"name": "t"}], "predicates": [{"name": "p", "params": [{"name": "x", "type": "t"}]}],

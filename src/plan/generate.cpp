@@ -751,6 +751,31 @@ std::vector<GroundAtom> nominal_initial_state(const Domain& domain, const Task& 
 GeneratedTrees generate_trees(const Domain& domain, const Task& task,
                               const std::vector<GroundAtom>& initial,
                               const std::vector<PlanStep>& plan, TreeStyle style) {
+  // BehaviorTree.CPP refuses a <BehaviorTree ID> that names a registered node, and the
+  // domain's APIs are the nodes a robot registers.
+  const std::vector<std::string> apis = domain.api_names();
+  const auto refuse_clash = [&](const std::string& id, const SourceLocation& where) {
+    if (std::find(apis.begin(), apis.end(), id) != apis.end()) {
+      throw InputError(where,
+                       fmt::format("the generated tree `{}` would have the name of an API of the "
+                                   "domain, which BehaviorTree.CPP refuses as a tree ID",
+                                   id),
+                       "rename the API");
+    }
+  };
+  const SourceLocation at_domain =
+      domain.actions.empty() ? SourceLocation{domain.source_file, 0, 0} : domain.actions[0].where;
+  refuse_clash(kMainTreeId, at_domain);
+  if (style == TreeStyle::tamp) {
+    for (const char* id : {kTaskLevelId, kExecuteActionPlanId, kInitialStateId, kGoalId})
+      refuse_clash(id, at_domain);
+  }
+  for (std::size_t i = 0; i < plan.size() && style != TreeStyle::sequence; ++i) {
+    const Action& a = domain.actions.at(static_cast<std::size_t>(plan[i].action));
+    refuse_clash(
+        style == TreeStyle::ppa ? fmt::format("{}_{}", a.name, i + 1) : a.name + kActionLevelSuffix,
+        a.where);
+  }
   Generator generator(domain, task, initial, plan);
   switch (style) {
     case TreeStyle::tamp:
