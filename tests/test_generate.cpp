@@ -499,6 +499,43 @@ TEST(TampRules, EveryRuleHasAFixturePairAndTheProfileIsOffByDefault) {
   }
 }
 
+// An action whose adds are all conditional cannot state a post-condition: its behaviour alone
+// may be the last step, which only --domain can tell.
+TEST(TampRules, ABareBehaviourIsAcceptedForAnActionWithoutUnconditionalAdds) {
+  const domain::Domain d = domain::parse_domain_json(
+      R"j({"domain": "d", "predicates": [{"name": "p"}, {"name": "q"}],
+ "actions": [{"name": "look", "effect": "(when (p) (q))"}]})j",
+      "d.json");
+  const std::string xml = R"j(<root BTCPP_format="4" main_tree_to_execute="MainTree">
+  <BehaviorTree ID="MainTree"><SubTree ID="TaskLevelBehavior"/></BehaviorTree>
+  <BehaviorTree ID="TaskLevelBehavior">
+    <Sequence>
+      <Fallback><AlwaysSuccess/><ReplanTasks/></Fallback>
+      <Fallback><AlwaysFailure/><SubTree ID="ExecuteActionPlan"/></Fallback>
+    </Sequence>
+  </BehaviorTree>
+  <BehaviorTree ID="ExecuteActionPlan">
+    <Sequence><SubTree ID="look_behavior" name="look_1"/></Sequence>
+  </BehaviorTree>
+  <BehaviorTree ID="look_behavior">
+    <look/>
+  </BehaviorTree>
+</root>
+)j";
+  const auto tp = [&](const domain::Domain* with) {
+    verify::VerifyOptions options;
+    options.domain = with;
+    options.tamp_profile = true;
+    std::vector<std::string> out;
+    for (const auto& f : verify::lint_tree_text(xml, "t.xml", options).findings)
+      if (f.rule_id.starts_with("TP"))
+        out.push_back(f.rule_id + "@" + std::to_string(f.begin.line));
+    return out;
+  };
+  EXPECT_EQ(tp(&d), std::vector<std::string>{});
+  EXPECT_EQ(tp(nullptr), std::vector<std::string>{"TP004@13"});
+}
+
 TEST(TampRules, MutantsOfTheGeneratedTreesBreakTheStructureTheyName) {
   const std::vector<std::pair<std::string, std::vector<std::string>>> mutants = {
       {"pick_place/mutants/tamp_no_recovery.xml", {}},
