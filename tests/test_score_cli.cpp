@@ -35,34 +35,39 @@ TEST(CliScore, CleanManifestExitsZeroWithTheTextSummary) {
   const CliRun run = run_cli({"score", kClean, "--group-by", "meta.kind"});
   EXPECT_EQ(run.exit_code, 0) << run.err;
   EXPECT_EQ(run.err, "");
-  EXPECT_EQ(run.out,
-            "4 rows · pass rate 50.0% (2 good)\n"
-            "\n"
-            "meta.kind  rows  good  bad_logic  unreachable  stuck  lint_error  error  pass rate\n"
-            "mutant        2     0          1            1      0           0      0       0.0%\n"
-            "reference     2     2          0            0      0           0      0     100.0%\n"
-            "all           4     2          1            1      0           0      0      50.0%\n"
-            "\n"
-            "expected × actual (4 rows with an expected verdict):\n"
-            "expected \\ actual  good  bad_logic  unreachable  stuck  lint_error  error  rows  "
-            "matched\n"
-            "good                  2          0            0      0           0      0     2   "
-            "100.0%\n"
-            "bad_logic             0          1            0      0           0      0     1   "
-            "100.0%\n"
-            "unreachable           0          0            1      0           0      0     1   "
-            "100.0%\n"
-            "verdict accuracy 4/4 (100.0%) · full match (verdict, counts, reason) 4/4 (100.0%)\n");
+  EXPECT_EQ(
+      run.out,
+      "4 rows · pass rate 50.0% (2 good)\n"
+      "\n"
+      "meta.kind  rows  good  bad_logic  unreachable  stuck  lint_error  error  pass rate  "
+      "quality\n"
+      "mutant        2     0          1            1      0           0      0       0.0%     "
+      "75.0\n"
+      "reference     2     2          0            0      0           0      0     100.0%    "
+      "100.0\n"
+      "all           4     2          1            1      0           0      0      50.0%     "
+      "87.5\n"
+      "\n"
+      "expected × actual (4 rows with an expected verdict):\n"
+      "expected \\ actual  good  bad_logic  unreachable  stuck  lint_error  error  rows  "
+      "matched\n"
+      "good                  2          0            0      0           0      0     2   "
+      "100.0%\n"
+      "bad_logic             0          1            0      0           0      0     1   "
+      "100.0%\n"
+      "unreachable           0          0            1      0           0      0     1   "
+      "100.0%\n"
+      "verdict accuracy 4/4 (100.0%) · full match (verdict, counts, reason) 4/4 (100.0%)\n");
 }
 
 const std::string kDatasetText =
     "11 rows · pass rate 18.2% (2 good)\n"
     "\n"
-    "meta.model  rows  good  bad_logic  unreachable  stuck  lint_error  error  pass rate\n"
-    "(none)         2     0          0            0      0           0      2       0.0%\n"
-    "alpha          5     2          1            0      1           0      1      40.0%\n"
-    "beta           4     0          3            0      0           1      0       0.0%\n"
-    "all           11     2          4            0      1           1      3      18.2%\n"
+    "meta.model  rows  good  bad_logic  unreachable  stuck  lint_error  error  pass rate  quality\n"
+    "(none)         2     0          0            0      0           0      2       0.0%        -\n"
+    "alpha          5     2          1            0      1           0      1      40.0%     88.3\n"
+    "beta           4     0          3            0      0           1      0       0.0%     66.7\n"
+    "all           11     2          4            0      1           1      3      18.2%     79.0\n"
     "\n"
     "expected × actual (8 rows with an expected verdict):\n"
     "expected \\ actual  good  bad_logic  unreachable  stuck  lint_error  error  rows  matched\n"
@@ -111,13 +116,13 @@ TEST(CliScore, MixedDatasetExitsOneWithEveryFormat) {
       "11 rows · pass rate 18.2% (2 good)\n"
       "\n"
       "| expected | rows | good | bad_logic | unreachable | stuck | lint_error | error | pass rate "
-      "|\n"
-      "|---|---:|---:|---:|---:|---:|---:|---:|---:|\n"
-      "| (none) | 3 | 0 | 0 | 0 | 1 | 0 | 2 | 0.0% |\n"
-      "| bad_logic | 4 | 0 | 3 | 0 | 0 | 0 | 1 | 0.0% |\n"
-      "| good | 3 | 2 | 1 | 0 | 0 | 0 | 0 | 66.7% |\n"
-      "| lint_error | 1 | 0 | 0 | 0 | 0 | 1 | 0 | 0.0% |\n"
-      "| all | 11 | 2 | 4 | 0 | 1 | 1 | 3 | 18.2% |\n"
+      "| quality |\n"
+      "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n"
+      "| (none) | 3 | 0 | 0 | 0 | 1 | 0 | 2 | 0.0% | 80.0 |\n"
+      "| bad_logic | 4 | 0 | 3 | 0 | 0 | 0 | 1 | 0.0% | 66.7 |\n"
+      "| good | 3 | 2 | 1 | 0 | 0 | 0 | 0 | 66.7% | 91.1 |\n"
+      "| lint_error | 1 | 0 | 0 | 0 | 0 | 1 | 0 | 0.0% | - |\n"
+      "| all | 11 | 2 | 4 | 0 | 1 | 1 | 3 | 18.2% | 79.0 |\n"
       "\n"
       "Expected × actual (8 rows with an expected verdict):\n"
       "\n"
@@ -178,6 +183,11 @@ TEST(CliScore, RecordsAreTheSameBytesForAnyJobs) {
   EXPECT_EQ(hash.size(), 16u);
   EXPECT_EQ(hash.find_first_not_of("0123456789abcdef"), std::string::npos) << hash;
   lines[0].erase("input_hash");
+  // The quality score (check/quality.hpp, tested there): its total and five dimensions.
+  EXPECT_EQ(lines[0]["quality"]["total"], 100.0);
+  EXPECT_EQ(lines[0]["quality"]["dimensions"].size(), 5u);
+  EXPECT_TRUE(lines[5]["quality"].is_null());  // not simulated
+  lines[0].erase("quality");
   EXPECT_EQ(
       lines[0].dump(),
       R"({"counts":{"bad_logic":0,"good":2,"stuck":0,"unreachable":0},"domain":"fixtures/sim/door/domain.json","error":null,"expected":{"verdict":"good"},"findings":[],"id":"xml-good","initial_states":2,"match":true,"meta":{"method":"xml","model":"alpha"},"mismatch":null,"reasons":[],"source":"tree","task":"fixtures/sim/door/task.json","verdict":"good"})");
@@ -333,8 +343,8 @@ std::string fresh_records(const ScoreScratch& scratch, const std::string& datase
 const std::string kFiveGood =
     "5 rows · pass rate 100.0% (5 good)\n"
     "\n"
-    "group  rows  good  bad_logic  unreachable  stuck  lint_error  error  pass rate\n"
-    "all       5     5          0            0      0           0      0     100.0%\n"
+    "group  rows  good  bad_logic  unreachable  stuck  lint_error  error  pass rate  quality\n"
+    "all       5     5          0            0      0           0      0     100.0%    100.0\n"
     "\n"
     "expected × actual (5 rows with an expected verdict):\n"
     "expected \\ actual  good  bad_logic  unreachable  stuck  lint_error  error  rows  matched\n"

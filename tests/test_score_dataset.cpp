@@ -323,7 +323,7 @@ TEST(ScoreRows, AnUnreadableRowNeverMatches) {
   EXPECT_EQ(
       score::record_json(r, false).dump(),
       "{\"id\":\"line 1\",\"verdict\":\"error\",\"counts\":null,\"initial_states\":null,"
-      "\"reasons\":null,\"findings\":[],\"error\":\"" +
+      "\"reasons\":null,\"findings\":[],\"quality\":null,\"error\":\"" +
           error +
           "\",\"expected\":null,\"match\":false,\"mismatch\":\"the row cannot be read: " + error +
           "\",\"source\":null,\"domain\":null,\"task\":null,\"meta\":{},"
@@ -398,31 +398,39 @@ TEST(ScoreSummary, CountsGroupsAndTheConfusionMatrix) {
 }
 
 TEST(ScoreSummary, TextIsExact) {
-  EXPECT_EQ(score::render_summary_text(score::summarize(sample_records(), {"meta.model"})),
-            "4 rows · pass rate 50.0% (2 good)\n"
-            "\n"
-            "meta.model  rows  good  bad_logic  unreachable  stuck  lint_error  error  pass rate\n"
-            "(none)         1     0          0            0      1           0      0       0.0%\n"
-            "m1             2     1          1            0      0           0      0      50.0%\n"
-            "m2             1     1          0            0      0           0      0     100.0%\n"
-            "all            4     2          1            0      1           0      0      50.0%\n"
-            "\n"
-            "expected × actual (3 rows with an expected verdict):\n"
-            "expected \\ actual  good  bad_logic  unreachable  stuck  lint_error  error  rows  "
-            "matched\n"
-            "good                  1          1            0      0           0      0     2    "
-            "50.0%\n"
-            "stuck                 0          0            0      1           0      0     1   "
-            "100.0%\n"
-            "verdict accuracy 2/3 (66.7%) · full match (verdict, counts, reason) 2/3 (66.7%)\n"
-            "\n"
-            "mismatches (1):\n"
-            "  b: expected good, got bad_logic\n");
+  EXPECT_EQ(
+      score::render_summary_text(score::summarize(sample_records(), {"meta.model"})),
+      "4 rows · pass rate 50.0% (2 good)\n"
+      "\n"
+      "meta.model  rows  good  bad_logic  unreachable  stuck  lint_error  error  pass rate  "
+      "quality\n"
+      "(none)         1     0          0            0      1           0      0       0.0%        "
+      "-\n"
+      "m1             2     1          1            0      0           0      0      50.0%        "
+      "-\n"
+      "m2             1     1          0            0      0           0      0     100.0%        "
+      "-\n"
+      "all            4     2          1            0      1           0      0      50.0%        "
+      "-\n"
+      "\n"
+      "expected × actual (3 rows with an expected verdict):\n"
+      "expected \\ actual  good  bad_logic  unreachable  stuck  lint_error  error  rows  "
+      "matched\n"
+      "good                  1          1            0      0           0      0     2    "
+      "50.0%\n"
+      "stuck                 0          0            0      1           0      0     1   "
+      "100.0%\n"
+      "verdict accuracy 2/3 (66.7%) · full match (verdict, counts, reason) 2/3 (66.7%)\n"
+      "\n"
+      "mismatches (1):\n"
+      "  b: expected good, got bad_logic\n");
   EXPECT_EQ(score::render_summary_text(score::summarize({sample_records()[2]}, {})),
             "1 rows · pass rate 100.0% (1 good)\n"
             "\n"
-            "group  rows  good  bad_logic  unreachable  stuck  lint_error  error  pass rate\n"
-            "all       1     1          0            0      0           0      0     100.0%\n"
+            "group  rows  good  bad_logic  unreachable  stuck  lint_error  error  pass rate  "
+            "quality\n"
+            "all       1     1          0            0      0           0      0     100.0%        "
+            "-\n"
             "\n"
             "no row has an expected verdict\n");
 }

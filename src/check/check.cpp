@@ -64,18 +64,10 @@ std::optional<tree::TreeDocument> read_tree(const domain::Domain& domain,
               : tree::load_tree_file(candidate.tree, candidate.read);
 }
 
-// The state a selection is planned from: the task's own initial state, with unknown atoms false
-// and the first atom of each exactly-one group true (one of the states the tree must handle).
-std::vector<domain::GroundAtom> one_initial_state(const domain::Task& task) {
-  std::vector<domain::GroundAtom> state = task.init;
-  for (const auto& group : task.one_of)
-    if (!group.empty()) state.push_back(group.front());
-  return state;
-}
-
 // Phase 1's answer against the task (CB110): if the selected actions alone cannot reach the
 // goal while the whole library can, the selection misses what the library's plan uses. The
-// planner's limits are short; a task it cannot decide in them is not judged.
+// planner's state limit is small (and no time limit, so the answer does not depend on the
+// machine's load); a task it cannot decide in it is not judged.
 void check_selection(const domain::DomainAndTask& task, const codebt::ApiSelection& selection,
                      const std::string& file, std::vector<Diagnostic>& findings) {
   std::set<std::string> selected;
@@ -85,9 +77,9 @@ void check_selection(const domain::DomainAndTask& task, const codebt::ApiSelecti
   std::erase_if(restricted.actions,
                 [&](const domain::Action& a) { return !selected.count(a.name); });
   plan::PlanOptions options;
-  options.max_seconds = 2;
-  options.max_states = 200000;
-  options.initial_state = one_initial_state(task.task);
+  options.max_seconds = 0;  // no time limit: the state limit keeps the answer deterministic
+  options.max_states = 50000;
+  options.initial_state = nominal_initial_state(task.task);  // quality.hpp
   try {
     if (plan::find_plan(restricted, task.task, options).status != plan::PlanStatus::unsolvable)
       return;
@@ -155,9 +147,14 @@ CheckResult run_check(const domain::DomainAndTask& task, const Scenario& scenari
     document = convert_code(task, candidate, options, out);
   else
     document = read_tree(task.domain, candidate, options, out);
-  if (document)
+  if (document) {
     out.simulation =
         sim::simulate_tree(*document, *out.problem, options.compile, options.simulation);
+    if (options.quality)
+      out.quality = quality_score(
+          *document, *out.simulation, task,
+          options.shortest_plan ? options.shortest_plan() : shortest_plan_length(task));
+  }
   return out;
 }
 
@@ -209,6 +206,7 @@ nlohmann::ordered_json check_json(const CheckResult& result,
           ? report::simulation_json(result.simulation->compiled, result.simulation->result, options)
           : nlohmann::ordered_json(nullptr);
   out["feedback"] = render(result, OutputFormat::feedback, options);
+  if (result.quality) out["quality"] = quality_json(*result.quality);
   return out;
 }
 
@@ -229,8 +227,12 @@ std::string render(const CheckResult& result, OutputFormat format,
   }
   const sim::TreeSimulation& simulated = *result.simulation;
   switch (format) {
-    case OutputFormat::json:
-      return report::simulation_json(simulated.compiled, simulated.result, options).dump(2) + "\n";
+    case OutputFormat::json: {
+      nlohmann::ordered_json json =
+          report::simulation_json(simulated.compiled, simulated.result, options);
+      if (result.quality) json["quality"] = quality_json(*result.quality);
+      return json.dump(2) + "\n";
+    }
     case OutputFormat::feedback:
       return with_warnings(report::render_simulation_feedback(simulated.compiled, simulated.result,
                                                               options, std::string(answer.format)),

@@ -172,6 +172,8 @@ class TaskCache {
     std::once_flag once;
     std::shared_ptr<const domain::DomainAndTask> loaded;
     std::string error;
+    std::once_flag plan_once;  // the shortest plan, for the quality score: once per task
+    std::optional<std::size_t> shortest_plan;
   };
 
   std::shared_ptr<const domain::DomainAndTask> get(const std::string& domain_path,
@@ -197,6 +199,19 @@ class TaskCache {
     });
     if (!slot->loaded) throw RowFailure{slot->error};
     return slot->loaded;
+  }
+
+  // The task's shortest plan (check::shortest_plan_length), planned by the first row that asks.
+  std::optional<std::size_t> shortest_plan(const std::string& domain_path,
+                                           const std::string& task_path) {
+    std::shared_ptr<Slot> slot;
+    {
+      const std::lock_guard lock(mutex);
+      slot = slots.at({domain_path, task_path});
+    }
+    std::call_once(slot->plan_once,
+                   [&] { slot->shortest_plan = check::shortest_plan_length(*slot->loaded); });
+    return slot->shortest_plan;
   }
 
  private:
@@ -249,8 +264,11 @@ void score_readable(const Row& row, const ScoreOptions& options, TaskCache& cach
   check_options.simulation.max_states = options.max_states;
   check_options.simulation.memo_bytes = options.memo_bytes;
   check_options.simulation.threads = 1;  // rows run in parallel instead
+  check_options.quality = true;
+  check_options.shortest_plan = [&] { return cache.shortest_plan(domain_path, row.task); };
   check::CheckResult checked = check::run_check(*loaded, scenario, candidate, check_options);
   result.findings = std::move(checked.findings);
+  result.quality = std::move(checked.quality);
   if (!checked.simulated()) {
     result.verdict = RowVerdict::lint_error;
     return;
@@ -382,6 +400,7 @@ Json record_json(const RowResult& result, bool with_time) {
                             {"col", d.begin.column},
                             {"message", d.message}});
   record["findings"] = findings;
+  record["quality"] = result.quality ? Json(check::quality_json(*result.quality)) : Json(nullptr);
   record["error"] = result.error.empty() ? Json(nullptr) : Json(result.error);
   if (result.expected) {
     Json expected{{"verdict", to_string(result.expected->verdict)}};

@@ -2,6 +2,7 @@
 // summarises the earlier rows too), and its four renderings. One table model feeds the text,
 // CSV and Markdown renderers, so the three always agree.
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <set>
 
@@ -127,6 +128,8 @@ std::vector<std::string> count_cells(const VerdictCounts& counts) {
   for (RowVerdict v : all_row_verdicts())
     cells.push_back(std::to_string(counts.by_verdict[index_of(v)]));
   cells.push_back(percent(counts.by_verdict[index_of(RowVerdict::good)], counts.rows));
+  const std::optional<double> quality = counts.mean_quality();
+  cells.push_back(quality ? fmt::format("{:.1f}", *quality) : "-");
   return cells;
 }
 
@@ -138,6 +141,7 @@ Table group_table(const Summary& summary) {
   for (RowVerdict v : all_row_verdicts())
     table.header.emplace_back(to_string(v));
   table.header.emplace_back("pass rate");
+  table.header.emplace_back("quality");
   for (const SummaryGroup& group : summary.groups) {
     std::vector<std::string> row = group.key;
     for (std::string& cell : count_cells(group.counts))
@@ -195,7 +199,11 @@ Json counts_json(const VerdictCounts& counts) {
   Json by_verdict = Json::object();
   for (RowVerdict v : all_row_verdicts())
     by_verdict[std::string(to_string(v))] = counts.by_verdict[index_of(v)];
-  return Json{{"rows", counts.rows}, {"counts", by_verdict}, {"pass_rate", counts.pass_rate()}};
+  const std::optional<double> quality = counts.mean_quality();
+  return Json{{"rows", counts.rows},
+              {"counts", by_verdict},
+              {"pass_rate", counts.pass_rate()},
+              {"mean_quality", quality ? Json(*quality) : Json(nullptr)}};
 }
 
 // The meta fields the rows have, for a group-by field none has; a few, not thousands.
@@ -209,12 +217,30 @@ std::string meta_fields_help(const std::vector<std::string>& fields) {
   return help;
 }
 
-void add(VerdictCounts& counts, RowVerdict verdict) {
+// A record's quality total, when it has one.
+std::optional<double> quality_of(const Json& record) {
+  const auto quality = record.find("quality");
+  if (quality == record.end() || !quality->is_object()) return std::nullopt;
+  const auto total = quality->find("total");
+  if (total == quality->end() || !total->is_number()) return std::nullopt;
+  return total->get<double>();
+}
+
+void add(VerdictCounts& counts, RowVerdict verdict, std::optional<double> quality) {
   ++counts.rows;
   ++counts.by_verdict[index_of(verdict)];
+  if (quality) {
+    ++counts.scored;
+    counts.quality_sum += *quality;
+  }
 }
 
 }  // namespace
+
+std::optional<double> VerdictCounts::mean_quality() const {
+  if (scored == 0) return std::nullopt;
+  return std::round(quality_sum / static_cast<double>(scored) * 10) / 10;
+}
 
 double VerdictCounts::pass_rate() const {
   return rows == 0 ? 0.0
@@ -262,12 +288,13 @@ Summary summarize(const std::vector<Json>& records, const std::vector<std::strin
   for (const Json& record : records) {
     const RowVerdict verdict =
         row_verdict_from_string(record.value("verdict", std::string())).value_or(RowVerdict::error);
-    add(summary.total, verdict);
+    const std::optional<double> quality = quality_of(record);
+    add(summary.total, verdict, quality);
     if (!group_by.empty()) {
       std::vector<std::string> key;
       for (const std::string& field : group_by)
         key.push_back(field_value(record, field));
-      add(groups[key], verdict);
+      add(groups[key], verdict, quality);
     }
     if (const std::optional<RowVerdict> expected = expected_verdict(record)) {
       ++summary.with_expected;

@@ -56,6 +56,7 @@ int run_check(const CheckArgs& args) {
     options.program = code.program;
     options.selection = std::move(code.selection);
   }
+  options.quality = true;  // in the JSON outputs
   const check::CheckResult result = check::run_check(loaded, {}, candidate_of(args), options);
 
   report::SimulationReportOptions report_options;

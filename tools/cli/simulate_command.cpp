@@ -78,6 +78,7 @@ int run_simulate(const SimulateArgs& args) {
     options.program = code.program;
     options.selection = std::move(code.selection);
   }
+  options.quality = args.format == "json";  // shown only there
   const check::CheckResult result = check::run_check(loaded, scenario, candidate, options);
 
   report::SimulationReportOptions report_options;

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "btcheck/check/quality.hpp"
 #include "btcheck/codebt/lint.hpp"
 #include "btcheck/diagnostics/answer_format.hpp"
 #include "btcheck/diagnostics/diagnostics.hpp"
@@ -55,6 +56,10 @@ struct CheckOptions {
   // With lint_trees: a tree with an error finding is not simulated (an LLM loop's check: the
   // answer goes back with its findings first).
   bool simulate_only_clean_trees = false;
+  bool quality = false;  // score the simulated tree (quality.hpp)
+  // The task's shortest plan for the quality score, when the caller caches it (a dataset's
+  // rows share tasks); unset: planned for this check.
+  std::function<std::optional<std::size_t>()> shortest_plan;
 };
 
 struct CheckResult {
@@ -67,6 +72,7 @@ struct CheckResult {
   // compiled tree inside points into `problem`.
   std::unique_ptr<sim::GroundProblem> problem;
   std::optional<sim::TreeSimulation> simulation;
+  std::optional<QualityScore> quality;  // with CheckOptions::quality, when simulated
 
   bool simulated() const { return simulation.has_value(); }
   bool has_errors() const;  // an error finding
@@ -87,7 +93,8 @@ Stage stage_of(const CheckResult& result);
 enum class OutputFormat { text, json, feedback };
 
 // The outcome as `btcheck simulate --format ...` prints it. Code that was not simulated gives
-// its findings (as JSON, an object with "simulated": false and the findings).
+// its findings (as JSON, an object with "simulated": false and the findings). The JSON has
+// `quality` when the result has one.
 std::string render(const CheckResult& result, OutputFormat format,
                    const report::SimulationReportOptions& options);
 

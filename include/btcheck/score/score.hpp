@@ -22,6 +22,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "btcheck/check/quality.hpp"
 #include "btcheck/diagnostics/diagnostics.hpp"
 #include "btcheck/domain/domain.hpp"
 #include "btcheck/sim/simulate.hpp"
@@ -121,7 +122,8 @@ struct RowResult {
   bool simulated = false;  // counts, initial_states and reasons are meaningful
   std::array<uint64_t, sim::kVerdictCount> counts{};
   uint64_t initial_states = 0;
-  std::vector<std::string> reasons;  // counterexample reasons, worst verdict first
+  std::vector<std::string> reasons;            // counterexample reasons, worst verdict first
+  std::optional<check::QualityScore> quality;  // when simulated (check/quality.hpp)
   std::vector<Diagnostic> findings;  // lint findings (Code-BT linter or tree verifier), sorted
   std::string error;                 // file:line:col: message, for `error`
   std::optional<Expected> expected;
@@ -235,7 +237,10 @@ class RecordOutput {
 struct VerdictCounts {
   uint64_t rows = 0;
   std::array<uint64_t, kRowVerdictCount> by_verdict{};
-  double pass_rate() const;  // share of `good`; 0 for no rows
+  uint64_t scored = 0;                         // rows with a quality score (the simulated ones)
+  double quality_sum = 0;                      // their quality totals
+  double pass_rate() const;                    // share of `good`; 0 for no rows
+  std::optional<double> mean_quality() const;  // none when no row was scored
 };
 
 struct SummaryGroup {
