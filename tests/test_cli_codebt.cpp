@@ -139,7 +139,7 @@ TEST(CliCodeBt, SimulateCodeNamesCodeLines) {
                          "--task", kTask, "--no-coverage"});
   EXPECT_EQ(good.exit_code, 0) << good.err;
   EXPECT_EQ(good.out,
-            "fixtures/codebt/serve/serve.py: good in all 1 initial state\n"
+            "fixtures/codebt/serve/serve.py: good in its one initial state\n"
             "  good 1 · bad_logic 0 · unreachable 0 · stuck 0\n");
   CliRun bad = run_cli({"simulate", kSessions + "wrong_place.py", "--domain", kDomain, "--task",
                         kTask, "--format", "feedback"});

@@ -205,11 +205,22 @@ DomainAndTask load_domain_and_task(const std::string& domain_path, const std::st
   if (is_bddl_file(task_path)) return load_bddl_task(task_path, domain);
   const std::string text = read_file(task_path, "a domain or task file");
   if (format_of(task_path, text) == Format::json) {
-    if (auto overlay = parse_bddl_overlay_json(text, task_path))
+    if (auto overlay = parse_bddl_overlay_json(text, task_path)) {
+      if (options.single_initial_state) {  // the activity's own state: no overlay uncertainty
+        overlay->task.unknown.clear();
+        overlay->task.one_of.clear();
+      }
       return apply_bddl_overlay(*overlay, activity_of(*overlay, domain, {}));
+    }
   }
   DomainAndTask loaded{std::move(domain), {}};
   loaded.task = parse_task_as_its_format(text, task_path, loaded.domain);
+  if (options.single_initial_state) {
+    for (const auto& group : loaded.task.one_of)
+      loaded.task.init.push_back(group.front());
+    loaded.task.unknown.clear();
+    loaded.task.one_of.clear();
+  }
   return loaded;
 }
 

@@ -90,8 +90,9 @@ std::string render_simulation_text(const sim::CompiledTree& tree,
   const uint64_t failing = result.counts[static_cast<std::size_t>(result.verdict)];
   out += fmt::format("{}: {}", options.tree_file, sim::to_string(result.verdict));
   if (result.verdict == Verdict::good)
-    out += fmt::format(" in all {} initial state{}\n", result.initial_states,
-                       result.initial_states == 1 ? "" : "s");
+    out += result.initial_states == 1
+               ? std::string(" in its one initial state\n")
+               : fmt::format(" in all {} initial states\n", result.initial_states);
   else
     out += fmt::format(" in {} of {} initial state{}\n", failing, result.initial_states,
                        result.initial_states == 1 ? "" : "s");
@@ -149,9 +150,9 @@ std::string render_simulation_feedback(const sim::CompiledTree& tree,
   const uint64_t failing = result.initial_states - result.counts[0];
   if (result.verdict == Verdict::good) {
     out += fmt::format(
-        "The simulation of {} found no problem: the goal holds in all {} initial "
-        "state{}.\n",
-        options.tree_file, result.initial_states, result.initial_states == 1 ? "" : "s");
+        "The simulation of {} found no problem: the goal holds in {}.\n", options.tree_file,
+        result.initial_states == 1 ? std::string("its one initial state")
+                                   : fmt::format("all {} initial states", result.initial_states));
     return out;
   }
   out +=

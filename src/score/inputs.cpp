@@ -19,9 +19,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Changed whenever what goes into the hash changes, so that records keyed the old way are
-// scored again rather than matched by accident.
-constexpr std::string_view kRecipe = "btcheck score input_hash 1";
+// Changed whenever what goes into the hash changes, or what a record holds (2: `quality`), so
+// that records keyed or made the old way are scored again rather than matched by accident.
+constexpr std::string_view kRecipe = "btcheck score input_hash 2";
 
 // What a file's content means for the hash: a plain file, or one that names further files.
 enum class FileRole : uint8_t { plain, session, task };
@@ -137,7 +137,8 @@ std::vector<std::string> hash_inputs(Dataset& dataset, const ScoreOptions& optio
     hash.add(kRecipe)
         .add_number(static_cast<std::uint64_t>(options.max_ticks))
         .add_number(options.max_states)
-        .add_number(options.lint_trees ? 1 : 0);
+        .add_number(options.lint_trees ? 1 : 0)
+        .add_number(options.single_initial_state ? 1 : 0);
     hash.add(dataset.file).add(to_string(entry.row.where)).add_number(entry.text_hash);
     hash.add(entry.error.value_or(""));
     if (!entry.error) {

@@ -176,6 +176,8 @@ class TaskCache {
     std::optional<std::size_t> shortest_plan;
   };
 
+  explicit TaskCache(domain::DomainOptions options) : options(std::move(options)) {}
+
   std::shared_ptr<const domain::DomainAndTask> get(const std::string& domain_path,
                                                    const std::string& task_path) {
     std::shared_ptr<Slot> slot;
@@ -188,7 +190,7 @@ class TaskCache {
     std::call_once(slot->once, [&] {
       try {
         slot->loaded = std::make_shared<const domain::DomainAndTask>(
-            domain::load_domain_and_task(domain_path, task_path));
+            domain::load_domain_and_task(domain_path, task_path, options));
       } catch (const InputError& e) {
         slot->error = error_text(e);
       } catch (const std::bad_alloc&) {
@@ -215,11 +217,15 @@ class TaskCache {
   }
 
  private:
+  const domain::DomainOptions options;
   std::mutex mutex;
   std::map<std::pair<std::string, std::string>, std::shared_ptr<Slot>> slots;
 };
 
-Scorer::Scorer(ScoreOptions options) : options_(options), cache_(std::make_unique<TaskCache>()) {}
+Scorer::Scorer(ScoreOptions options)
+    : options_(options),
+      cache_(std::make_unique<TaskCache>(domain::DomainOptions{
+          .annotates = {}, .single_initial_state = options.single_initial_state})) {}
 Scorer::~Scorer() = default;
 
 namespace {
@@ -240,6 +246,7 @@ void score_readable(const Row& row, const ScoreOptions& options, TaskCache& cach
   }
   const std::shared_ptr<const domain::DomainAndTask> loaded = cache.get(domain_path, row.task);
   check::Scenario scenario{row.vary, row.oneof};
+  if (options.single_initial_state) scenario = {};
   check::Candidate candidate;
   if (row.source_kind == SourceKind::tree || row.source_kind == SourceKind::tree_xml) {
     if (row.source_kind == SourceKind::tree_xml) {

@@ -34,6 +34,7 @@ struct ScoreArgs {
   bool no_time = false;
   bool quiet = false;
   bool no_lint = false;
+  bool single_initial_state = false;
   int max_ticks = 10000;
   uint64_t max_states = uint64_t{1} << 32;
   std::size_t memo_mb = 256;
@@ -93,6 +94,7 @@ score::ScoreOptions score_options(const ScoreArgs& args) {
   options.max_states = args.max_states;
   options.memo_bytes = args.memo_mb << 20;
   options.lint_trees = !args.no_lint;
+  options.single_initial_state = args.single_initial_state;
   return options;
 }
 
@@ -270,6 +272,10 @@ Command add_score_command(CLI::App& app) {
                   "leave time_ms out of the records (the output is then the same bytes every run)");
   score->add_flag("--quiet,-q", args->quiet, "no progress bar");
   score->add_flag("--no-lint", args->no_lint, "no verifier findings for tree XML rows");
+  score->add_flag("--single-initial-state", args->single_initial_state,
+                  "the Code-BT paper's conditions: each task's one initial state as its source "
+                  "writes it (a BEHAVIOR-1K activity's :init), without added uncertainty or rows' "
+                  "vary/oneof");
   score
       ->add_option("--max-ticks", args->max_ticks,
                    "tickOnce calls per run before it counts as stuck (rows may set max_ticks)")

@@ -18,6 +18,11 @@ namespace btcheck::domain {
 // as given on the command line (`--annotates`). Refused for a file that is no annotation.
 struct DomainOptions {
   std::string annotates;
+  // Every task has one initial state, as its source writes it (the Code-BT paper's condition):
+  // a BEHAVIOR-1K activity's own `:init`, without the uncertainty a task overlay adds; any
+  // other task's nominal state (unknown atoms false, the first atom of each exactly-one group
+  // true). load_domain_and_task() applies it.
+  bool single_initial_state = false;
 };
 
 // A JSON domain file's text: the project's format, a BeSimulator task, or an annotation file

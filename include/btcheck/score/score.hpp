@@ -114,6 +114,9 @@ struct ScoreOptions {
   uint64_t max_states = uint64_t{1} << 32;
   std::size_t memo_bytes = std::size_t{256} << 20;  // per row (rows run in parallel)
   bool lint_trees = true;  // verifier findings (btcheck lint with the domain) on XML rows
+  // The paper's conditions (DomainOptions::single_initial_state); rows' `vary` and `oneof` are
+  // left out too.
+  bool single_initial_state = false;
 };
 
 struct RowResult {
