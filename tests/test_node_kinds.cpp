@@ -501,6 +501,34 @@ TEST(NodeKindReactiveSequence, ExplicitActionAndConditionChildrenAreAccepted) {
   EXPECT_TRUE(b.holds("(done-a)"));
 }
 
+// §2.4: BT.CPP 4.10's VerifyXML refuses a ReactiveSequence with two AsyncSequence children,
+// and so does the compiler; one is fine, and ReactiveFallback has no such check.
+TEST(NodeKindReactiveSequence, TwoAsyncSequenceChildrenAreALoadError) {
+  const std::string two = R"(<ReactiveSequence><AsyncSequence><a/></AsyncSequence>
+      <Control ID="AsyncSequence"><b/></Control></ReactiveSequence>)";
+  try {
+    Bench b({kSync, two, {}});
+    FAIL() << "compiled";
+  } catch (const InputError& e) {
+    EXPECT_EQ(to_string(e.where()), "tree.xml:2:7");
+    EXPECT_EQ(e.message(),
+              "a ReactiveSequence cannot have more than one async child: this AsyncSequence is "
+              "its second (the first is at line 1); BehaviorTree.CPP 4.10 refuses to load the "
+              "tree");
+  }
+  Bench one({kSync,
+             "<ReactiveSequence><AsyncSequence><a/><b/></AsyncSequence><c/></ReactiveSequence>",
+             {}});
+  EXPECT_EQ(one.tick_exactly_once(), running);  // the AsyncSequence yields after a
+  EXPECT_EQ(one.of("a()"), Statuses{success});
+  Bench fallback({kSync,
+                  "<ReactiveFallback><AsyncSequence><a/><b/></AsyncSequence>"
+                  "<AsyncSequence><c/></AsyncSequence></ReactiveFallback>",
+                  {}});
+  EXPECT_EQ(fallback.tick_exactly_once(), running);
+  EXPECT_EQ(fallback.of("a()"), Statuses{success});
+}
+
 // §2.4: a running child halts every other child, also a later one that was running before.
 TEST(NodeKindReactiveSequence, ARunningChildHaltsALaterRunningChild) {
   Bench b({{{"w", 2}, {"y", 5}},
@@ -830,6 +858,39 @@ TEST(NodeKindWhileDoElse, ReChecksTheConditionEveryTickAndSwitchesBranches) {
   EXPECT_EQ(b.stored("(flag)"), idle);
 }
 
+// §1.5: a durative action is a StatefulActionNode. Completed and not reset by its parent (the
+// condition of a WhileDoElse whose branch runs), it returns its stored status when ticked
+// again, without onStart(): the precondition is not checked again and nothing is applied.
+TEST(NodeKindWhileDoElse, ACompletedDurativeConditionReturnsItsStoredStatus) {
+  Bench b({{{"c", 1, "(flag)"}, {"a", 3}}, "<WhileDoElse><c/><a/></WhileDoElse>", {"(flag)"}});
+  EXPECT_EQ(b.tick(), running);
+  EXPECT_EQ(b.of("c()"), Statuses{running});
+  EXPECT_EQ(b.tick(), running);
+  EXPECT_EQ(b.of("c()"), Statuses{success});
+  EXPECT_EQ(b.of("a()"), Statuses{running});
+  EXPECT_EQ(b.stored("c()"), success);
+  b.runner().fire_event("clear_flag()");  // c's precondition no longer holds
+  EXPECT_EQ(b.tick(), running);
+  EXPECT_EQ(b.of("c()"), Statuses{success});  // stored, not re-started
+  EXPECT_EQ(b.of("a()"), Statuses{running});
+  EXPECT_EQ(b.tick(), running);
+  EXPECT_EQ(b.tick(), success);
+  EXPECT_EQ(b.of("c()"), Statuses{success});
+  EXPECT_EQ(b.of("a()"), Statuses{success});
+  EXPECT_EQ(b.stored("c()"), idle);  // WhileDoElse resets its children when it completes
+}
+
+// A synchronous action (SyncActionNode) has no stored status to return: it runs again.
+TEST(NodeKindWhileDoElse, ASynchronousConditionActionRunsAgainEveryTick) {
+  Bench b({{{"c", 0, "(flag)"}, {"a", 2}}, "<WhileDoElse><c/><a/></WhileDoElse>", {"(flag)"}});
+  EXPECT_EQ(b.tick(), running);
+  EXPECT_EQ(b.of("c()"), Statuses{success});
+  b.runner().fire_event("clear_flag()");
+  EXPECT_EQ(b.tick(), failure);  // c fails its precondition; no else branch: halt a, FAILURE
+  EXPECT_EQ(b.of("c()"), Statuses{failure});
+  EXPECT_EQ(b.stored("a()"), idle);
+}
+
 TEST(NodeKindWhileDoElse, TwoChildrenFalseConditionHaltsTheDoBranchAndFails) {
   Bench b({{{"a", 3}}, "<WhileDoElse><flag/><a/></WhileDoElse>", {"(flag)"}});
   EXPECT_EQ(b.tick(), running);
@@ -954,6 +1015,33 @@ TEST(NodeKindForceFailure, TurnsACompletedChildIntoFailure) {
 
 // ---------------------------------------------------------------------------------------------
 // Repeat (§3.4)
+
+// The compiler's messages for what BT.CPP accepts but the simulator does not run: a blackboard
+// count, and scripting attributes on a leaf (worded as on a control, not as an unknown
+// parameter of the API).
+TEST(NodeKindRepeat, ABlackboardCountAndScriptingOnALeafAreExplained) {
+  auto message = [](const std::string& tree) {
+    try {
+      Bench b({kSync, tree});
+    } catch (const InputError& e) {
+      return to_string(e.where()) + ": " + e.message();
+    }
+    return std::string("compiled");
+  };
+  EXPECT_EQ(message(R"(<Repeat num_cycles="{k}"><a/></Repeat>)"),
+            "tree.xml:1:84: port `num_cycles` of `Repeat` reads the blackboard entry `k`: "
+            "BehaviorTree.CPP reads it when the node starts, but the simulator fixes `num_cycles` "
+            "when it compiles the tree and cannot take it from the blackboard; write the number, "
+            "e.g. num_cycles=\"3\"");
+  EXPECT_EQ(message(R"(<Sequence><a _successIf="x"/></Sequence>)"),
+            "tree.xml:1:89: `a`: the scripting attribute `_successIf` is not supported by the "
+            "simulator");
+  EXPECT_EQ(message(R"(<Sequence _successIf="x"><a/></Sequence>)"),
+            "tree.xml:1:86: `Sequence`: the scripting attribute `_successIf` is not supported by "
+            "the simulator");
+  EXPECT_EQ(message(R"(<Sequence><a to="x"/></Sequence>)"),
+            "tree.xml:1:89: `a` has no parameter `to` (it takes none)");
+}
 
 TEST(NodeKindRepeat, ASynchronousChildYieldsAfterEveryCycle) {
   const Case setup{kSync, R"(<Repeat num_cycles="3"><a/></Repeat>)"};

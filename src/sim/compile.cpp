@@ -14,10 +14,13 @@ namespace btcheck::sim {
 int64_t ConfigureContext::integer_port(const std::string& name) {
   const std::string* text = port(name);
   if (!text) fail(node().where, fmt::format("`{}` needs port `{}`", kind().name, name));
-  if (!blackboard_key(*text).empty())
-    fail(port_location(name), fmt::format("port `{}` of `{}` reads the blackboard ({}); the "
-                                          "simulator needs a literal here",
-                                          name, kind().name, *text));
+  if (const std::string key = blackboard_key(*text); !key.empty())
+    fail(port_location(name),
+         fmt::format("port `{}` of `{}` reads the blackboard entry `{}`: BehaviorTree.CPP reads "
+                     "it when the node starts, but the simulator fixes `{}` when it compiles the "
+                     "tree and cannot take it from the blackboard; write the number, e.g. "
+                     "{}=\"3\"",
+                     name, kind().name, key, name, name));
   int64_t value = 0;
   const char* begin = text->data();
   const char* end = begin + text->size();
@@ -73,6 +76,17 @@ struct Scope {
 // Ports every node may carry that the simulator ignores.
 bool ignored_port(const std::string& name) {
   return name == "_description" || name == "_uid" || name == "_fullpath";
+}
+
+// A pre/post-condition attribute (`_successIf`, `_onSuccess` ...): valid BehaviorTree.CPP
+// scripting on every node, leaves and controls alike, that the simulator does not run.
+void refuse_scripting_attribute(const tree::Node& node, const std::string& type,
+                                const tree::Port& port) {
+  if (port.name.empty() || port.name[0] != '_') return;
+  throw InputError(port.where.known() ? port.where : node.where,
+                   fmt::format("`{}`: the scripting attribute `{}` is not supported by the "
+                               "simulator",
+                               type, port.name));
 }
 
 class Compiler {
@@ -305,11 +319,7 @@ class Compiler {
     for (const auto& port : node.ports) {
       if (ignored_port(port.name)) continue;
       if (std::find(port_names.begin(), port_names.end(), port.name) != port_names.end()) continue;
-      if (!port.name.empty() && port.name[0] == '_')
-        throw InputError(port.where.known() ? port.where : node.where,
-                         fmt::format("`{}`: the scripting attribute `{}` is not supported by the "
-                                     "simulator",
-                                     kind.name, port.name));
+      refuse_scripting_attribute(node, kind.name, port);
       throw InputError(port.where.known() ? port.where : node.where,
                        fmt::format("`{}` has no port `{}`{}", kind.name, port.name,
                                    did_you_mean(port.name, port_names)));
@@ -432,14 +442,16 @@ class Compiler {
       param_names.push_back(p.name);
     for (const auto& port : node.ports) {
       if (ignored_port(port.name)) continue;
-      if (std::find(param_names.begin(), param_names.end(), port.name) == param_names.end())
-        throw InputError(
-            port.where.known() ? port.where : node.where,
-            fmt::format("`{}` has no parameter `{}`{}", node.type, port.name,
-                        param_names.empty()
-                            ? std::string(" (it takes none)")
-                            : did_you_mean(port.name, param_names) +
-                                  fmt::format(" (parameters: {})", fmt::join(param_names, ", "))));
+      if (std::find(param_names.begin(), param_names.end(), port.name) != param_names.end())
+        continue;
+      refuse_scripting_attribute(node, node.type, port);
+      throw InputError(
+          port.where.known() ? port.where : node.where,
+          fmt::format("`{}` has no parameter `{}`{}", node.type, port.name,
+                      param_names.empty()
+                          ? std::string(" (it takes none)")
+                          : did_you_mean(port.name, param_names) +
+                                fmt::format(" (parameters: {})", fmt::join(param_names, ", "))));
     }
     DynamicCall call;
     call.is_action = is_action;

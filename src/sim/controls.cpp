@@ -156,6 +156,25 @@ void configure_two_slots(ConfigureContext& ctx) {
   ctx.declare_slots(2);
 }
 
+// BehaviorTree.CPP 4.10's VerifyXML refuses a ReactiveSequence with two or more AsyncSequence
+// children ("A ReactiveSequence cannot have more than one async child"); docs/bt-semantics.md
+// section 2.4. ReactiveFallback has no such check.
+void configure_reactive_sequence(ConfigureContext& ctx) {
+  const std::vector<tree::Node>& children = ctx.node().children;
+  const tree::Node* first = nullptr;
+  for (const tree::Node& child : children) {
+    if (child.type != "AsyncSequence") continue;
+    if (first)
+      ctx.fail(child.where,
+               fmt::format("a ReactiveSequence cannot have more than one async child: this "
+                           "AsyncSequence is its second (the first is at line {}); "
+                           "BehaviorTree.CPP 4.10 refuses to load the tree",
+                           first->where.line));
+    first = &child;
+  }
+  ctx.declare_slots(2);
+}
+
 // ---- Parallel ----
 // Params: [success_count, failure_count] as written (negative: relative to the child count).
 // Slots: [0] successes, [1] failures, [2] child being ticked, [3] skipped this tick,
@@ -510,8 +529,8 @@ NodeKind reactive(std::string name, std::string description) {
   NodeKind kind = control(std::move(name), std::move(description));
   kind.traits.result = Fallback ? ResultRule::fallback : ResultRule::sequence;
   kind.traits.reactive = true;
-  set_behaviour(kind, configure_two_slots, reactive_tick<Fallback>, reactive_resume<Fallback>,
-                reactive_halt);
+  set_behaviour(kind, Fallback ? configure_two_slots : configure_reactive_sequence,
+                reactive_tick<Fallback>, reactive_resume<Fallback>, reactive_halt);
   return kind;
 }
 

@@ -92,6 +92,11 @@ Step action_tick(NodeContext& ctx) {
     g = resolve_call(ctx, &reason);
     if (g < 0) return fail_with(ctx, reason);
     const GroundAction& action = engine.problem().actions()[g];
+    // A durative action is a StatefulActionNode: one that completed and that its parent has
+    // not reset returns its stored status without calling onStart() again (docs/simulation.md).
+    const Status stored = ctx.status();
+    if (action.duration_ticks > 0 && (stored == Status::success || stored == Status::failure))
+      return Step::finish(stored);
     AtomId unknown = -1;
     switch (engine.evaluate(action.precondition, &unknown)) {
       case Truth::unknown:

@@ -11,6 +11,7 @@
 
 #include "btcheck/tree/btcpp_names.hpp"
 #include "verify/lint_context.hpp"
+#include "verify/xml_edits.hpp"
 
 namespace btcheck::verify::detail {
 namespace {
@@ -209,6 +210,7 @@ class NodeChecks {
     if (r.builtin) {
       if (node.type == "Parallel") check_parallel(node);
       if (r.builtin->traits.reactive) check_reactive(node);
+      if (node.type == "ReactiveSequence" && !c_.v3()) check_reactive_sequence_loads(node);
       check_dead_children(node, *r.builtin);
     }
   }
@@ -242,14 +244,49 @@ class NodeChecks {
       report = !close.empty() && (!leaf || lowered_equal(close.front(), node.type));
     }
     if (report) {
-      c_.add(rules::unknown_node_type, node.where,
-             fmt::format("unknown node type {}{}", ticked(node.type), hint),
-             c_.has_models() ? "declare it in <TreeNodesModel> or use a built-in node"
-                             : "BehaviorTree.CPP node names are case-sensitive");
+      Diagnostic& d =
+          c_.add(rules::unknown_node_type, node.where,
+                 fmt::format("unknown node type {}{}", ticked(node.type), hint),
+                 c_.has_models() ? "declare it in <TreeNodesModel> or use a built-in node"
+                                 : "BehaviorTree.CPP node names are case-sensitive");
+      if (const std::optional<std::string> name = one_off_name(node.type, c_.known_types()))
+        d.fix = rename_fix(node, *name);
       return;
     }
     // An unchecked custom node: its explicit category still fixes its child count.
     if (tagged) check_child_count(node, *tagged, nullptr);
+  }
+
+  // The one name `name` is a one-off typo of: the only candidate that differs from it in case
+  // alone, or else the only one a single edit away. A fix is safe only then.
+  static std::optional<std::string> one_off_name(std::string_view name,
+                                                 const std::vector<std::string>& candidates) {
+    std::vector<std::string> same_case, one_edit;
+    for (const std::string& candidate : candidates) {
+      if (candidate == name) return std::nullopt;
+      if (lowered_equal(candidate, name))
+        same_case.push_back(candidate);
+      else if (one_edit_apart(candidate, name))
+        one_edit.push_back(candidate);
+    }
+    std::sort(same_case.begin(), same_case.end());
+    same_case.erase(std::unique(same_case.begin(), same_case.end()), same_case.end());
+    std::sort(one_edit.begin(), one_edit.end());
+    one_edit.erase(std::unique(one_edit.begin(), one_edit.end()), one_edit.end());
+    if (same_case.size() == 1) return same_case.front();
+    if (same_case.empty() && one_edit.size() == 1) return one_edit.front();
+    return std::nullopt;
+  }
+
+  // One character inserted, deleted or replaced (case-sensitively).
+  static bool one_edit_apart(std::string_view a, std::string_view b) {
+    if (a.size() < b.size()) std::swap(a, b);
+    if (a.size() - b.size() > 1) return false;
+    std::size_t i = 0;
+    while (i < b.size() && a[i] == b[i])
+      ++i;
+    if (a.size() == b.size()) return a.substr(i + 1) == b.substr(std::min(i + 1, b.size()));
+    return a.substr(i + 1) == b.substr(i);
   }
 
   static bool lowered_equal(std::string_view a, std::string_view b) {
@@ -500,6 +537,66 @@ class NodeChecks {
                        "others",
                        ticked(node.type), running.size(), fmt::join(lines, ", ")),
            "keep one asynchronous child (the last) and move the others into a <Sequence>");
+  }
+
+  // What BehaviorTree.CPP 4.10's VerifyXML refuses under a ReactiveSequence: a child in the
+  // explicit form (it looks `Action` up as a node type: "Unknown node type: Action"), BT036,
+  // and a second AsyncSequence child ("A ReactiveSequence cannot have more than one async
+  // child"), BT037. docs/bt-semantics.md section 2.4.
+  void check_reactive_sequence_loads(const Node& node) {
+    const Node* first_async = nullptr;
+    for (const Node& child : node.children) {
+      if (child.category != CategoryTag::none && child.category != CategoryTag::subtree) {
+        Diagnostic& d =
+            c_.add(rules::explicit_child_of_reactive_sequence, child.where,
+                   fmt::format("BehaviorTree.CPP 4.10 will not load this file: a child of a "
+                               "ReactiveSequence in the explicit form <{} ID=\"{}\"> is refused "
+                               "(\"Unknown node type: {}\")",
+                               child.tag, child.type, child.tag),
+                   fmt::format("write it in the compact form <{}/>", child.type));
+        d.fix = compact_form_fix(child);
+      }
+      if (child.type != "AsyncSequence") continue;
+      if (!first_async) {
+        first_async = &child;
+        continue;
+      }
+      c_.add(rules::several_async_sequences, child.where,
+             fmt::format("a ReactiveSequence cannot have more than one async child: this "
+                         "AsyncSequence is its second (the first is at line {}); "
+                         "BehaviorTree.CPP 4.10 refuses to load the tree",
+                         first_async->where.line),
+             "make all but one of them a plain <Sequence>, or move them under a <Sequence>");
+    }
+  }
+
+  // <Action ID="a" x="1"/> -> <a x="1"/> (and the end tag); none when the text is not certain.
+  std::optional<Fix> compact_form_fix(const Node& node) const {
+    const auto text = c_.document().texts.find(node.where.file);
+    if (text == c_.document().texts.end()) return std::nullopt;
+    const std::optional<ElementText> element = element_at(text->second, node.where);
+    if (!element || !element->id) return std::nullopt;
+    Fix fix{fmt::format("write <{}/> in the compact form", node.type), {}};
+    const std::string& file = node.where.file;
+    fix.edits.push_back(edit_of(text->second, file, element->name, node.type));
+    fix.edits.push_back(edit_of(text->second, file, *element->id, ""));
+    if (element->end_tag)
+      fix.edits.push_back(edit_of(text->second, file, *element->end_tag, node.type));
+    return fix;
+  }
+
+  // A compact-form element renamed to `name` (its start and end tag); none when uncertain.
+  std::optional<Fix> rename_fix(const Node& node, const std::string& name) const {
+    if (node.tag != node.type) return std::nullopt;
+    const auto text = c_.document().texts.find(node.where.file);
+    if (text == c_.document().texts.end()) return std::nullopt;
+    const std::optional<ElementText> element = element_at(text->second, node.where);
+    if (!element) return std::nullopt;
+    Fix fix{fmt::format("rename `{}` to `{}`", node.type, name), {}};
+    fix.edits.push_back(edit_of(text->second, node.where.file, element->name, name));
+    if (element->end_tag)
+      fix.edits.push_back(edit_of(text->second, node.where.file, *element->end_tag, name));
+    return fix;
   }
 
   Outcome outcome(const Node& node, int follow) const {

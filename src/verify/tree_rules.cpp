@@ -42,6 +42,8 @@ const RuleCatalogue& tree_rule_catalogue() {
       &rules::simulation_verdict,
       &rules::expansion_too_large,
       &rules::besim_class_ignored,
+      &rules::explicit_child_of_reactive_sequence,
+      &rules::several_async_sequences,
       &domain::rules::besim_unknown_key,
       &domain::rules::unused_annotation,
   });

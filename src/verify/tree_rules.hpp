@@ -335,4 +335,27 @@ inline constexpr Rule besim_class_ignored{
     .severity = Severity::warning,
     .docs = kRulesPage};
 
+inline constexpr Rule explicit_child_of_reactive_sequence{
+    .code = "BT036",
+    .name = "Explicit-form child of a ReactiveSequence",
+    .summary =
+        "A direct child of a ReactiveSequence written in the explicit form (<Action ID=\"a\"/>, "
+        "<Condition ID>, <Control ID>, <Decorator ID>): BehaviorTree.CPP 4.10's VerifyXML looks "
+        "the element name up as a node type and refuses the file (\"Unknown node type: "
+        "Action\"). The simulator accepts it.",
+    .fix = "Write the child in the compact form, <a/> (the fix does it).",
+    .severity = Severity::error,
+    .docs = kRulesPage};
+
+inline constexpr Rule several_async_sequences{
+    .code = "BT037",
+    .name = "Several AsyncSequence children of a ReactiveSequence",
+    .summary =
+        "A ReactiveSequence with two or more AsyncSequence children: BehaviorTree.CPP 4.10 "
+        "refuses to load the tree (\"A ReactiveSequence cannot have more than one async "
+        "child\"), and so does `simulate`.",
+    .fix = "Make all but one of them a plain <Sequence>, or group them under a <Sequence>.",
+    .severity = Severity::error,
+    .docs = kRulesPage};
+
 }  // namespace btcheck::verify::rules

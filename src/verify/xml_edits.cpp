@@ -1,0 +1,155 @@
+// element_at / edit_of: a small scanner over the text of a file that the reader has already
+// parsed (so the text is well-formed XML where it is used), to place fix edits exactly.
+#include "verify/xml_edits.hpp"
+
+namespace btcheck::verify::detail {
+namespace {
+
+bool is_space(char c) {
+  return c == ' ' || c == '\t' || c == '\n' || c == '\r';
+}
+
+bool is_name_char(char c) {
+  const auto u = static_cast<unsigned char>(c);
+  return u >= 0x80 || (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+         c == '_' || c == '-' || c == '.' || c == ':';
+}
+
+// Byte offset of a 1-based line and code-point column; npos when outside the text.
+std::size_t offset_of(std::string_view text, int line, int column) {
+  if (line < 1 || column < 1) return std::string_view::npos;
+  std::size_t i = 0;
+  for (int l = 1; l < line; ++l) {
+    i = text.find('\n', i);
+    if (i == std::string_view::npos) return i;
+    ++i;
+  }
+  for (int c = 1; c < column; ++c) {
+    if (i >= text.size() || text[i] == '\n') return std::string_view::npos;
+    ++i;
+    while (i < text.size() && (static_cast<unsigned char>(text[i]) & 0xC0) == 0x80)
+      ++i;
+  }
+  return i;
+}
+
+struct StartTag {
+  TextRange name;
+  std::optional<TextRange> id;
+  std::size_t end = 0;  // after `>`
+  bool self_closing = false;
+};
+
+// The start tag at `i` (text[i] == '<'), or nullopt when it is none.
+std::optional<StartTag> start_tag_at(std::string_view text, std::size_t i) {
+  if (i >= text.size() || text[i] != '<') return std::nullopt;
+  StartTag tag;
+  std::size_t k = i + 1;
+  tag.name.begin = k;
+  while (k < text.size() && is_name_char(text[k]))
+    ++k;
+  tag.name.end = k;
+  if (tag.name.end == tag.name.begin) return std::nullopt;
+  while (k < text.size()) {
+    const std::size_t space = k;
+    while (k < text.size() && is_space(text[k]))
+      ++k;
+    if (k >= text.size()) return std::nullopt;
+    if (text[k] == '>') {
+      tag.end = k + 1;
+      return tag;
+    }
+    if (text.substr(k, 2) == "/>") {
+      tag.end = k + 2;
+      tag.self_closing = true;
+      return tag;
+    }
+    const std::size_t name_begin = k;
+    while (k < text.size() && is_name_char(text[k]))
+      ++k;
+    if (k == name_begin) return std::nullopt;
+    const std::string_view attribute = text.substr(name_begin, k - name_begin);
+    while (k < text.size() && is_space(text[k]))
+      ++k;
+    if (k >= text.size() || text[k] != '=') return std::nullopt;
+    ++k;
+    while (k < text.size() && is_space(text[k]))
+      ++k;
+    if (k >= text.size() || (text[k] != '"' && text[k] != '\'')) return std::nullopt;
+    const std::size_t close = text.find(text[k], k + 1);
+    if (close == std::string_view::npos) return std::nullopt;
+    k = close + 1;
+    if (attribute == "ID") tag.id = TextRange{space, k};
+  }
+  return std::nullopt;
+}
+
+// Skips a comment, CDATA section, processing instruction or declaration at `i`; returns the
+// offset after it, or `i` when none starts there (npos when it is not closed).
+std::size_t skip_markup(std::string_view text, std::size_t i) {
+  struct Markup {
+    std::string_view open, close;
+  };
+  for (const Markup m :
+       {Markup{"<!--", "-->"}, Markup{"<![CDATA[", "]]>"}, Markup{"<?", "?>"}, Markup{"<!", ">"}}) {
+    if (text.substr(i, m.open.size()) != m.open) continue;
+    const std::size_t close = text.find(m.close, i + m.open.size());
+    return close == std::string_view::npos ? close : close + m.close.size();
+  }
+  return i;
+}
+
+}  // namespace
+
+std::optional<ElementText> element_at(std::string_view text, const SourceLocation& where) {
+  const std::size_t at = offset_of(text, where.line, where.column);
+  const std::optional<StartTag> start = start_tag_at(text, at);
+  if (!start) return std::nullopt;
+  ElementText out;
+  out.name = start->name;
+  out.id = start->id;
+  out.self_closing = start->self_closing;
+  if (out.self_closing) return out;
+  // The matching end tag: count the elements opened and closed after the start tag.
+  int depth = 1;
+  std::size_t i = start->end;
+  while ((i = text.find('<', i)) != std::string_view::npos) {
+    const std::size_t skipped = skip_markup(text, i);
+    if (skipped == std::string_view::npos) return std::nullopt;
+    if (skipped != i) {
+      i = skipped;
+      continue;
+    }
+    if (text.substr(i, 2) == "</") {
+      std::size_t k = i + 2;
+      while (k < text.size() && is_name_char(text[k]))
+        ++k;
+      if (--depth == 0) {
+        const TextRange name{i + 2, k};
+        const std::string_view opened =
+            text.substr(start->name.begin, start->name.end - start->name.begin);
+        if (text.substr(name.begin, name.end - name.begin) != opened) return std::nullopt;
+        out.end_tag = name;
+        return out;
+      }
+      i = k;
+      continue;
+    }
+    const std::optional<StartTag> nested = start_tag_at(text, i);
+    if (!nested) return std::nullopt;
+    if (!nested->self_closing) ++depth;
+    i = nested->end;
+  }
+  return std::nullopt;
+}
+
+TextEdit edit_of(std::string_view text, const std::string& file, TextRange range,
+                 std::string replacement) {
+  TextEdit edit;
+  edit.begin = location_of_offset(text, range.begin, file);
+  edit.end = location_of_offset(text, range.end, file);
+  edit.replacement = std::move(replacement);
+  return edit;
+}
+
+}  // namespace btcheck::verify::detail
