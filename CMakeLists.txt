@@ -120,7 +120,10 @@ file(GLOB BTCHECK_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tool
      ${CMAKE_CURRENT_SOURCE_DIR}/tools/cli/*.cpp)
 add_executable(btcheck ${BTCHECK_CLI_SOURCES})
 target_compile_options(btcheck PRIVATE ${BTCHECK_WARNINGS})
+# cpptoml (Debian's libcpptoml-dev, header-only) reads lint's configuration (tools/cli/lint_config.cpp).
+find_path(CPPTOML_INCLUDE_DIR cpptoml.h REQUIRED)
 target_include_directories(btcheck PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tools)
+target_include_directories(btcheck SYSTEM PRIVATE ${CPPTOML_INCLUDE_DIR})
 target_link_libraries(btcheck PRIVATE btcheck_lib CLI11::CLI11)
 
 if(BTCHECK_BUILD_TESTS)

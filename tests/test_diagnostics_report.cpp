@@ -109,7 +109,7 @@ TEST(DiagnosticsReport, JsonInRuffShape) {
     },
     "end_location": {
       "row": 1,
-      "column": 1
+      "column": 2
     },
     "fix": null,
     "help": null,
@@ -251,6 +251,21 @@ TEST(DiagnosticsReport, SarifRequiredFieldsAndRelativeUris) {
   EXPECT_EQ(results[1]["level"], "warning");
   EXPECT_EQ(results[1]["locations"][0]["physicalLocation"]["region"]["endColumn"], 2);
   EXPECT_EQ(results[3]["ruleIndex"], 3);
+  // A finding with a fix carries it as SARIF `fixes` (one artifactChange per file), with the
+  // same region as the JSON edit; findings without one have none.
+  EXPECT_FALSE(results[2].contains("fixes"));
+  const auto& fixes = results[3]["fixes"];
+  ASSERT_EQ(fixes.size(), 1u);
+  EXPECT_EQ(fixes[0]["description"]["text"], "Rename to `Sequence`");
+  ASSERT_EQ(fixes[0]["artifactChanges"].size(), 1u);
+  const auto& change = fixes[0]["artifactChanges"][0];
+  EXPECT_EQ(change["artifactLocation"]["uri"], "trees/a.xml");
+  EXPECT_EQ(change["artifactLocation"]["uriBaseId"], "%SRCROOT%");
+  ASSERT_EQ(change["replacements"].size(), 1u);
+  EXPECT_EQ(change["replacements"][0]["deletedRegion"],
+            nlohmann::json::parse(
+                R"({"startLine": 3, "startColumn": 6, "endLine": 3, "endColumn": 13})"));
+  EXPECT_EQ(change["replacements"][0]["insertedContent"]["text"], "Sequence");
 
   // No line: the whole file, without a region.
   const auto& no_line = results[4]["locations"][0]["physicalLocation"];

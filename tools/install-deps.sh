@@ -3,7 +3,7 @@
 # libclang-rt-14-dev (libFuzzer and the sanitizer runtimes; only recommended by clang) build the
 # fuzz targets (tools/fuzz-smoke.sh).
 set -euo pipefail
-packages=(build-essential cmake clang-format git nlohmann-json3-dev libtinyxml2-dev libcli11-dev libfmt-dev
+packages=(build-essential cmake clang-format git nlohmann-json3-dev libtinyxml2-dev libcli11-dev libfmt-dev libcpptoml-dev
           libboost-graph-dev googletest libgtest-dev libbenchmark-dev librapidcheck-dev
           libpython3.11-dev
           clang libclang-rt-14-dev)

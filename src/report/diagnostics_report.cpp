@@ -93,6 +93,15 @@ const SourceLocation& end_or_begin(const SourceLocation& begin, const SourceLoca
   return end.known() ? end : begin;
 }
 
+// Where a finding's span ends (exclusive), the same in JSON and SARIF: its end, or without one
+// the end of the single character at its begin (one column; unknown columns stay unknown).
+SourceLocation span_end(const Diagnostic& d) {
+  if (d.end.known()) return d.end;
+  SourceLocation end = d.begin;
+  if (end.column > 0) ++end.column;
+  return end;
+}
+
 // SARIF's levels are btcheck's severity names.
 std::string_view sarif_level(Severity s) {
   return to_string(s);
@@ -177,18 +186,45 @@ Json rule_json(const RuleInfo& rule) {
   return j;
 }
 
-Json region_json(const Diagnostic& d) {
+Json region_json(const SourceLocation& begin, const SourceLocation& end) {
   Json r;
-  r["startLine"] = d.begin.line;
-  if (d.begin.column > 0) r["startColumn"] = d.begin.column;
-  if (d.end.known()) {
-    r["endLine"] = d.end.line;
-    if (d.end.column > 0) r["endColumn"] = d.end.column;
-  } else if (d.begin.column > 0) {  // the single character at begin
-    r["endLine"] = d.begin.line;
-    r["endColumn"] = d.begin.column + 1;
+  r["startLine"] = begin.line;
+  if (begin.column > 0) r["startColumn"] = begin.column;
+  if (end.known()) {
+    r["endLine"] = end.line;
+    if (end.column > 0) r["endColumn"] = end.column;
   }
   return r;
+}
+
+Json artifact_location_json(std::string_view file, std::string_view base_dir) {
+  const ArtifactUri uri = artifact_uri(file, base_dir);
+  Json artifact;
+  artifact["uri"] = uri.uri;
+  if (uri.relative) artifact["uriBaseId"] = "%SRCROOT%";
+  return artifact;
+}
+
+// SARIF's `fixes` of a finding: one fix, its edits grouped by file (artifactChanges), each a
+// replacement of a region (empty for an insertion) by the edit's text.
+Json sarif_fixes(const Fix& fix, std::string_view base_dir) {
+  std::map<std::string, Json> replacements;  // by file, in file order
+  for (const TextEdit& e : fix.edits) {
+    Json replacement;
+    replacement["deletedRegion"] = region_json(e.begin, end_or_begin(e.begin, e.end));
+    replacement["insertedContent"] = {{"text", e.replacement}};
+    Json& list = replacements[e.begin.file];
+    if (list.is_null()) list = Json::array();
+    list.push_back(std::move(replacement));
+  }
+  Json changes = Json::array();
+  for (auto& [file, list] : replacements)
+    changes.push_back(
+        {{"artifactLocation", artifact_location_json(file, base_dir)}, {"replacements", list}});
+  Json one;
+  one["description"] = {{"text", fix.message}};
+  one["artifactChanges"] = std::move(changes);
+  return Json::array({std::move(one)});
 }
 
 }  // namespace
@@ -239,7 +275,7 @@ nlohmann::ordered_json diagnostics_json(const std::vector<Diagnostic>& findings)
     j["severity"] = to_string(d.severity);
     j["filename"] = d.begin.file;
     j["location"] = position_json(d.begin);
-    j["end_location"] = position_json(end_or_begin(d.begin, d.end));
+    j["end_location"] = position_json(span_end(d));
     if (d.fix) {
       Json edits = Json::array();
       for (const TextEdit& e : d.fix->edits) {
@@ -301,16 +337,14 @@ nlohmann::ordered_json diagnostics_sarif(const std::vector<Diagnostic>& findings
     r["message"] = {{"text", d.help.empty() ? d.message : d.message + "\nhelp: " + d.help}};
     Json locations = Json::array();
     if (!d.begin.file.empty()) {
-      const ArtifactUri uri = artifact_uri(d.begin.file, base_dir);
-      Json artifact;
-      artifact["uri"] = uri.uri;
-      if (uri.relative) artifact["uriBaseId"] = "%SRCROOT%";
       Json physical;
-      physical["artifactLocation"] = std::move(artifact);
-      if (d.begin.known()) physical["region"] = region_json(d);
+      physical["artifactLocation"] = artifact_location_json(d.begin.file, base_dir);
+      if (d.begin.known()) physical["region"] = region_json(d.begin, span_end(d));
       locations.push_back({{"physicalLocation", std::move(physical)}});
     }
     r["locations"] = std::move(locations);
+    // Every fix btcheck attaches is safe (docs/ci.md): code scanning may offer it.
+    if (d.fix && !d.fix->edits.empty()) r["fixes"] = sarif_fixes(*d.fix, base_dir);
     if (d.in_code) {
       Json properties;
       properties["codeRow"] = d.in_code->line;

@@ -2,6 +2,8 @@
 // parsed (so the text is well-formed XML where it is used), to place fix edits exactly.
 #include "verify/xml_edits.hpp"
 
+#include "btcheck/diagnostics/selection.hpp"
+
 namespace btcheck::verify::detail {
 namespace {
 
@@ -13,24 +15,6 @@ bool is_name_char(char c) {
   const auto u = static_cast<unsigned char>(c);
   return u >= 0x80 || (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
          c == '_' || c == '-' || c == '.' || c == ':';
-}
-
-// Byte offset of a 1-based line and code-point column; npos when outside the text.
-std::size_t offset_of(std::string_view text, int line, int column) {
-  if (line < 1 || column < 1) return std::string_view::npos;
-  std::size_t i = 0;
-  for (int l = 1; l < line; ++l) {
-    i = text.find('\n', i);
-    if (i == std::string_view::npos) return i;
-    ++i;
-  }
-  for (int c = 1; c < column; ++c) {
-    if (i >= text.size() || text[i] == '\n') return std::string_view::npos;
-    ++i;
-    while (i < text.size() && (static_cast<unsigned char>(text[i]) & 0xC0) == 0x80)
-      ++i;
-  }
-  return i;
 }
 
 struct StartTag {
@@ -102,7 +86,7 @@ std::size_t skip_markup(std::string_view text, std::size_t i) {
 }  // namespace
 
 std::optional<ElementText> element_at(std::string_view text, const SourceLocation& where) {
-  const std::size_t at = offset_of(text, where.line, where.column);
+  const std::size_t at = offset_of_position(text, where.line, where.column);
   const std::optional<StartTag> start = start_tag_at(text, at);
   if (!start) return std::nullopt;
   ElementText out;

@@ -19,16 +19,20 @@
 #include "btcheck/codebt/response.hpp"
 #include "btcheck/diagnostics/answer_format.hpp"
 #include "btcheck/diagnostics/diagnostics.hpp"
+#include "btcheck/diagnostics/files.hpp"
+#include "btcheck/diagnostics/selection.hpp"
 #include "btcheck/domain/domain.hpp"
 #include "btcheck/domain/load.hpp"
 #include "btcheck/report/diagnostics_report.hpp"
 #include "btcheck/report/findings_formats.hpp"
 #include "btcheck/sim/compiled_tree.hpp"
+#include "btcheck/tree/tree.hpp"
 #include "btcheck/verify/verify.hpp"
 #include "btcheck/version.hpp"
 #include "cli/cli.hpp"
 #include "cli/code_input.hpp"
 #include "cli/domain_input.hpp"
+#include "cli/lint_config.hpp"
 #include "cli/output.hpp"
 
 namespace btcheck::cli {
@@ -39,10 +43,15 @@ namespace fs = std::filesystem;
 struct LintArgs {
   std::vector<std::string> files;
   std::string domain;
-  std::string model;
+  std::vector<std::string> models;
   std::string task;
   std::string format = "text";
-  std::string fail_on = "error";
+  std::string fail_on;  // "" when not given: the configuration's, else "error"
+  bool fail_on_verdict = false;
+  std::vector<std::string> select, ignore, exclude;
+  std::string config;
+  bool no_config = false;
+  bool fix = false;
   std::string output;
   int max_depth = 32;
   std::vector<std::string> include_roots;
@@ -63,6 +72,13 @@ struct LintedFile {
   std::vector<Diagnostic> findings;
   report::SourceMap sources;
 };
+
+std::string extension_of(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
 
 bool has_glob_characters(std::string_view s) {
   return s.find_first_of("*?[") != std::string_view::npos;
@@ -105,9 +121,30 @@ std::vector<std::string> expand_glob(const std::string& pattern) {
   return out;
 }
 
+// Whether `path` or a folder it is in matches the --exclude glob `pattern` (`*` also matches
+// `/`, so `build/**` and `**/old/*.xml` work); a pattern without a slash also matches a name.
+bool excluded_by(const std::string& pattern, const std::string& path) {
+  // Both absolute: a configuration's globs are written from its folder, the files as given.
+  std::error_code ec;
+  const std::string normal = fs::absolute(path, ec).lexically_normal().generic_string();
+  const bool anywhere = pattern.find('/') == std::string::npos || pattern.starts_with("**/");
+  const std::string glob =
+      anywhere ? pattern : fs::absolute(pattern, ec).lexically_normal().generic_string();
+  for (fs::path p = normal; !p.empty() && p != p.root_path(); p = p.parent_path()) {
+    if (fnmatch(glob.c_str(), p.generic_string().c_str(), 0) == 0) return true;
+    if (glob.find('/') == std::string::npos &&
+        fnmatch(glob.c_str(), p.filename().string().c_str(), 0) == 0)
+      return true;
+    if (!p.has_parent_path()) break;
+  }
+  return false;
+}
+
 // The files named on the command line, globs expanded, each once, in argument order (a glob's
-// matches sorted). A name that matches nothing is an InputError.
-std::vector<std::string> expand_arguments(const std::vector<std::string>& arguments) {
+// matches sorted, less those --exclude names; a file named as such is never excluded). A name
+// that matches nothing is an InputError.
+std::vector<std::string> expand_arguments(const std::vector<std::string>& arguments,
+                                          const std::vector<std::string>& exclude) {
   std::vector<std::string> out;
   std::set<std::string> seen;
   for (const std::string& argument : arguments) {
@@ -119,6 +156,10 @@ std::vector<std::string> expand_arguments(const std::vector<std::string>& argume
       if (names.empty())
         throw InputError({argument, 0, 0}, "no file matches `" + argument + "`",
                          "quote-free globs are expanded by the shell; check the pattern");
+      std::erase_if(names, [&](const std::string& name) {
+        return std::any_of(exclude.begin(), exclude.end(),
+                           [&](const std::string& glob) { return excluded_by(glob, name); });
+      });
     }
     for (std::string& name : names)
       if (seen.insert(name).second) out.push_back(std::move(name));
@@ -126,11 +167,16 @@ std::vector<std::string> expand_arguments(const std::vector<std::string>& argume
   return out;
 }
 
-std::string extension_of(const std::string& path) {
-  std::string ext = fs::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext;
+// A file of node models and no tree (Nav2's nav2_tree_nodes.xml) among the files: it is used as
+// a --model, not linted (it would be BT009, "no tree").
+bool is_model_file(const std::string& path) {
+  if (extension_of(path) != ".xml") return false;
+  try {
+    const tree::TreeDocument document = tree::load_tree_file(path);
+    return document.trees.empty() && !document.models.empty();
+  } catch (const InputError&) {
+    return false;  // linted, and reported as what it is
+  }
 }
 
 // Code-BT code (.py) or an LLM response holding it (.json, .md, ...), with the earlier rounds.
@@ -182,7 +228,12 @@ LintContext load_context(const LintArgs& args) {
     sim::check_api_names_against_node_kinds(*context.domain, sim::NodeKindRegistry::builtin());
     context.tree_options.domain = &*context.domain;
   }
-  if (!args.model.empty()) context.tree_options.models = verify::load_node_models(args.model);
+  for (const std::string& model : args.models) {
+    std::vector<tree::NodeModel> models = verify::load_node_models(model);
+    context.tree_options.models.insert(context.tree_options.models.end(),
+                                       std::make_move_iterator(models.begin()),
+                                       std::make_move_iterator(models.end()));
+  }
   context.tree_options.max_depth = args.max_depth;
   context.tree_options.include_roots = args.include_roots;
   return context;
@@ -252,8 +303,116 @@ std::vector<std::string> findings_format_names() {
   return names;
 }
 
-int run_lint(const LintArgs& args) {
-  const std::vector<std::string> files = expand_arguments(args.files);
+std::vector<std::string> rule_codes() {
+  std::vector<std::string> codes;
+  for (const RuleInfo& rule : rules_of_run())
+    codes.push_back(rule.id);
+  return codes;
+}
+
+// The command line over the configuration file (docs/ci.md): lists given on the command line
+// replace the file's, models and excludes add up.
+LintArgs with_config(LintArgs args) {
+  std::optional<std::string> path;
+  if (!args.config.empty()) {
+    path = args.config;
+  } else if (!args.no_config) {
+    // Found from the first file's folder (a glob's fixed part for a pattern).
+    std::string start = args.files.empty() ? std::string(".") : args.files.front();
+    const std::size_t wild = start.find_first_of("*?[");
+    if (wild != std::string::npos) start.erase(wild);
+    std::error_code ec;
+    fs::path folder = start.empty() ? fs::path(".") : fs::path(start);
+    if (!fs::is_directory(folder, ec)) folder = folder.parent_path();
+    path = find_lint_config(folder.empty() ? "." : folder.string());
+  }
+  if (!path) {
+    if (args.fail_on.empty()) args.fail_on = "error";
+    return args;
+  }
+  const LintConfig config = read_lint_config(*path);
+  if (args.select.empty()) args.select = config.select;
+  if (args.ignore.empty()) args.ignore = config.ignore;
+  args.exclude.insert(args.exclude.begin(), config.exclude.begin(), config.exclude.end());
+  args.models.insert(args.models.begin(), config.models.begin(), config.models.end());
+  if (args.fail_on.empty()) args.fail_on = config.fail_on.value_or("error");
+  if (!args.fail_on_verdict) args.fail_on_verdict = config.fail_on_verdict.value_or(false);
+  return args;
+}
+
+// Every finding of the run, selected (--select, --ignore) and without the suppressed ones.
+struct LintRun {
+  std::vector<Diagnostic> findings;
+  report::SourceMap sources;
+  std::size_t suppressed = 0;
+};
+
+LintRun lint_files(const LintArgs& args, const LintContext& context,
+                   const std::vector<std::string>& files) {
+  LintRun run;
+  // Feedback is for the author of the trees, who cannot change the --domain file.
+  if (context.domain && args.format != "feedback")
+    add_domain_notices(*context.domain, run.findings, run.sources);
+  for (const std::string& file : files) {
+    LintedFile linted = lint_one_file(file, context);
+    run.findings.insert(run.findings.end(), std::make_move_iterator(linted.findings.begin()),
+                        std::make_move_iterator(linted.findings.end()));
+    run.sources.merge(linted.sources);
+  }
+  const RuleSelection selection{args.select, args.ignore};
+  std::erase_if(run.findings, [&](const Diagnostic& d) { return !selection.reports(d.rule_id); });
+  run.suppressed = drop_suppressed(run.findings, run.sources);
+  return run;
+}
+
+// The rules whose findings mean the file was not read: --fix never writes over such a file.
+bool unparsed_file_rule(std::string_view code) {
+  return code == "BT001" || code == "CB001" || code == "CB100";
+}
+
+// --fix: makes the fixes of the findings in the linted files, each file written atomically
+// (never a half-written file) and only when it was read in full; returns the fixes made.
+std::size_t apply_lint_fixes(const LintRun& run, const std::vector<std::string>& files) {
+  std::size_t total = 0;
+  for (const std::string& file : files) {
+    std::vector<const Fix*> fixes;
+    bool unparsed = false;
+    for (const Diagnostic& d : run.findings) {
+      if (d.begin.file != file) continue;
+      unparsed = unparsed || unparsed_file_rule(d.rule_id);
+      if (d.fix && !d.in_code) fixes.push_back(&*d.fix);
+    }
+    const auto text = run.sources.find(file);
+    if (unparsed || fixes.empty() || text == run.sources.end()) continue;
+    std::size_t applied = 0;
+    const std::string fixed = apply_fixes(text->second, file, fixes, &applied);
+    if (applied == 0 || fixed == text->second) continue;
+    AtomicOutputFile out(file);
+    out.write(fixed);
+    out.commit();
+    std::cerr << "btcheck: " << file << ": " << applied << (applied == 1 ? " fix" : " fixes")
+              << " made\n";
+    total += applied;
+  }
+  return total;
+}
+
+// --fail-on-verdict: a verdict other than good (BT031 above a note), or none (BT030).
+bool verdict_fails(const std::vector<Diagnostic>& findings) {
+  return std::any_of(findings.begin(), findings.end(), [](const Diagnostic& d) {
+    return (d.rule_id == "BT031" && d.severity >= Severity::warning) || d.rule_id == "BT030";
+  });
+}
+
+int run_lint(const LintArgs& given) {
+  const LintArgs args = with_config(given);
+  if (args.fail_on_verdict && args.task.empty())
+    throw InputError({"--fail-on-verdict", 0, 0}, "--fail-on-verdict needs --task",
+                     "the verdict is the simulator's, over the task's initial states");
+  const std::vector<std::string> codes = rule_codes();
+  check_selectors(args.select, codes, "--select");
+  check_selectors(args.ignore, codes, "--ignore");
+  std::vector<std::string> files = expand_arguments(args.files, args.exclude);
   // Every file must exist before any is linted: a typo in a CI job is exit 2, not a report.
   for (const std::string& file : files) {
     std::error_code ec;
@@ -265,30 +424,33 @@ int run_lint(const LintArgs& args) {
                                          "as `" +
                                          file + "/**/*.xml`");
   }
-  const LintContext context = load_context(args);
-  std::vector<Diagnostic> findings;
-  report::SourceMap sources;
-  // Feedback is for the author of the trees, who cannot change the --domain file.
-  if (context.domain && args.format != "feedback")
-    add_domain_notices(*context.domain, findings, sources);
-  for (const std::string& file : files) {
-    LintedFile linted = lint_one_file(file, context);
-    findings.insert(findings.end(), std::make_move_iterator(linted.findings.begin()),
-                    std::make_move_iterator(linted.findings.end()));
-    sources.merge(linted.sources);
-  }
+  LintArgs effective = args;
+  std::erase_if(files, [&](const std::string& file) {
+    if (!is_model_file(file)) return false;
+    effective.models.push_back(file);
+    return true;
+  });
+  if (files.empty())
+    throw InputError({args.files.front(), 0, 0},
+                     "nothing to lint: every file given holds only node models",
+                     "give the tree files too; model files are used as --model");
+  const LintContext context = load_context(effective);
+  LintRun run = lint_files(effective, context, files);
+  if (args.fix && apply_lint_fixes(run, files) > 0) run = lint_files(effective, context, files);
   RunInputs inputs;
   inputs.add(files);
-  for (const std::string& path : {args.domain, args.task, args.model, args.code.session})
+  for (const std::string& path : {args.domain, args.task, args.code.session})
     inputs.add(path);
+  inputs.add(effective.models);
   inputs.add(args.code.context);
-  for (const auto& [file, text] : sources)
+  for (const auto& [file, text] : run.sources)
     inputs.add(file);
   if (context.domain) inputs.add(*context.domain);
   if (context.task) inputs.add(*context.task);
-  write_result(args.output, rendered(args, files, findings, sources), inputs);
-  return report::exit_code_for(findings, severity_named(args.fail_on)) == 0 ? kExitGood
-                                                                            : kExitNotGood;
+  write_result(args.output, rendered(args, files, run.findings, run.sources), inputs);
+  const bool fails = report::exit_code_for(run.findings, severity_named(args.fail_on)) != 0 ||
+                     (args.fail_on_verdict && verdict_fails(run.findings));
+  return fails ? kExitNotGood : kExitGood;
 }
 
 }  // namespace
@@ -301,14 +463,33 @@ Command add_lint_command(CLI::App& app) {
                    "tree files (.xml), Code-BT code (.py) or LLM responses (.json), or globs")
       ->required();
   lint->add_option("--domain,-d", args->domain, "domain (.json or .pddl): leaves must be its APIs");
-  lint->add_option("--model,-m", args->model,
-                   "a file with a <TreeNodesModel> (e.g. nav2_tree_nodes.xml)");
+  lint->add_option("--model,-m", args->models,
+                   "a file with a <TreeNodesModel> (e.g. nav2_tree_nodes.xml); repeatable")
+      ->allow_extra_args(false);
   lint->add_option("--task,-t", args->task,
                    "task (.json or .pddl, needs --domain): objects exist; simulation checks");
   lint->add_option("--format,-f", args->format, "output format")
       ->check(CLI::IsMember(findings_format_names()));
-  lint->add_option("--fail-on", args->fail_on, "lowest severity that makes the exit code 1")
+  lint->add_option("--fail-on", args->fail_on,
+                   "lowest severity that makes the exit code 1 (default: error)")
       ->check(CLI::IsMember({"error", "warning", "note"}));
+  lint->add_flag("--fail-on-verdict", args->fail_on_verdict,
+                 "with --task: exit 1 when the simulated verdict is not good");
+  lint->add_option("--select", args->select,
+                   "report only these rules: codes or prefixes (BT018, BT0, CB), comma-separated")
+      ->delimiter(',')
+      ->allow_extra_args(false);
+  lint->add_option("--ignore", args->ignore, "do not report these rules: codes or prefixes")
+      ->delimiter(',')
+      ->allow_extra_args(false);
+  lint->add_option("--exclude", args->exclude,
+                   "leave out the files a glob matches that this glob matches; repeatable")
+      ->allow_extra_args(false);
+  lint->add_flag("--fix", args->fix, "make the safe fixes in the files (atomically), then report");
+  lint->add_option("--config", args->config,
+                   "the configuration file (default: the nearest btcheck.toml or pyproject.toml "
+                   "with [tool.btcheck] at or above the first file)");
+  lint->add_flag("--no-config", args->no_config, "read no configuration file");
   lint->add_option("--output,-o", args->output, "write the report to this file, not stdout");
   add_include_root_option(*lint, args->include_roots);
   lint->add_option("--max-depth", args->max_depth, "nesting depth over which BT022 is reported")
