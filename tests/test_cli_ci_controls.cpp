@@ -143,9 +143,11 @@ TEST(CliCiControls, ConfigurationIsFoundUpwardFromTheLintedFile) {
   write(dir / "trees" / "pyproject.toml", "[tool.btcheck]\nignore = [\"BT019\"]\nfial-on = 1\n");
   const auto typo = run_cli({"lint", t});
   EXPECT_EQ(typo.exit_code, 2);
-  EXPECT_EQ(typo.err, (dir / "trees" / "pyproject.toml").string() +
-                          ":3: error: unknown setting `fial-on`; did you mean `fail-on`? "
-                          "(settings: select, ignore, exclude, model, fail-on, fail-on-verdict)\n");
+  EXPECT_EQ(
+      typo.err,
+      (dir / "trees" / "pyproject.toml").string() +
+          ":3: error: unknown setting `fial-on`; did you mean `fail-on`? "
+          "(settings: select, ignore, exclude, model, fail-on, fail-on-verdict, blackboard)\n");
   write(dir / "trees" / "pyproject.toml", "[tool.btcheck]\nselect = [\"BT019\"\n");
   const auto broken = run_cli({"lint", t});
   EXPECT_EQ(broken.exit_code, 2);
@@ -369,6 +371,88 @@ TEST(CliCiControls, SarifWithFixesHasEveryPropertySarif210Requires) {
     }
   }
   EXPECT_EQ(fixes, 2);  // BT036's two findings; BT002_bad's SequenceStar and BT005 have none
+}
+
+}  // namespace
+
+namespace {
+
+const std::string kNav2Entries =
+    "goal,goals,path,route_path,tracking_feedback,selected_planner,selected_controller";
+
+TEST(CliBlackboardChecks, StockNav2IsCleanOnceTheApplicationsEntriesAreDeclared) {
+  const std::string trees = kNav2 + "/nav2_bt_navigator/**/*.xml";
+  const std::string model = kNav2 + "/nav2_behavior_tree/nav2_tree_nodes.xml";
+  // Without declarations BT018 warns on the intended pattern ({path} read before it is computed).
+  const auto undeclared =
+      run_cli({"lint", trees, "-m", model, "--fail-on", "warning", "--no-config"});
+  EXPECT_EQ(undeclared.exit_code, 1);
+  EXPECT_NE(undeclared.out.find("warning[BT018]"), std::string::npos);
+  const auto declared = run_cli({"lint", trees, "-m", model, "--fail-on", "warning", "--blackboard",
+                                 kNav2Entries, "--no-config"});
+  EXPECT_EQ(declared.exit_code, 0) << declared.out;
+  EXPECT_EQ(declared.out, "0 errors, 0 warnings\n");
+}
+
+TEST(CliBlackboardChecks, ATypoOfAnEntryIsAnErrorWithDidYouMeanOnceEntriesAreDeclared) {
+  const fs::path dir = fresh_folder("typo");
+  std::string tree =
+      slurp(kNav2 + "/nav2_bt_navigator/behavior_trees/navigate_w_replanning_time.xml");
+  const std::size_t at = tree.find("goal=\"{goal}\"");
+  ASSERT_NE(at, std::string::npos);
+  tree.replace(at, 13, "goal=\"{goa1}\"");
+  write(dir / "t.xml", tree);
+  const std::string model = kNav2 + "/nav2_behavior_tree/nav2_tree_nodes.xml";
+  const auto run = run_cli({"lint", (dir / "t.xml").string(), "-m", model, "--blackboard",
+                            kNav2Entries, "--format", "json", "--no-config"});
+  EXPECT_EQ(run.exit_code, 1);
+  const auto findings = nlohmann::json::parse(run.out);
+  ASSERT_EQ(findings.size(), 1u) << run.out;
+  EXPECT_EQ(findings[0].at("code"), "BT038");
+  EXPECT_EQ(findings[0].at("severity"), "error");
+  EXPECT_EQ(findings[0].at("message"),
+            "`ComputePathToPose` reads the blackboard entry `{goa1}`, which nothing writes: no "
+            "node of the tree, and it is not among the entries the application sets; did you "
+            "mean `{goal}`?");
+  // The same entries from the configuration file.
+  write(dir / "btcheck.toml", "blackboard = [\"goal\", \"path\"]\nmodel = [\"" +
+                                  fs::absolute(model).lexically_normal().string() + "\"]\n");
+  const auto configured = run_cli({"lint", (dir / "t.xml").string(), "--format", "json"});
+  EXPECT_NE(configured.out.find("did you mean `{goal}`?"), std::string::npos) << configured.out;
+}
+
+TEST(CliBlackboardChecks, ModelsGiveRequiredPortsAndChildCounts) {
+  const fs::path dir = fresh_folder("model_counts");
+  write(dir / "nodes.xml", R"(<root BTCPP_format="4"><TreeNodesModel>
+  <Control ID="RecoveryNode" children="2"><input_port name="number_of_retries" default="1"/>
+  </Control>
+  <Action ID="Spin"><input_port name="spin_dist" required="true"/><input_port name="server_name"/>
+  </Action>
+</TreeNodesModel></root>)");
+  write(dir / "t.xml", R"(<root BTCPP_format="4"><BehaviorTree ID="Main">
+  <RecoveryNode>
+    <Spin spin_dist="1.57"/>
+    <Spin/>
+    <Spin spin_dist="3"/>
+  </RecoveryNode></BehaviorTree></root>)");
+  const auto run = run_cli({"lint", (dir / "t.xml").string(), "-m", (dir / "nodes.xml").string(),
+                            "--format", "json", "--no-config"});
+  EXPECT_EQ(codes_and_lines(run.out), "BT003@2 BT004@4") << run.out;
+  const auto findings = nlohmann::json::parse(run.out);
+  EXPECT_EQ(findings[0].at("message"),
+            "`RecoveryNode` is a control and takes exactly 2 children, has 3");
+  EXPECT_EQ(findings[1].at("message"),
+            "`Spin` needs the port `spin_dist` (required by its model, " +
+                (dir / "nodes.xml").string() + ":4:3)");
+  // A `children` that is no count makes the model file unusable: exit 2 with its place.
+  write(dir / "bad.xml", R"(<root BTCPP_format="4"><TreeNodesModel>
+  <Control ID="Bad" children="3..1"/></TreeNodesModel></root>)");
+  const auto bad =
+      run_cli({"lint", (dir / "t.xml").string(), "-m", (dir / "bad.xml").string(), "--no-config"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_EQ(bad.err, (dir / "bad.xml").string() +
+                         ":2:21: error: `children` of node model `Bad` must be a count (\"2\"), "
+                         "a range (\"1..3\") or a lower bound (\"2..\"), got `3..1`\n");
 }
 
 }  // namespace

@@ -555,6 +555,34 @@ CategoryTag explicit_category(std::string_view tag) {
   return CategoryTag::none;
 }
 
+// A node model's `children` (btcheck's extension): "2", "1..3" or "2.." into the model's
+// min/max; false when it is none of these.
+bool parse_child_counts(std::string_view text, NodeModel& model) {
+  auto number = [](std::string_view digits, int* out) {
+    if (digits.empty() || digits.size() > 6) return false;
+    int value = 0;
+    for (const char c : digits) {
+      if (c < '0' || c > '9') return false;
+      value = value * 10 + (c - '0');
+    }
+    *out = value;
+    return true;
+  };
+  const std::size_t dots = text.find("..");
+  int low = 0, high = -1;
+  if (dots == std::string_view::npos) {
+    if (!number(text, &low)) return false;
+    high = low;
+  } else {
+    if (!number(text.substr(0, dots), &low)) return false;
+    const std::string_view rest = text.substr(dots + 2);
+    if (!rest.empty() && (!number(rest, &high) || high < low)) return false;
+  }
+  model.min_children = low;
+  model.max_children = high;
+  return true;
+}
+
 std::string attribute_or_empty(const XMLElement* e, const char* name) {
   const char* value = e->Attribute(name);
   return value != nullptr ? value : "";
@@ -813,6 +841,12 @@ class Loader {
       }
       model.id = m->Attribute("ID");
       if (model.id.empty()) continue;  // Groot's placeholder for a node not yet named
+      if (const char* children = m->Attribute("children"))
+        if (!parse_child_counts(children, model)) {
+          problem(ReadProblem::Kind::structure, file.where(m, attribute_index(m, "children")),
+                  "`children` of node model " + ticked(model.id) + " must be a count (\"2\"), " +
+                      "a range (\"1..3\") or a lower bound (\"2..\"), got " + ticked(children));
+        }
       for (const XMLElement* p = m->FirstChildElement(); p != nullptr;
            p = p->NextSiblingElement()) {
         const std::string_view ptag = p->Name();
@@ -842,6 +876,14 @@ class Loader {
         if (const char* def = p->Attribute("default")) {
           port.default_value = def;
           port.has_default = true;
+        }
+        if (const char* required = p->Attribute("required")) {
+          const std::optional<bool> value = parse_btcpp_bool(required);
+          if (!value)
+            problem(ReadProblem::Kind::structure, file.where(p, attribute_index(p, "required")),
+                    "`required` of port " + ticked(port.name) + " must be true or false, got " +
+                        ticked(required));
+          port.required = value.value_or(false);
         }
         port.description = trimmed(p->GetText() != nullptr ? p->GetText() : "");
         if (port.description.empty()) port.description = attribute_or_empty(p, "description");

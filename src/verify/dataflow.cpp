@@ -121,6 +121,41 @@ class Flow {
   const TreeLintContext& c_;
 };
 
+// `{@key}` is the root blackboard's `key` (BT.CPP 4): declared when `key` is.
+bool is_declared(const std::set<std::string>& declared, const std::string& key) {
+  return declared.count(key) != 0 || (key.starts_with('@') && declared.count(key.substr(1)) != 0);
+}
+
+// BT038: an entry read that no node writes and the application is not known to set. With
+// entries declared (--blackboard, the task) the application's are known, so it is an error;
+// without, the application may set any entry, so only a likely typo (a did-you-mean over the
+// entries written) is reported, as a warning.
+void report_never_written(TreeLintContext& context, const Access& a,
+                          const std::set<std::string>& declared,
+                          const std::set<std::string>& written_anywhere) {
+  std::vector<std::string> known(declared.begin(), declared.end());
+  known.insert(known.end(), written_anywhere.begin(), written_anywhere.end());
+  for (std::string& name : known)
+    name = "{" + name + "}";
+  // Without declared entries only a one-off typo of an entry written is worth a finding.
+  const std::optional<std::string> typo = one_off_name("{" + a.key + "}", known);
+  if (declared.empty() && !typo) return;
+  const std::string hint =
+      typo ? "; did you mean " + ticked(*typo) + "?" : did_you_mean("{" + a.key + "}", known);
+  const SourceLocation where = a.port->where.known() ? a.port->where : a.node->where;
+  context.add(rules::never_written, declared.empty() ? Severity::warning : Severity::error, where,
+              fmt::format("{} reads the blackboard entry {}, which nothing writes: no node of the "
+                          "tree, and {}{}",
+                          ticked(a.node->type), ticked("{" + a.key + "}"),
+                          declared.empty() ? "no entry is declared as set by the application"
+                                           : "it is not among the entries the application sets",
+                          hint),
+              declared.empty()
+                  ? "correct the name, or declare the entries the application sets (--blackboard)"
+                  : "correct the name, or add it to the entries the application sets "
+                    "(--blackboard, `blackboard` in btcheck.toml, the task's blackboard)");
+}
+
 }  // namespace
 
 void check_blackboard_flow(TreeLintContext& context) {
@@ -132,16 +167,24 @@ void check_blackboard_flow(TreeLintContext& context) {
   std::set<std::string> written_anywhere;
   for (const Access& a : flow.accesses)
     if (a.write) written_anywhere.insert(a.key);
-  std::set<std::string> written, reported;
+  // What the application sets before the first tick: --blackboard and the task's blackboard.
+  std::set<std::string> declared(context.options().blackboard.begin(),
+                                 context.options().blackboard.end());
   if (const domain::Task* task = context.options().task)
     for (const auto& [key, value] : task->blackboard)
-      written.insert(key);
+      declared.insert(key);
+  std::set<std::string> written = declared, reported;
   for (const Access& a : flow.accesses) {
     if (a.write) {
       written.insert(a.key);
       continue;
     }
-    if (written.count(a.key) != 0 || written_anywhere.count(a.key) == 0) continue;
+    if (written.count(a.key) != 0 || is_declared(declared, a.key)) continue;
+    if (written_anywhere.count(a.key) == 0) {
+      if (reported.insert(a.key).second)
+        report_never_written(context, a, declared, written_anywhere);
+      continue;
+    }
     // A node that reads and writes the same entry updates it in place (Nav2's RemovePassedGoals
     // on {goals}): the entry comes from outside the tree.
     const bool updates_in_place =

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -67,6 +68,14 @@ void check_xml_wellformed(std::string_view text, const std::string& file,
 inline std::string ticked(std::string_view text) {
   return '`' + std::string(text) + '`';
 }
+
+// The one name of `candidates` that `name` is a one-off typo of: the only one that differs
+// from it in case alone, or else the only one a single edit away; nullopt otherwise (and when
+// `name` is itself a candidate). A fix, or a finding that only a typo justifies, needs that.
+std::optional<std::string> one_off_name(std::string_view name,
+                                        const std::vector<std::string>& candidates);
+// Equal but for ASCII case.
+bool lowered_equal(std::string_view a, std::string_view b);
 
 // "{key}" -> "key" (also "{=}" -> "="); "" when `value` is not a blackboard reference.
 std::string blackboard_key_of(std::string_view value);

@@ -257,45 +257,6 @@ class NodeChecks {
     if (tagged) check_child_count(node, *tagged, nullptr);
   }
 
-  // The one name `name` is a one-off typo of: the only candidate that differs from it in case
-  // alone, or else the only one a single edit away. A fix is safe only then.
-  static std::optional<std::string> one_off_name(std::string_view name,
-                                                 const std::vector<std::string>& candidates) {
-    std::vector<std::string> same_case, one_edit;
-    for (const std::string& candidate : candidates) {
-      if (candidate == name) return std::nullopt;
-      if (lowered_equal(candidate, name))
-        same_case.push_back(candidate);
-      else if (one_edit_apart(candidate, name))
-        one_edit.push_back(candidate);
-    }
-    std::sort(same_case.begin(), same_case.end());
-    same_case.erase(std::unique(same_case.begin(), same_case.end()), same_case.end());
-    std::sort(one_edit.begin(), one_edit.end());
-    one_edit.erase(std::unique(one_edit.begin(), one_edit.end()), one_edit.end());
-    if (same_case.size() == 1) return same_case.front();
-    if (same_case.empty() && one_edit.size() == 1) return one_edit.front();
-    return std::nullopt;
-  }
-
-  // One character inserted, deleted or replaced (case-sensitively).
-  static bool one_edit_apart(std::string_view a, std::string_view b) {
-    if (a.size() < b.size()) std::swap(a, b);
-    if (a.size() - b.size() > 1) return false;
-    std::size_t i = 0;
-    while (i < b.size() && a[i] == b[i])
-      ++i;
-    if (a.size() == b.size()) return a.substr(i + 1) == b.substr(std::min(i + 1, b.size()));
-    return a.substr(i + 1) == b.substr(i);
-  }
-
-  static bool lowered_equal(std::string_view a, std::string_view b) {
-    return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
-             return std::tolower(static_cast<unsigned char>(x)) ==
-                    std::tolower(static_cast<unsigned char>(y));
-           });
-  }
-
   void check_category(const Node& node, const ResolvedNode& r) {
     const auto tagged = class_of_tag(node.category);
     const auto real = class_of(r);
@@ -311,15 +272,22 @@ class NodeChecks {
     if (r.builtin) {
       check_child_count(node, r.builtin->category, r.builtin);
     } else if (const auto cls = class_of(r)) {
-      check_child_count(node, *cls, nullptr);
+      check_child_count(node, *cls, nullptr,
+                        r.action || r.condition || r.predicate ? nullptr : r.model);
     }
   }
 
-  void check_child_count(const Node& node, NodeCategory cls, const NodeKind* builtin) {
+  // The counts a built-in's declaration gives, or a node model's `children` (btcheck's
+  // extension), or those of the category.
+  void check_child_count(const Node& node, NodeCategory cls, const NodeKind* builtin,
+                         const tree::NodeModel* model = nullptr) {
     int low = 0, high = 0;
     if (builtin) {
       low = builtin->min_children;
       high = builtin->max_children;
+    } else if (model && model->min_children >= 0) {
+      low = model->min_children;
+      high = model->max_children;
     } else if (cls == NodeCategory::control) {
       low = 1;
       high = -1;
@@ -428,8 +396,14 @@ class NodeChecks {
       }
       check_value(node, port, value_type_of_model(spec->type), spec->direction == "output", false);
     }
-    // BT004 is not checked for modelled nodes: the model format cannot say "required", and an
-    // input port without a default is often optional (Nav2's server_name); see docs/rules.md.
+    // BT004 for a modelled node only for ports its model marks `required="true"` (btcheck's
+    // extension): an input port without a default is often optional (Nav2's server_name).
+    for (const tree::PortModel& spec : model.ports)
+      if (spec.required && !node.find_port(spec.name))
+        c_.add(rules::missing_required_port, node.where,
+               fmt::format("{} needs the port {} (required by its model, {})", ticked(node.type),
+                           ticked(spec.name), to_string(model.where)),
+               fmt::format("add {}=\"...\"", spec.name));
   }
 
   void check_api_ports(const Node& node, const ResolvedNode& r) {

@@ -44,6 +44,7 @@ const RuleCatalogue& tree_rule_catalogue() {
       &rules::besim_class_ignored,
       &rules::explicit_child_of_reactive_sequence,
       &rules::several_async_sequences,
+      &rules::never_written,
       &domain::rules::besim_unknown_key,
       &domain::rules::unused_annotation,
   });

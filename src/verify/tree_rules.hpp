@@ -358,4 +358,15 @@ inline constexpr Rule several_async_sequences{
     .severity = Severity::error,
     .docs = kRulesPage};
 
+inline constexpr Rule never_written{
+    .code = "BT038",
+    .name = "Blackboard entry never written",
+    .summary =
+        "An input port reads {key} that no node writes and that is not among the entries the "
+        "application sets (--blackboard, the task's blackboard): an error when entries are "
+        "declared, a warning for a likely typo (close to an entry that is written) when none is.",
+    .fix = "Correct the name, or declare the entry as the application's (--blackboard).",
+    .severity = Severity::error,
+    .docs = kRulesPage};
+
 }  // namespace btcheck::verify::rules

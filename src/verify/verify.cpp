@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <optional>
+#include <set>
 
 #include "verify/lint_context.hpp"
 
@@ -69,6 +70,46 @@ std::size_t TreeLintContext::error_count() const {
   return static_cast<std::size_t>(
       std::count_if(findings_.begin(), findings_.end(),
                     [](const auto& d) { return d.severity == Severity::error; }));
+}
+
+bool lowered_equal(std::string_view a, std::string_view b) {
+  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
+           return std::tolower(static_cast<unsigned char>(x)) ==
+                  std::tolower(static_cast<unsigned char>(y));
+         });
+}
+
+namespace {
+
+// One character inserted, deleted or replaced, or two neighbours swapped (case-sensitively).
+bool one_edit_apart(std::string_view a, std::string_view b) {
+  if (a.size() < b.size()) std::swap(a, b);
+  if (a.size() - b.size() > 1) return false;
+  std::size_t i = 0;
+  while (i < b.size() && a[i] == b[i])
+    ++i;
+  if (a.size() != b.size()) return a.substr(i + 1) == b.substr(i);
+  if (i + 1 < a.size() && a[i] == b[i + 1] && a[i + 1] == b[i] &&
+      a.substr(i + 2) == b.substr(i + 2))
+    return true;
+  return a.substr(i + 1) == b.substr(std::min(i + 1, b.size()));
+}
+
+}  // namespace
+
+std::optional<std::string> one_off_name(std::string_view name,
+                                        const std::vector<std::string>& candidates) {
+  std::set<std::string> same_case, one_edit;
+  for (const std::string& candidate : candidates) {
+    if (candidate == name) return std::nullopt;
+    if (lowered_equal(candidate, name))
+      same_case.insert(candidate);
+    else if (one_edit_apart(candidate, name))
+      one_edit.insert(candidate);
+  }
+  if (same_case.size() == 1) return *same_case.begin();
+  if (same_case.empty() && one_edit.size() == 1) return *one_edit.begin();
+  return std::nullopt;
 }
 
 std::string blackboard_key_of(std::string_view value) {

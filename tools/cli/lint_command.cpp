@@ -49,6 +49,7 @@ struct LintArgs {
   std::string fail_on;  // "" when not given: the configuration's, else "error"
   bool fail_on_verdict = false;
   std::vector<std::string> select, ignore, exclude;
+  std::vector<std::string> blackboard;  // --blackboard: entries the application sets
   std::string config;
   bool no_config = false;
   bool fix = false;
@@ -236,6 +237,7 @@ LintContext load_context(const LintArgs& args) {
   }
   context.tree_options.max_depth = args.max_depth;
   context.tree_options.include_roots = args.include_roots;
+  context.tree_options.blackboard = args.blackboard;
   return context;
 }
 
@@ -335,6 +337,8 @@ LintArgs with_config(LintArgs args) {
   if (args.ignore.empty()) args.ignore = config.ignore;
   args.exclude.insert(args.exclude.begin(), config.exclude.begin(), config.exclude.end());
   args.models.insert(args.models.begin(), config.models.begin(), config.models.end());
+  args.blackboard.insert(args.blackboard.begin(), config.blackboard.begin(),
+                         config.blackboard.end());
   if (args.fail_on.empty()) args.fail_on = config.fail_on.value_or("error");
   if (!args.fail_on_verdict) args.fail_on_verdict = config.fail_on_verdict.value_or(false);
   return args;
@@ -484,6 +488,11 @@ Command add_lint_command(CLI::App& app) {
       ->allow_extra_args(false);
   lint->add_option("--exclude", args->exclude,
                    "leave out the files a glob matches that this glob matches; repeatable")
+      ->allow_extra_args(false);
+  lint->add_option("--blackboard", args->blackboard,
+                   "blackboard entries the application sets before the first tick, "
+                   "comma-separated (BT018, BT038)")
+      ->delimiter(',')
       ->allow_extra_args(false);
   lint->add_flag("--fix", args->fix, "make the safe fixes in the files (atomically), then report");
   lint->add_option("--config", args->config,

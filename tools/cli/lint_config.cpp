@@ -16,8 +16,8 @@ namespace {
 namespace fs = std::filesystem;
 
 const std::vector<std::string>& known_keys() {
-  static const std::vector<std::string> keys{"select", "ignore",  "exclude",
-                                             "model",  "fail-on", "fail-on-verdict"};
+  static const std::vector<std::string> keys{"select",  "ignore",          "exclude",   "model",
+                                             "fail-on", "fail-on-verdict", "blackboard"};
   return keys;
 }
 
@@ -121,8 +121,9 @@ LintConfig read_lint_config(const std::string& path) {
   };
   for (const auto& [key, value] : *table)
     if (std::find(known_keys().begin(), known_keys().end(), key) == known_keys().end())
-      fail(key, "unknown setting `" + key + "`" + did_you_mean(key, known_keys()) +
-                    " (settings: select, ignore, exclude, model, fail-on, fail-on-verdict)");
+      fail(key,
+           "unknown setting `" + key + "`" + did_you_mean(key, known_keys()) +
+               " (settings: select, ignore, exclude, model, fail-on, fail-on-verdict, blackboard)");
   // A list of strings, or one string.
   auto strings = [&](const std::string& key) {
     std::vector<std::string> out;
@@ -135,6 +136,7 @@ LintConfig read_lint_config(const std::string& path) {
     return *list;
   };
   config.select = strings("select");
+  config.blackboard = strings("blackboard");
   config.ignore = strings("ignore");
   for (const std::string& glob : strings("exclude"))
     config.exclude.push_back(from_config_folder(path, glob));

@@ -12,8 +12,9 @@ namespace btcheck::cli {
 struct LintConfig {
   std::string file;  // where it was read from (for messages), "" when there is none
   std::vector<std::string> select, ignore;
-  std::vector<std::string> exclude;  // globs, made relative to the working directory
-  std::vector<std::string> models;   // paths, made relative to the working directory
+  std::vector<std::string> exclude;     // globs, made relative to the working directory
+  std::vector<std::string> models;      // paths, made relative to the working directory
+  std::vector<std::string> blackboard;  // entries the application sets (--blackboard)
   std::optional<std::string> fail_on;
   std::optional<bool> fail_on_verdict;
 };

@@ -67,12 +67,19 @@ struct PortModel {
   std::string default_value;
   bool has_default = false;
   std::string description;
+  // btcheck's extension `required="true"` (BT.CPP and Groot ignore it): the node cannot work
+  // without the port, so lint reports its absence (BT004). docs/rules.md.
+  bool required = false;
 };
 struct NodeModel {
   std::string category;  // "Action", "Condition", "Control", "Decorator", "SubTree"
   std::string id;
   std::vector<PortModel> ports;
   SourceLocation where;
+  // btcheck's extension `children="2"`, `"1..3"` or `"2.."` (BT.CPP and Groot ignore it): the
+  // child counts the node accepts (BT003); -1: not given (max: any number).
+  int min_children = -1;
+  int max_children = -1;
 };
 
 // What a lenient reading (ReadOptions::lenient) recorded instead of throwing.

@@ -27,6 +27,9 @@ struct VerifyOptions {
   int max_depth = 32;                      // BT022: deeper nesting (within one tree) is reported
   sim::SimulationOptions simulation;       // for the --task checks
   std::vector<std::string> include_roots;  // --include-root (tree::ReadOptions::include_roots)
+  // --blackboard: entries the application sets before the first tick (BT018 counts them as
+  // written; with any declared, BT038 reports an entry read that nothing writes as an error).
+  std::vector<std::string> blackboard;
 };
 
 struct TreeLint {
