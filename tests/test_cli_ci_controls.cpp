@@ -456,3 +456,38 @@ TEST(CliBlackboardChecks, ModelsGiveRequiredPortsAndChildCounts) {
 }
 
 }  // namespace
+
+namespace {
+
+// Two more of 4.10's load-time refusals (docs/rules.md, the table's rows 7 and 25).
+TEST(CliLoadTimeChecks, ASecondTreeNodesModelAndAnUnremappedMandatorySubTreePort) {
+  const fs::path dir = fresh_folder("load_time");
+  write(dir / "t.xml", R"(<root BTCPP_format="4" main_tree_to_execute="Main">
+  <TreeNodesModel>
+    <SubTree ID="Go"><input_port name="target"/><input_port name="speed" default="1"/></SubTree>
+  </TreeNodesModel>
+  <TreeNodesModel/>
+  <BehaviorTree ID="Main">
+    <Sequence>
+      <SubTree ID="Go"/>
+      <SubTree ID="Go" target="{t}"/>
+      <SubTree ID="Go" _autoremap="true"/>
+    </Sequence>
+  </BehaviorTree>
+  <BehaviorTree ID="Go">
+    <AlwaysSuccess/>
+  </BehaviorTree>
+</root>
+)");
+  const auto run = run_cli({"lint", (dir / "t.xml").string(), "--format", "json", "--no-config"});
+  EXPECT_EQ(codes_and_lines(run.out), "BT023@5 BT004@8") << run.out;
+  const auto findings = nlohmann::json::parse(run.out);
+  EXPECT_EQ(findings[0].at("message"),
+            "a second <TreeNodesModel> (the first is at line 2): BehaviorTree.CPP 4.10 supports "
+            "only one in a file");
+  EXPECT_EQ(findings[1].at("message"),
+            "SubTree `Go` does not remap `target`, which its model (" + (dir / "t.xml").string() +
+                ":3:5) declares without a default; BehaviorTree.CPP 4.10 refuses to load the tree");
+}
+
+}  // namespace

@@ -26,9 +26,9 @@
 //   A file on the current include chain is a cycle (BT.CPP crashes on it). A file already read
 //   through another include (a diamond) is not read again: re-reading would duplicate its trees
 //   and a chain of diamonds would be exponential. ros_pkg is refused: btcheck has no ROS.
-// - Several <TreeNodesModel> elements are merged (BT.CPP refuses a second one in one file, but
-//   it is harmless); unknown elements inside a node model (Groot's metadata) are skipped unless
-//   they look like a misspelt port element.
+// - A second <TreeNodesModel> in one file is a structure problem (BT.CPP 4.10 refuses it); a
+//   lenient reading still merges it. Unknown elements inside a node model (Groot's metadata)
+//   are skipped unless they look like a misspelt port element.
 // - Name translation (SequenceStar -> SequenceWithMemory ...) happens only in format-3 files
 //   (<root> without BTCPP_format, or "3"); see btcpp_names.hpp.
 #include <tinyxml2.h>
@@ -683,12 +683,20 @@ class Loader {
          e = e->NextSiblingElement("BehaviorTree"))
       ++local_trees;
     std::string last_local_id;
+    const XMLElement* first_models = nullptr;
     for (const XMLElement* e = root->FirstChildElement(); e != nullptr;
          e = e->NextSiblingElement()) {
       const std::string_view name = e->Name();
       if (name == "BehaviorTree") {
         if (read_tree(file, e, v3, local_trees)) last_local_id = doc_.trees.back().id;
       } else if (name == "TreeNodesModel") {
+        if (first_models != nullptr)
+          problem(ReadProblem::Kind::structure, file.where(e),
+                  "a second <TreeNodesModel> (the first is at line " +
+                      std::to_string(file.where(first_models).line) +
+                      "): BehaviorTree.CPP 4.10 supports only one in a file",
+                  "move its entries into the first <TreeNodesModel>");
+        first_models = first_models ? first_models : e;
         read_models(file, e, v3);
       } else if (name == "include") {
         read_include(file, e);

@@ -350,8 +350,9 @@ class NodeChecks {
 
   void check_builtin_ports(const Node& node, const NodeKind& builtin) {
     if (builtin.category == NodeCategory::subtree) {
-      if (const tree::Port* remap = node.find_port("_autoremap"))
-        check_value(node, *remap, PortType::boolean, false, false);
+      const tree::Port* remap = node.find_port("_autoremap");
+      if (remap) check_value(node, *remap, PortType::boolean, false, false);
+      if (!remap || tree::parse_btcpp_bool(remap->value) != true) check_subtree_model(node);
       return;
     }
     std::vector<std::string> names;
@@ -380,6 +381,22 @@ class NodeChecks {
                fmt::format("{} needs the port {} ({})", ticked(node.type), ticked(spec.name),
                            sim::to_string(spec.type)),
                fmt::format("add {}=\"...\"", spec.name));
+  }
+
+  // BT.CPP 4.10 refuses a <SubTree> that does not remap a port its <SubTree> model in
+  // <TreeNodesModel> declares without a default ("defining a mandatory port ... but you are
+  // not remapping it"), unless _autoremap is on.
+  void check_subtree_model(const Node& node) {
+    const tree::NodeModel* model = c_.find_model(node.subtree_id);
+    if (!model || model->category != "SubTree") return;
+    for (const tree::PortModel& port : model->ports)
+      if (!port.has_default && !node.find_port(port.name))
+        c_.add(rules::missing_required_port, node.where,
+               fmt::format("SubTree {} does not remap {}, which its model ({}) declares without "
+                           "a default; BehaviorTree.CPP 4.10 refuses to load the tree",
+                           ticked(node.subtree_id), ticked(port.name), to_string(model->where)),
+               fmt::format("add {}=\"{{{}}}\" (or a value), or _autoremap=\"true\"", port.name,
+                           port.name));
   }
 
   void check_model_ports(const Node& node, const tree::NodeModel& model) {

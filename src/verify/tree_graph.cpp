@@ -103,6 +103,16 @@ void check_main_tree(TreeLintContext& c) {
 void check_duplicates(TreeLintContext& c) {
   std::map<std::string, const tree::BehaviorTree*> first;
   for (const tree::BehaviorTree& t : c.document().trees) {
+    // BT.CPP 4.10's VerifyXML: "The attribute [ID] of tag <BehaviorTree> must not use the name
+    // of a registered Node".
+    const tree::NodeModel* model = c.find_model(t.id);  // a SubTree's model is no node type
+    if (sim::builtin_node_kinds().find_in_format(t.id, c.v3()) ||
+        (model && model->category != "SubTree"))
+      c.add(rules::tree_id_is_node_type, t.where,
+            fmt::format("the tree ID {} is the name of a node type; BehaviorTree.CPP 4.10 "
+                        "refuses to load the file",
+                        ticked(t.id)),
+            "rename the tree (and the <SubTree ID> and main_tree_to_execute that name it)");
     const auto [it, added] = first.emplace(t.id, &t);
     if (added) continue;
     c.add(rules::duplicate_tree_id, t.where,

@@ -45,6 +45,7 @@ const RuleCatalogue& tree_rule_catalogue() {
       &rules::explicit_child_of_reactive_sequence,
       &rules::several_async_sequences,
       &rules::never_written,
+      &rules::tree_id_is_node_type,
       &domain::rules::besim_unknown_key,
       &domain::rules::unused_annotation,
   });

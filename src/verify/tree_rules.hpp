@@ -369,4 +369,15 @@ inline constexpr Rule never_written{
     .severity = Severity::error,
     .docs = kRulesPage};
 
+inline constexpr Rule tree_id_is_node_type{
+    .code = "BT039",
+    .name = "Tree ID is a node type",
+    .summary =
+        "A <BehaviorTree ID> that is the name of a built-in node or of a node model: "
+        "BehaviorTree.CPP 4.10's VerifyXML refuses the file (\"must not use the name of a "
+        "registered Node\").",
+    .fix = "Rename the tree, and the <SubTree ID> and main_tree_to_execute that name it.",
+    .severity = Severity::error,
+    .docs = kRulesPage};
+
 }  // namespace btcheck::verify::rules
