@@ -318,12 +318,15 @@ class NodeChecks {
 
   void check_unknown_port(const Node& node, const tree::Port& port,
                           const std::vector<std::string>& names, const Rule& rule) {
-    c_.add(rule, port_location(node, port),
-           fmt::format(
-               "{} has no port {}{}", ticked(node.type), ticked(port.name),
-               names.empty() ? std::string(" (it has no ports)") : did_you_mean(port.name, names)),
-           names.empty() ? "remove the attribute"
-                         : fmt::format("its ports: {}", fmt::join(names, ", ")));
+    Diagnostic& d = c_.add(rule, port_location(node, port),
+                           fmt::format("{} has no port {}{}", ticked(node.type), ticked(port.name),
+                                       names.empty() ? std::string(" (it has no ports)")
+                                                     : did_you_mean(port.name, names)),
+                           names.empty() ? "remove the attribute"
+                                         : fmt::format("its ports: {}", fmt::join(names, ", ")));
+    const std::optional<std::string> name = one_off_name(port.name, names);
+    if (name && port.where.known() && !node.find_port(*name))
+      d.fix = rename_attribute_fix(c_.document(), port.where, *name);
   }
 
   void check_value(const Node& node, const tree::Port& port, PortType type, bool output,

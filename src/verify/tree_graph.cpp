@@ -12,6 +12,7 @@
 
 #include "btcheck/sim/compiled_tree.hpp"
 #include "verify/lint_context.hpp"
+#include "verify/xml_edits.hpp"
 
 namespace btcheck::verify::detail {
 namespace {
@@ -92,12 +93,16 @@ void check_main_tree(TreeLintContext& c) {
                       doc.trees.front().id));
     return;
   }
-  if (!doc.find_tree(doc.main_tree))
-    c.add(rules::unknown_main_tree,
-          doc.main_tree_attribute.known() ? doc.main_tree_attribute : doc.where,
-          fmt::format("main_tree_to_execute names {}, which is not a tree{}", ticked(doc.main_tree),
-                      did_you_mean(doc.main_tree, ids)),
-          fmt::format("the trees are: {}", fmt::join(ids, ", ")));
+  if (!doc.find_tree(doc.main_tree)) {
+    Diagnostic& d = c.add(rules::unknown_main_tree,
+                          doc.main_tree_attribute.known() ? doc.main_tree_attribute : doc.where,
+                          fmt::format("main_tree_to_execute names {}, which is not a tree{}",
+                                      ticked(doc.main_tree), did_you_mean(doc.main_tree, ids)),
+                          fmt::format("the trees are: {}", fmt::join(ids, ", ")));
+    const std::optional<std::string> tree = one_off_name(doc.main_tree, ids);
+    if (tree && doc.main_tree_attribute.known())
+      d.fix = attribute_value_fix(doc, doc.main_tree_attribute, *tree);
+  }
 }
 
 void check_duplicates(TreeLintContext& c) {
@@ -165,10 +170,12 @@ void check_subtree_graph(TreeLintContext& c) {
       if (s->subtree_id.empty()) continue;  // reported by the reader
       const auto target = vertex_of.find(s->subtree_id);
       if (target == vertex_of.end()) {
-        c.add(rules::unknown_subtree, s->where,
-              fmt::format("SubTree {} names no BehaviorTree{}", ticked(s->subtree_id),
-                          did_you_mean(s->subtree_id, ids)),
-              fmt::format("the trees are: {}", fmt::join(ids, ", ")));
+        Diagnostic& d = c.add(rules::unknown_subtree, s->where,
+                              fmt::format("SubTree {} names no BehaviorTree{}",
+                                          ticked(s->subtree_id), did_you_mean(s->subtree_id, ids)),
+                              fmt::format("the trees are: {}", fmt::join(ids, ", ")));
+        if (const std::optional<std::string> tree = one_off_name(s->subtree_id, ids))
+          d.fix = element_id_fix(c.document(), *s, *tree);
         continue;
       }
       boost::add_edge(vertex_of.at(id), target->second, EdgeSite{s->where}, g);

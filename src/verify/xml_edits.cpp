@@ -127,6 +127,28 @@ std::optional<ElementText> element_at(std::string_view text, const SourceLocatio
   return std::nullopt;
 }
 
+std::optional<AttributeText> attribute_at(std::string_view text, const SourceLocation& where) {
+  std::size_t k = offset_of_position(text, where.line, where.column);
+  if (k == std::string_view::npos) return std::nullopt;
+  AttributeText out;
+  out.name.begin = k;
+  while (k < text.size() && is_name_char(text[k]))
+    ++k;
+  out.name.end = k;
+  if (out.name.end == out.name.begin) return std::nullopt;
+  while (k < text.size() && is_space(text[k]))
+    ++k;
+  if (k >= text.size() || text[k] != '=') return std::nullopt;
+  ++k;
+  while (k < text.size() && is_space(text[k]))
+    ++k;
+  if (k >= text.size() || (text[k] != '"' && text[k] != '\'')) return std::nullopt;
+  const std::size_t close = text.find(text[k], k + 1);
+  if (close == std::string_view::npos) return std::nullopt;
+  out.value = {k + 1, close};
+  return out;
+}
+
 TextEdit edit_of(std::string_view text, const std::string& file, TextRange range,
                  std::string replacement) {
   TextEdit edit;
@@ -134,6 +156,47 @@ TextEdit edit_of(std::string_view text, const std::string& file, TextRange range
   edit.end = location_of_offset(text, range.end, file);
   edit.replacement = std::move(replacement);
   return edit;
+}
+
+namespace {
+
+const std::string* text_of(const tree::TreeDocument& document, const std::string& file) {
+  const auto it = document.texts.find(file);
+  return it == document.texts.end() ? nullptr : &it->second;
+}
+
+std::optional<Fix> one_edit_fix(std::string message, TextEdit edit) {
+  return Fix{std::move(message), {std::move(edit)}};
+}
+
+}  // namespace
+
+std::optional<Fix> rename_attribute_fix(const tree::TreeDocument& document,
+                                        const SourceLocation& where, const std::string& name) {
+  const std::string* text = text_of(document, where.file);
+  const std::optional<AttributeText> attribute = text ? attribute_at(*text, where) : std::nullopt;
+  if (!attribute) return std::nullopt;
+  return one_edit_fix("rename the attribute to `" + name + "`",
+                      edit_of(*text, where.file, attribute->name, name));
+}
+
+std::optional<Fix> attribute_value_fix(const tree::TreeDocument& document,
+                                       const SourceLocation& where, const std::string& value) {
+  const std::string* text = text_of(document, where.file);
+  const std::optional<AttributeText> attribute = text ? attribute_at(*text, where) : std::nullopt;
+  if (!attribute) return std::nullopt;
+  return one_edit_fix("write `" + value + "`", edit_of(*text, where.file, attribute->value, value));
+}
+
+std::optional<Fix> element_id_fix(const tree::TreeDocument& document, const tree::Node& node,
+                                  const std::string& id) {
+  const std::string* text = text_of(document, node.where.file);
+  const std::optional<ElementText> element = text ? element_at(*text, node.where) : std::nullopt;
+  if (!element || !element->id) return std::nullopt;
+  const std::size_t quote = text->find_first_of("\"'", element->id->begin);
+  if (quote == std::string::npos || quote + 1 >= element->id->end) return std::nullopt;
+  return one_edit_fix("write ID=\"" + id + "\"",
+                      edit_of(*text, node.where.file, {quote + 1, element->id->end - 1}, id));
 }
 
 }  // namespace btcheck::verify::detail

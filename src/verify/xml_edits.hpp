@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "btcheck/diagnostics/diagnostics.hpp"
+#include "btcheck/tree/tree.hpp"
 
 namespace btcheck::verify::detail {
 
@@ -29,8 +30,25 @@ struct ElementText {
 // for certain (then no fix is offered).
 std::optional<ElementText> element_at(std::string_view text, const SourceLocation& where);
 
+// The attribute whose name starts at `where`: its name, and its value inside the quotes;
+// nullopt when the text there is not `name="value"`.
+struct AttributeText {
+  TextRange name;
+  TextRange value;
+};
+std::optional<AttributeText> attribute_at(std::string_view text, const SourceLocation& where);
+
 // An edit replacing `range` of the file `file` (whose text is `text`) with `replacement`.
 TextEdit edit_of(std::string_view text, const std::string& file, TextRange range,
                  std::string replacement);
+
+// Fixes on a document's files (none when the text is not where the reader put it):
+// the attribute at `where` renamed, or its value replaced; the ID of an element (SubTree).
+std::optional<Fix> rename_attribute_fix(const tree::TreeDocument& document,
+                                        const SourceLocation& where, const std::string& name);
+std::optional<Fix> attribute_value_fix(const tree::TreeDocument& document,
+                                       const SourceLocation& where, const std::string& value);
+std::optional<Fix> element_id_fix(const tree::TreeDocument& document, const tree::Node& node,
+                                  const std::string& id);
 
 }  // namespace btcheck::verify::detail
