@@ -304,7 +304,7 @@ TEST(CliCiControls, FixWritesTheSafeFixesAndNeverAFileItCouldNotRead) {
   EXPECT_NE(run.err.find("t.xml: 2 fixes made"), std::string::npos) << run.err;
   // One-off typos of a port, a SubTree's tree and the main tree get fixes too; a name with no
   // single close match (`Retry`) does not.
-  write(dir / "ids.xml", R"(<root BTCPP_format="4" main_tree_to_execute="Mian">
+  const std::string typos = R"(<root BTCPP_format="4" main_tree_to_execute="Mian">
   <BehaviorTree ID="Main">
     <Sequence>
       <Sleep msek="10"/>
@@ -316,23 +316,16 @@ TEST(CliCiControls, FixWritesTheSafeFixesAndNeverAFileItCouldNotRead) {
     <AlwaysSuccess/>
   </BehaviorTree>
 </root>
-)");
+)";
+  write(dir / "ids.xml", typos);
   const auto ids = run_cli({"lint", (dir / "ids.xml").string(), "--fix", "--no-config"});
   EXPECT_EQ(ids.exit_code, 1);
   EXPECT_NE(ids.err.find("ids.xml: 3 fixes made"), std::string::npos) << ids.err;
-  EXPECT_EQ(slurp(dir / "ids.xml"), R"(<root BTCPP_format="4" main_tree_to_execute="Main">
-  <BehaviorTree ID="Main">
-    <Sequence>
-      <Sleep msec="10"/>
-      <SubTree ID="Common"/>
-      <Retry num_attempts="2"><AlwaysSuccess/></Retry>
-    </Sequence>
-  </BehaviorTree>
-  <BehaviorTree ID="Common">
-    <AlwaysSuccess/>
-  </BehaviorTree>
-</root>
-)");
+  std::string expected = typos;
+  for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{
+           {"\"Mian\"", "\"Main\""}, {"msek", "msec"}, {"\"Commn\"", "\"Common\""}})
+    expected.replace(expected.find(from), from.size(), to);
+  EXPECT_EQ(slurp(dir / "ids.xml"), expected);
   // A second run has nothing left to fix and changes nothing.
   const auto again = run_cli({"lint", (dir / "t.xml").string(), "--fix", "--no-config"});
   EXPECT_EQ(again.exit_code, 0);

@@ -17,6 +17,27 @@ bool is_name_char(char c) {
          c == '_' || c == '-' || c == '.' || c == ':';
 }
 
+// The attribute `name="value"` at offset `k`; nullopt when there is none.
+std::optional<AttributeText> attribute_from(std::string_view text, std::size_t k) {
+  AttributeText out;
+  out.name.begin = k;
+  while (k < text.size() && is_name_char(text[k]))
+    ++k;
+  out.name.end = k;
+  if (out.name.end == out.name.begin) return std::nullopt;
+  while (k < text.size() && is_space(text[k]))
+    ++k;
+  if (k >= text.size() || text[k] != '=') return std::nullopt;
+  ++k;
+  while (k < text.size() && is_space(text[k]))
+    ++k;
+  if (k >= text.size() || (text[k] != '"' && text[k] != '\'')) return std::nullopt;
+  const std::size_t close = text.find(text[k], k + 1);
+  if (close == std::string_view::npos) return std::nullopt;
+  out.value = {k + 1, close};
+  return out;
+}
+
 struct StartTag {
   TextRange name;
   std::optional<TextRange> id;
@@ -48,22 +69,11 @@ std::optional<StartTag> start_tag_at(std::string_view text, std::size_t i) {
       tag.self_closing = true;
       return tag;
     }
-    const std::size_t name_begin = k;
-    while (k < text.size() && is_name_char(text[k]))
-      ++k;
-    if (k == name_begin) return std::nullopt;
-    const std::string_view attribute = text.substr(name_begin, k - name_begin);
-    while (k < text.size() && is_space(text[k]))
-      ++k;
-    if (k >= text.size() || text[k] != '=') return std::nullopt;
-    ++k;
-    while (k < text.size() && is_space(text[k]))
-      ++k;
-    if (k >= text.size() || (text[k] != '"' && text[k] != '\'')) return std::nullopt;
-    const std::size_t close = text.find(text[k], k + 1);
-    if (close == std::string_view::npos) return std::nullopt;
-    k = close + 1;
-    if (attribute == "ID") tag.id = TextRange{space, k};
+    const std::optional<AttributeText> attribute = attribute_from(text, k);
+    if (!attribute) return std::nullopt;
+    k = attribute->value.end + 1;
+    if (text.substr(attribute->name.begin, attribute->name.end - attribute->name.begin) == "ID")
+      tag.id = TextRange{space, k};
   }
   return std::nullopt;
 }
@@ -128,25 +138,9 @@ std::optional<ElementText> element_at(std::string_view text, const SourceLocatio
 }
 
 std::optional<AttributeText> attribute_at(std::string_view text, const SourceLocation& where) {
-  std::size_t k = offset_of_position(text, where.line, where.column);
+  const std::size_t k = offset_of_position(text, where.line, where.column);
   if (k == std::string_view::npos) return std::nullopt;
-  AttributeText out;
-  out.name.begin = k;
-  while (k < text.size() && is_name_char(text[k]))
-    ++k;
-  out.name.end = k;
-  if (out.name.end == out.name.begin) return std::nullopt;
-  while (k < text.size() && is_space(text[k]))
-    ++k;
-  if (k >= text.size() || text[k] != '=') return std::nullopt;
-  ++k;
-  while (k < text.size() && is_space(text[k]))
-    ++k;
-  if (k >= text.size() || (text[k] != '"' && text[k] != '\'')) return std::nullopt;
-  const std::size_t close = text.find(text[k], k + 1);
-  if (close == std::string_view::npos) return std::nullopt;
-  out.value = {k + 1, close};
-  return out;
+  return attribute_from(text, k);
 }
 
 TextEdit edit_of(std::string_view text, const std::string& file, TextRange range,
