@@ -326,6 +326,17 @@ TEST(CliCiControls, FixWritesTheSafeFixesAndNeverAFileItCouldNotRead) {
            {"\"Mian\"", "\"Main\""}, {"msek", "msec"}, {"\"Commn\"", "\"Common\""}})
     expected.replace(expected.find(from), from.size(), to);
   EXPECT_EQ(slurp(dir / "ids.xml"), expected);
+  // Code too, round after round: the fix of CB005 uncovers CB016, whose fix quotes the object.
+  write(dir / "c.py",
+        "def main():\n    \"\"\"Go.\"\"\"\n    if door_open():\n"
+        "        return go(kitchen)\n    else:\n        return False\n");
+  const auto code = run_cli({"lint", (dir / "c.py").string(), "--domain",
+                             "fixtures/verify/rooms.pddl", "--fix", "--no-config"});
+  EXPECT_EQ(code.exit_code, 0) << code.out;
+  EXPECT_EQ(slurp(dir / "c.py"),
+            "def main():\n    \"\"\"Go.\"\"\"\n    if door_open():\n        if go(\"kitchen\"):\n"
+            "            return True\n        else:\n            return False\n    else:\n"
+            "        return False\n");
   // A second run has nothing left to fix and changes nothing.
   const auto again = run_cli({"lint", (dir / "t.xml").string(), "--fix", "--no-config"});
   EXPECT_EQ(again.exit_code, 0);
@@ -401,6 +412,16 @@ TEST(CliCiControls, SarifWithFixesHasEveryPropertySarif210Requires) {
 
 namespace {
 
+// The JSON report holds exactly one finding, BT038 at `severity` with `message`.
+void expect_one_bt038(const std::string& json_report, const std::string& severity,
+                      const std::string& message) {
+  const auto findings = nlohmann::json::parse(json_report);
+  ASSERT_EQ(findings.size(), 1u) << json_report;
+  EXPECT_EQ(findings[0].at("code"), "BT038");
+  EXPECT_EQ(findings[0].at("severity"), severity);
+  EXPECT_EQ(findings[0].at("message"), message);
+}
+
 const std::string kNav2Entries =
     "goal,goals,path,route_path,tracking_feedback,selected_planner,selected_controller";
 
@@ -430,14 +451,10 @@ TEST(CliBlackboardChecks, ATypoOfAnEntryIsAnErrorWithDidYouMeanOnceEntriesAreDec
   const auto run = run_cli({"lint", (dir / "t.xml").string(), "-m", model, "--blackboard",
                             kNav2Entries, "--format", "json", "--no-config"});
   EXPECT_EQ(run.exit_code, 1);
-  const auto findings = nlohmann::json::parse(run.out);
-  ASSERT_EQ(findings.size(), 1u) << run.out;
-  EXPECT_EQ(findings[0].at("code"), "BT038");
-  EXPECT_EQ(findings[0].at("severity"), "error");
-  EXPECT_EQ(findings[0].at("message"),
-            "`ComputePathToPose` reads the blackboard entry `{goa1}`, which nothing writes: no "
-            "node of the tree, and it is not among the entries the application sets; did you "
-            "mean `{goal}`?");
+  expect_one_bt038(run.out, "error",
+                   "`ComputePathToPose` reads the blackboard entry `{goa1}`, which nothing "
+                   "writes: no node of the tree, and it is not among the entries the application "
+                   "sets; did you mean `{goal}`?");
   // The same entries from the configuration file.
   write(dir / "btcheck.toml", "blackboard = [\"goal\", \"path\"]\nmodel = [\"" +
                                   fs::absolute(model).lexically_normal().string() + "\"]\n");
@@ -512,6 +529,34 @@ TEST(CliLoadTimeChecks, ASecondTreeNodesModelAndAnUnremappedMandatorySubTreePort
   EXPECT_EQ(findings[1].at("message"),
             "SubTree `Go` does not remap `target`, which its model (" + (dir / "t.xml").string() +
                 ":3:5) declares without a default; BehaviorTree.CPP 4.10 refuses to load the tree");
+}
+
+}  // namespace
+
+namespace {
+
+// Without declared entries, a one-off typo of an entry a node model defaults a port to is
+// reported (a warning), with the did-you-mean; an unrelated unwritten entry is not.
+TEST(CliBlackboardChecks, ATypoOfAModelsKnownEntryIsAWarningWithoutDeclarations) {
+  const fs::path dir = fresh_folder("model_entries");
+  write(dir / "t.xml", R"(<root BTCPP_format="4">
+  <TreeNodesModel>
+    <Action ID="Go"><input_port name="goal" default="{goal}"/></Action>
+  </TreeNodesModel>
+  <BehaviorTree ID="Main">
+    <Sequence>
+      <Go goal="{goa1}"/>
+      <Go goal="{target}"/>
+    </Sequence>
+  </BehaviorTree>
+</root>
+)");
+  const auto run = run_cli({"lint", (dir / "t.xml").string(), "--format", "json", "--no-config"});
+  EXPECT_EQ(run.exit_code, 0);
+  expect_one_bt038(run.out, "warning",
+                   "`Go` reads the blackboard entry `{goa1}`, which nothing writes: no node of the "
+                   "tree, and no entry is declared as set by the application; did you mean "
+                   "`{goal}`?");
 }
 
 }  // namespace

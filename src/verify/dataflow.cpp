@@ -137,6 +137,11 @@ void report_never_written(TreeLintContext& context, const Access& a,
   known.insert(known.end(), written_anywhere.begin(), written_anywhere.end());
   for (std::string& name : known)
     name = "{" + name + "}";
+  // The node models' known entries: the ones their ports default to (`default="{goal}"`).
+  for (const auto* models : {&context.options().models, &context.document().models})
+    for (const tree::NodeModel& model : *models)
+      for (const tree::PortModel& port : model.ports)
+        if (!blackboard_key_of(port.default_value).empty()) known.push_back(port.default_value);
   // Without declared entries only a one-off typo of an entry written is worth a finding.
   const std::optional<std::string> typo = one_off_name("{" + a.key + "}", known);
   if (declared.empty() && !typo) return;

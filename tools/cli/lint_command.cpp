@@ -401,6 +401,8 @@ std::size_t apply_lint_fixes(const LintRun& run, const std::vector<std::string>&
   return total;
 }
 
+constexpr int kMaxFixRounds = 10;
+
 // --fail-on-verdict: a verdict other than good (BT031 above a note), or none (BT030).
 bool verdict_fails(const std::vector<Diagnostic>& findings) {
   return std::any_of(findings.begin(), findings.end(), [](const Diagnostic& d) {
@@ -440,7 +442,11 @@ int run_lint(const LintArgs& given) {
                      "give the tree files too; model files are used as --model");
   const LintContext context = load_context(effective);
   LintRun run = lint_files(effective, context, files);
-  if (args.fix && apply_lint_fixes(run, files) > 0) run = lint_files(effective, context, files);
+  // --fix: as ruff, again on the fixed files until nothing is left to fix (a fix may uncover
+  // another: an unquoted argument in the call a fix wrapped in an `if`), at most 10 rounds.
+  for (int round = 0; args.fix && round < kMaxFixRounds && apply_lint_fixes(run, files) > 0;
+       ++round)
+    run = lint_files(effective, context, files);
   RunInputs inputs;
   inputs.add(files);
   for (const std::string& path : {args.domain, args.task, args.code.session})
