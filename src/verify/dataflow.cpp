@@ -161,12 +161,75 @@ void report_never_written(TreeLintContext& context, const Access& a,
                     "(--blackboard, `blackboard` in btcheck.toml, the task's blackboard)");
 }
 
+// Where an entry is created untyped when BehaviorTree.CPP 4.10 loads the tree: a `{key}` port
+// of type AnyTypeAllowed (SetBlackboard's `value`; a node model's port of type
+// `BT::AnyTypeAllowed`, as BT.CPP exports `InputPort("x")`; a model port without `type` says
+// nothing). createNodeFromXML makes the entry with that port's TypeInfo, which has no
+// converter.
+struct UntypedEntry {
+  const tree::Node* node = nullptr;
+  const tree::Port* port = nullptr;
+};
+
+void collect_untyped(const TreeLintContext& c, const tree::Node& node,
+                     std::map<std::string, UntypedEntry>& out) {
+  if (node.category != tree::CategoryTag::subtree) {
+    const ResolvedNode r = c.resolve(node);
+    for (const tree::Port& port : node.ports) {
+      const std::string key = blackboard_key_of(port.value);
+      if (key.empty() || key == "=") continue;
+      bool untyped = false;
+      if (r.builtin) {
+        untyped = node.type == "SetBlackboard" && port.name == "value";
+      } else if (r.model) {
+        for (const tree::PortModel& p : r.model->ports)
+          if (p.name == port.name)
+            untyped = p.type == "BT::AnyTypeAllowed" || p.type == "AnyTypeAllowed";
+      }
+      if (untyped) out.emplace(key, UntypedEntry{&node, &port});
+    }
+  }
+  for (const tree::Node& child : node.children)
+    collect_untyped(c, child, out);
+}
+
+// BT040: SetBlackboard writing a literal into an entry created untyped stores nothing in 4.10
+// (TypeInfo::parseString has no converter) and still returns SUCCESS; the next literal write to
+// it throws.
+void check_untyped_literal_writes(TreeLintContext& c, const tree::Node& root) {
+  std::map<std::string, UntypedEntry> untyped;
+  collect_untyped(c, root, untyped);
+  if (untyped.empty()) return;
+  auto visit = [&](const auto& self, const tree::Node& node) -> void {
+    if (node.type == "SetBlackboard" && node.category != tree::CategoryTag::subtree) {
+      const tree::Port* key = node.find_port("output_key");
+      const tree::Port* value = node.find_port("value");
+      if (key && value && blackboard_key_of(key->value).empty() &&
+          blackboard_key_of(value->value).empty())
+        if (const auto it = untyped.find(key->value); it != untyped.end())
+          c.add(rules::literal_into_untyped_entry, value->where.known() ? value->where : node.where,
+                fmt::format("BehaviorTree.CPP 4.10 stores nothing here: the entry {} is created "
+                            "untyped when the tree loads (port {} of {}, line {}), and a literal "
+                            "cannot be converted to it; SetBlackboard still returns SUCCESS, and "
+                            "the next literal write to the entry throws",
+                            ticked("{" + key->value + "}"), ticked(it->second.port->name),
+                            ticked(it->second.node->type), it->second.node->where.line),
+                "give that port a type (in the node's registration and its model), or write "
+                "the entry from a typed port");
+    }
+    for (const tree::Node& child : node.children)
+      self(self, child);
+  };
+  visit(visit, root);
+}
+
 }  // namespace
 
 void check_blackboard_flow(TreeLintContext& context) {
   const tree::TreeDocument& doc = context.document();
   const tree::BehaviorTree* main = doc.main_tree.empty() ? nullptr : doc.find_tree(doc.main_tree);
   if (!main) return;
+  check_untyped_literal_writes(context, main->root);
   Flow flow(context);
   flow.collect(main->root);
   std::set<std::string> written_anywhere;

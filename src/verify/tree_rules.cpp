@@ -46,6 +46,7 @@ const RuleCatalogue& tree_rule_catalogue() {
       &rules::several_async_sequences,
       &rules::never_written,
       &rules::tree_id_is_node_type,
+      &rules::literal_into_untyped_entry,
       &domain::rules::besim_unknown_key,
       &domain::rules::unused_annotation,
   });

@@ -380,4 +380,17 @@ inline constexpr Rule tree_id_is_node_type{
     .severity = Severity::error,
     .docs = kRulesPage};
 
+inline constexpr Rule literal_into_untyped_entry{
+    .code = "BT040",
+    .name = "Literal written into an untyped entry",
+    .summary =
+        "SetBlackboard writes a literal into an entry that a {key} port of type AnyTypeAllowed "
+        "(a node model's port of type BT::AnyTypeAllowed, SetBlackboard's own `value`) created "
+        "when the tree was loaded: BehaviorTree.CPP 4.10 stores nothing (the entry's TypeInfo "
+        "has no converter), SetBlackboard still returns SUCCESS, and the next literal write "
+        "throws.",
+    .fix = "Give the port a type, or write the entry from a typed port.",
+    .severity = Severity::warning,
+    .docs = kRulesPage};
+
 }  // namespace btcheck::verify::rules
