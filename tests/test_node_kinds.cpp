@@ -1393,6 +1393,37 @@ TEST(NodeKindSetBlackboard, CopiesAnotherEntryAndOverwrites) {
   EXPECT_FALSE(b.holds("(robot-at kitchen)"));
 }
 
+// An entry created untyped when the tree loads (SetBlackboard's `value="{k}"` is AnyTypeAllowed):
+// BT.CPP 4.10 stores nothing for a literal written into it and returns SUCCESS (parseString
+// has no converter); a second literal write throws. A task value or UnsetBlackboard ends that.
+TEST(NodeKindSetBlackboard, ALiteralIntoAnEntryCreatedUntypedStoresNothing) {
+  Bench b({kSync, R"(<Sequence>
+      <SetBlackboard value="kitchen" output_key="k"/>
+      <SetBlackboard value="{k}" output_key="target"/>
+    </Sequence>)"});
+  EXPECT_EQ(b.tick(), failure);
+  EXPECT_EQ(b.of("SetBlackboard", 0), Statuses{success});
+  EXPECT_EQ(b.of("SetBlackboard", 1), Statuses{failure});  // `k` holds no value to copy
+
+  Bench twice({kSync, R"(<Sequence>
+      <SetBlackboard value="kitchen" output_key="k"/>
+      <SetBlackboard value="hall" output_key="k"/>
+      <SetBlackboard value="{k}" output_key="target"/>
+    </Sequence>)"});
+  EXPECT_THROW(twice.tick(), std::runtime_error);
+
+  Bench unset({kSync, R"(<Sequence>
+      <UnsetBlackboard key="k"/>
+      <SetBlackboard value="kitchen" output_key="k"/>
+      <SetBlackboard value="{k}" output_key="target"/>
+      <goto to="{target}"/>
+    </Sequence>)"});
+  EXPECT_EQ(unset.tick(), success);
+  EXPECT_TRUE(unset.holds("(robot-at kitchen)"));
+
+  // A value from the task types the entry: CopiesAnotherEntryAndOverwrites writes `other`.
+}
+
 TEST(NodeKindSetBlackboard, TheTaskBlackboardGivesInitialValues) {
   Bench b({kSync, R"(<goto to="{target}"/>)", {}, "", R"({"target": "hall"})"});
   EXPECT_EQ(b.tick(), success);

@@ -242,10 +242,45 @@ void configure_set_blackboard(ConfigureContext& ctx) {
     ctx.set_params({slot, ctx.value_id(*value), -1});
 }
 
-// Copying an entry that holds no value writes nothing and fails (BT.CPP: empty value).
+// Entry values below 0 hold no value (every reader checks < 0). -1: never written since the
+// tree was loaded; -2: a literal was written into it while it was untyped (stored nothing; the
+// next literal write throws); -3: removed by UnsetBlackboard (a later literal creates a new,
+// typed entry).
+constexpr int32_t kNeverWritten = -1;
+constexpr int32_t kEmptiedByUntypedWrite = -2;
+constexpr int32_t kRemoved = -3;
+
+// Whether BT.CPP 4.10 creates the entry `slot` untyped when it loads the tree: a SetBlackboard
+// copies from it (`value="{k}"`: its `value` port is AnyTypeAllowed). docs/bt-semantics.md.
+bool created_untyped(NodeContext& ctx, int32_t slot) {
+  const CompiledTree& tree = ctx.engine().tree();
+  for (const CompiledNode& node : tree.nodes)
+    if (node.kind->name == "SetBlackboard" && tree.params[node.params_begin + 2] == slot)
+      return true;
+  return false;
+}
+
+// Copying an entry that holds no value writes nothing and fails (BT.CPP: empty value). A
+// literal into an entry created untyped stores nothing (TypeInfo::parseString has no
+// converter) and succeeds; the next literal write into it throws.
 Step set_blackboard_tick(NodeContext& ctx) {
   const int32_t* p = ctx.params();
   int32_t* bb = ctx.engine().blackboard();
+  // Untyped until something gives it a value (the task's blackboard, a copy: the entry takes
+  // that value's type) or removes it.
+  if (p[2] < 0 && bb[p[0]] < 0 && bb[p[0]] != kRemoved && created_untyped(ctx, p[0])) {
+    const std::string& name = ctx.engine().tree().blackboard_names[p[0]];
+    if (bb[p[0]] == kEmptiedByUntypedWrite) {
+      ctx.report(
+          fmt::format("SetBlackboard: a second literal written into the entry `{}`, which "
+                      "was created untyped; BehaviorTree.CPP throws",
+                      name));
+      return Step::abort();
+    }
+    static_assert(kNeverWritten == -1);  // the compiler's initial value of an entry
+    bb[p[0]] = kEmptiedByUntypedWrite;
+    return Step::finish(Status::success);
+  }
   const int32_t value = p[2] >= 0 ? bb[p[2]] : p[1];
   if (value < 0)
     return fail_with(ctx, fmt::format("blackboard entry `{}` has no value",
@@ -261,7 +296,7 @@ void configure_unset_blackboard(ConfigureContext& ctx) {
 }
 
 Step unset_blackboard_tick(NodeContext& ctx) {
-  ctx.engine().blackboard()[ctx.params()[0]] = -1;
+  ctx.engine().blackboard()[ctx.params()[0]] = kRemoved;
   return Step::finish(Status::success);
 }
 
