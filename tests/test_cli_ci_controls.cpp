@@ -560,3 +560,17 @@ TEST(CliBlackboardChecks, ATypoOfAModelsKnownEntryIsAWarningWithoutDeclarations)
 }
 
 }  // namespace
+
+namespace {
+
+// BT040 is about entries nothing typed; one the application sets has its value's type.
+TEST(CliLoadTimeChecks, ALiteralIntoAnUntypedEntryUnlessTheApplicationSetsIt) {
+  const std::string bad = "fixtures/verify/BT040_bad.xml";
+  EXPECT_EQ(codes_and_lines(run_cli({"lint", bad, "--format", "json", "--no-config"}).out),
+            "BT040@7");
+  EXPECT_EQ(
+      run_cli({"lint", bad, "--format", "json", "--no-config", "--blackboard", "message"}).out,
+      "[]\n");
+}
+
+}  // namespace

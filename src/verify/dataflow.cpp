@@ -196,9 +196,13 @@ void collect_untyped(const TreeLintContext& c, const tree::Node& node,
 // BT040: SetBlackboard writing a literal into an entry created untyped stores nothing in 4.10
 // (TypeInfo::parseString has no converter) and still returns SUCCESS; the next literal write to
 // it throws.
-void check_untyped_literal_writes(TreeLintContext& c, const tree::Node& root) {
+void check_untyped_literal_writes(TreeLintContext& c, const tree::Node& root,
+                                  const std::set<std::string>& declared) {
   std::map<std::string, UntypedEntry> untyped;
   collect_untyped(c, root, untyped);
+  // An entry the application sets (the task's blackboard, --blackboard) has its value's type.
+  for (const std::string& key : declared)
+    untyped.erase(key);
   if (untyped.empty()) return;
   auto visit = [&](const auto& self, const tree::Node& node) -> void {
     if (node.type == "SetBlackboard" && node.category != tree::CategoryTag::subtree) {
@@ -229,7 +233,6 @@ void check_blackboard_flow(TreeLintContext& context) {
   const tree::TreeDocument& doc = context.document();
   const tree::BehaviorTree* main = doc.main_tree.empty() ? nullptr : doc.find_tree(doc.main_tree);
   if (!main) return;
-  check_untyped_literal_writes(context, main->root);
   Flow flow(context);
   flow.collect(main->root);
   std::set<std::string> written_anywhere;
@@ -241,6 +244,7 @@ void check_blackboard_flow(TreeLintContext& context) {
   if (const domain::Task* task = context.options().task)
     for (const auto& [key, value] : task->blackboard)
       declared.insert(key);
+  check_untyped_literal_writes(context, main->root, declared);
   std::set<std::string> written = declared, reported;
   for (const Access& a : flow.accesses) {
     if (a.write) {
