@@ -574,3 +574,38 @@ TEST(CliLoadTimeChecks, ALiteralIntoAnUntypedEntryUnlessTheApplicationSetsIt) {
 }
 
 }  // namespace
+
+namespace {
+
+// The entries the application sets, declared in a node model file (<BlackboardEntry>), which
+// may hold nothing else.
+TEST(CliBlackboardChecks, ANodeModelFileCanDeclareTheApplicationsEntries) {
+  const fs::path dir = fresh_folder("model_declares");
+  write(dir / "entries.xml", R"(<root BTCPP_format="4"><TreeNodesModel>
+  <BlackboardEntry name="goal"/><BlackboardEntry name="path"/>
+</TreeNodesModel></root>)");
+  const std::string trees = kNav2 + "/nav2_bt_navigator/behavior_trees/navigate_w_replanning_*.xml";
+  const std::string model = kNav2 + "/nav2_behavior_tree/nav2_tree_nodes.xml";
+  const auto run = run_cli({"lint", trees, "-m", model, "-m", (dir / "entries.xml").string(),
+                            "--fail-on", "warning", "--no-config"});
+  EXPECT_EQ(run.exit_code, 0) << run.out;
+  // In a glob, the declaring file is recognised as a model file too.
+  write(dir / "t.xml", R"(<root BTCPP_format="4"><BehaviorTree ID="Main">
+  <Sleep msec="{delai}"/></BehaviorTree></root>)");
+  write(dir / "nodes.xml", R"(<root BTCPP_format="4"><TreeNodesModel>
+  <BlackboardEntry name="delay"/></TreeNodesModel></root>)");
+  const auto glob = run_cli({"lint", (dir / "*.xml").string(), "--exclude", "entries.xml",
+                             "--format", "json", "--no-config"});
+  EXPECT_EQ(codes_and_lines(glob.out), "BT038@2") << glob.out;
+  EXPECT_NE(glob.out.find("did you mean `{delay}`?"), std::string::npos) << glob.out;
+  write(dir / "bad.xml", R"(<root BTCPP_format="4"><TreeNodesModel>
+  <BlackboardEntry/></TreeNodesModel></root>)");
+  const auto bad =
+      run_cli({"lint", (dir / "t.xml").string(), "-m", (dir / "bad.xml").string(), "--no-config"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_EQ(bad.err, (dir / "bad.xml").string() +
+                         ":2:3: error: <BlackboardEntry> needs a `name` attribute\n  help: declare "
+                         "an entry the application sets: <BlackboardEntry name=\"goal\"/>\n");
+}
+
+}  // namespace

@@ -831,6 +831,16 @@ class Loader {
          m = m->NextSiblingElement()) {
       std::string tag = m->Name();
       if (v3 && tag == "SubTreePlus") tag = "SubTree";
+      if (tag == "BlackboardEntry") {  // btcheck's extension: an entry the application sets
+        const std::string name = attribute_or_empty(m, "name");
+        if (name.empty())
+          problem(ReadProblem::Kind::structure, file.where(m),
+                  "<BlackboardEntry> needs a `name` attribute",
+                  "declare an entry the application sets: <BlackboardEntry name=\"goal\"/>");
+        else
+          doc_.blackboard_entries.push_back(name);
+        continue;
+      }
       if (std::find(categories.begin(), categories.end(), tag) == categories.end()) {
         const std::string hint = did_you_mean(tag, categories);
         if (hint.empty()) continue;

@@ -241,6 +241,7 @@ void check_blackboard_flow(TreeLintContext& context) {
   // What the application sets before the first tick: --blackboard and the task's blackboard.
   std::set<std::string> declared(context.options().blackboard.begin(),
                                  context.options().blackboard.end());
+  declared.insert(doc.blackboard_entries.begin(), doc.blackboard_entries.end());
   if (const domain::Task* task = context.options().task)
     for (const auto& [key, value] : task->blackboard)
       declared.insert(key);

@@ -204,12 +204,16 @@ TreeLint lint_tree_file(const std::string& path, const VerifyOptions& options) {
   return lint_tree_text(read_input_file(path, read), path, options);
 }
 
-std::vector<tree::NodeModel> load_node_models(const std::string& path) {
+NodeModelFile load_node_model_file(const std::string& path) {
   tree::TreeDocument document = tree::load_tree_file(path);
-  if (document.models.empty())
+  if (document.models.empty() && document.blackboard_entries.empty())
     throw InputError({path, 0, 0}, "`" + path + "` holds no <TreeNodesModel> entries",
                      "--model takes a file with <root><TreeNodesModel>...</TreeNodesModel></root>");
-  return std::move(document.models);
+  return {std::move(document.models), std::move(document.blackboard_entries)};
+}
+
+std::vector<tree::NodeModel> load_node_models(const std::string& path) {
+  return load_node_model_file(path).models;
 }
 
 }  // namespace btcheck::verify

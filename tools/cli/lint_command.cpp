@@ -174,7 +174,8 @@ bool is_model_file(const std::string& path) {
   if (extension_of(path) != ".xml") return false;
   try {
     const tree::TreeDocument document = tree::load_tree_file(path);
-    return document.trees.empty() && !document.models.empty();
+    return document.trees.empty() &&
+           (!document.models.empty() || !document.blackboard_entries.empty());
   } catch (const InputError&) {
     return false;  // linted, and reported as what it is
   }
@@ -230,14 +231,17 @@ LintContext load_context(const LintArgs& args) {
     context.tree_options.domain = &*context.domain;
   }
   for (const std::string& model : args.models) {
-    std::vector<tree::NodeModel> models = verify::load_node_models(model);
+    verify::NodeModelFile file = verify::load_node_model_file(model);
     context.tree_options.models.insert(context.tree_options.models.end(),
-                                       std::make_move_iterator(models.begin()),
-                                       std::make_move_iterator(models.end()));
+                                       std::make_move_iterator(file.models.begin()),
+                                       std::make_move_iterator(file.models.end()));
+    context.tree_options.blackboard.insert(context.tree_options.blackboard.end(),
+                                           file.blackboard.begin(), file.blackboard.end());
   }
   context.tree_options.max_depth = args.max_depth;
   context.tree_options.include_roots = args.include_roots;
-  context.tree_options.blackboard = args.blackboard;
+  context.tree_options.blackboard.insert(context.tree_options.blackboard.end(),
+                                         args.blackboard.begin(), args.blackboard.end());
   return context;
 }
 

@@ -112,6 +112,9 @@ struct TreeDocument {
   std::string main_tree;  // main_tree_to_execute, or the only tree
   std::vector<BehaviorTree> trees;
   std::vector<NodeModel> models;
+  // Blackboard entries the application sets, declared in <TreeNodesModel> as
+  // <BlackboardEntry name="goal"/> (btcheck's extension; BehaviorTree.CPP and Groot skip it).
+  std::vector<std::string> blackboard_entries;
   // The file and the tree files it includes, in reading order: files that parsed as XML with a
   // <root> (an include that did not is a problem, not a file, and is never quoted).
   std::vector<std::string> files;

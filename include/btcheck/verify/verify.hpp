@@ -48,8 +48,15 @@ TreeLint lint_tree_text(const std::string& text, const std::string& file_name,
 const RuleCatalogue& tree_rule_catalogue();
 const std::vector<RuleInfo>& tree_rules();
 
-// Reads the <TreeNodesModel> of a file (e.g. Nav2's nav2_tree_nodes.xml) for `--model`.
-// Throws InputError when the file is unusable or holds no node model.
+// Reads the <TreeNodesModel> of a file (e.g. Nav2's nav2_tree_nodes.xml) for `--model`: its
+// node models and the blackboard entries it declares (<BlackboardEntry name="goal"/>, btcheck's
+// extension, which VerifyOptions::blackboard takes). Throws InputError when the file is
+// unusable or declares neither.
+struct NodeModelFile {
+  std::vector<tree::NodeModel> models;
+  std::vector<std::string> blackboard;
+};
+NodeModelFile load_node_model_file(const std::string& path);
 std::vector<tree::NodeModel> load_node_models(const std::string& path);
 
 }  // namespace btcheck::verify
