@@ -405,7 +405,7 @@ TEST(CliCiControls, SarifWithFixesHasEveryPropertySarif210Requires) {
       }
     }
   }
-  EXPECT_EQ(fixes, 2);  // BT036's two findings; BT002_bad's SequenceStar and BT005 have none
+  EXPECT_EQ(fixes, 3);  // BT036's two findings, BT002's SequenceStar -> SequenceWithMemory
 }
 
 }  // namespace

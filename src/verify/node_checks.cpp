@@ -126,6 +126,7 @@ bool is_reserved_attribute(std::string_view name) {
 struct OtherFormatName {
   std::string_view instead;
   std::string_view why;
+  bool same_kind = false;  // a name of the same kind (a safe fix), not a kind's replacement
 };
 
 std::optional<OtherFormatName> other_format_name(std::string_view type, bool v3_file) {
@@ -135,7 +136,7 @@ std::optional<OtherFormatName> other_format_name(std::string_view type, bool v3_
   if (v3_file) return std::nullopt;
   for (const auto& kind : sim::builtin_node_kinds().kinds()) {
     for (const sim::V3Name& v3 : kind->formats.v3_names)
-      if (v3.name == type) return OtherFormatName{kind->name, v3.why_not_v4};
+      if (v3.name == type) return OtherFormatName{kind->name, v3.why_not_v4, true};
     if (kind->name == type && !kind->formats.v4 && !kind->formats.v4_instead.empty())
       return OtherFormatName{kind->formats.v4_instead, kind->formats.why_not_v4};
   }
@@ -176,11 +177,12 @@ class NodeChecks {
 
   void check(const Node& node) {
     if (const std::optional<OtherFormatName> other = other_format_name(node.type, c_.v3())) {
-      c_.add(
+      Diagnostic& d = c_.add(
           rules::unknown_node_type, node.where,
           fmt::format("{} is not a node type of BehaviorTree.CPP {}: {}", ticked(node.type),
                       c_.v3() ? "format 3" : "format 4", other->why),
           fmt::format("write {} instead (in the start and the end tag)", ticked(other->instead)));
+      if (other->same_kind) d.fix = rename_fix(node, std::string(other->instead));
       return;
     }
     const ResolvedNode r = c_.resolve(node);
