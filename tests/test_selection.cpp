@@ -38,8 +38,12 @@ TEST(Suppressions, XmlCommentsCoverTheNextStartTagAndCodeCommentsTheirLine) {
   EXPECT_TRUE(xml.suppresses(4, "BT019"));
   EXPECT_FALSE(xml.suppresses(4, "BT002"));
   EXPECT_FALSE(xml.suppresses(5, "BT018"));
-  EXPECT_TRUE(xml.suppresses(6, "BT002"));   // no codes: every rule
-  EXPECT_FALSE(xml.suppresses(8, "BT001"));  // "ignored" is no directive
+  EXPECT_TRUE(xml.suppresses(6, "BT002"));  // no codes: every rule
+  const Suppressions trailing("<a> <!-- btcheck: ignore BT019 -->\n  <b/>\n</a>\n",
+                              Suppressions::Syntax::xml);
+  EXPECT_TRUE(trailing.suppresses(1, "BT019"));
+  EXPECT_FALSE(trailing.suppresses(2, "BT019"));  // after a tag: its own line only
+  EXPECT_FALSE(xml.suppresses(8, "BT001"));       // "ignored" is no directive
 
   const Suppressions code(
       "x = 1  # btcheck: ignore[CB009]\n# btcheck: ignore[CB001]\ny = 2\nz = 3\n",

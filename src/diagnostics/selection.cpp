@@ -167,10 +167,15 @@ Suppressions::Suppressions(std::string_view text, Syntax syntax) {
           add(0, 0, codes);
         } else {
           int last = index.line_of(close);
+          // Alone on its line, it is about the element after it; after a tag, about its line.
+          const std::size_t line_start =
+              text.rfind('\n', i) == std::string_view::npos ? 0 : text.rfind('\n', i) + 1;
           std::size_t k = after;
           while (k < text.size() && is_space(text[k]))
             ++k;
-          if (const std::size_t end = start_tag_end(text, k); end != std::string_view::npos)
+          const std::size_t end = start_tag_end(text, k);
+          if (trimmed(text.substr(line_start, i - line_start)).empty() &&
+              end != std::string_view::npos)
             last = index.line_of(end - 1);
           add(index.line_of(i), last, codes);
         }
