@@ -26,9 +26,9 @@
 //   A file on the current include chain is a cycle (BT.CPP crashes on it). A file already read
 //   through another include (a diamond) is not read again: re-reading would duplicate its trees
 //   and a chain of diamonds would be exponential. ros_pkg is refused: btcheck has no ROS.
-// - Several <TreeNodesModel> elements are merged (BT.CPP refuses a second one in one file, but
-//   it is harmless); unknown elements inside a node model (Groot's metadata) are skipped unless
-//   they look like a misspelt port element.
+// - A second <TreeNodesModel> in one file is a structure problem (BT.CPP 4.10 refuses it); a
+//   lenient reading still merges it. Unknown elements inside a node model (Groot's metadata)
+//   are skipped unless they look like a misspelt port element.
 // - Name translation (SequenceStar -> SequenceWithMemory ...) happens only in format-3 files
 //   (<root> without BTCPP_format, or "3"); see btcpp_names.hpp.
 #include <tinyxml2.h>
@@ -555,6 +555,34 @@ CategoryTag explicit_category(std::string_view tag) {
   return CategoryTag::none;
 }
 
+// A node model's `children` (btcheck's extension): "2", "1..3" or "2.." into the model's
+// min/max; false when it is none of these.
+bool parse_child_counts(std::string_view text, NodeModel& model) {
+  auto number = [](std::string_view digits, int* out) {
+    if (digits.empty() || digits.size() > 6) return false;
+    int value = 0;
+    for (const char c : digits) {
+      if (c < '0' || c > '9') return false;
+      value = value * 10 + (c - '0');
+    }
+    *out = value;
+    return true;
+  };
+  const std::size_t dots = text.find("..");
+  int low = 0, high = -1;
+  if (dots == std::string_view::npos) {
+    if (!number(text, &low)) return false;
+    high = low;
+  } else {
+    if (!number(text.substr(0, dots), &low)) return false;
+    const std::string_view rest = text.substr(dots + 2);
+    if (!rest.empty() && (!number(rest, &high) || high < low)) return false;
+  }
+  model.min_children = low;
+  model.max_children = high;
+  return true;
+}
+
 std::string attribute_or_empty(const XMLElement* e, const char* name) {
   const char* value = e->Attribute(name);
   return value != nullptr ? value : "";
@@ -655,12 +683,20 @@ class Loader {
          e = e->NextSiblingElement("BehaviorTree"))
       ++local_trees;
     std::string last_local_id;
+    const XMLElement* first_models = nullptr;
     for (const XMLElement* e = root->FirstChildElement(); e != nullptr;
          e = e->NextSiblingElement()) {
       const std::string_view name = e->Name();
       if (name == "BehaviorTree") {
         if (read_tree(file, e, v3, local_trees)) last_local_id = doc_.trees.back().id;
       } else if (name == "TreeNodesModel") {
+        if (first_models != nullptr)
+          problem(ReadProblem::Kind::structure, file.where(e),
+                  "a second <TreeNodesModel> (the first is at line " +
+                      std::to_string(file.where(first_models).line) +
+                      "): BehaviorTree.CPP 4.10 supports only one in a file",
+                  "move its entries into the first <TreeNodesModel>");
+        first_models = first_models ? first_models : e;
         read_models(file, e, v3);
       } else if (name == "include") {
         read_include(file, e);
@@ -795,6 +831,16 @@ class Loader {
          m = m->NextSiblingElement()) {
       std::string tag = m->Name();
       if (v3 && tag == "SubTreePlus") tag = "SubTree";
+      if (tag == "BlackboardEntry") {  // btcheck's extension: an entry the application sets
+        const std::string name = attribute_or_empty(m, "name");
+        if (name.empty())
+          problem(ReadProblem::Kind::structure, file.where(m),
+                  "<BlackboardEntry> needs a `name` attribute",
+                  "declare an entry the application sets: <BlackboardEntry name=\"goal\"/>");
+        else
+          doc_.blackboard_entries.push_back(name);
+        continue;
+      }
       if (std::find(categories.begin(), categories.end(), tag) == categories.end()) {
         const std::string hint = did_you_mean(tag, categories);
         if (hint.empty()) continue;
@@ -813,6 +859,12 @@ class Loader {
       }
       model.id = m->Attribute("ID");
       if (model.id.empty()) continue;  // Groot's placeholder for a node not yet named
+      if (const char* children = m->Attribute("children"))
+        if (!parse_child_counts(children, model)) {
+          problem(ReadProblem::Kind::structure, file.where(m, attribute_index(m, "children")),
+                  "`children` of node model " + ticked(model.id) + " must be a count (\"2\"), " +
+                      "a range (\"1..3\") or a lower bound (\"2..\"), got " + ticked(children));
+        }
       for (const XMLElement* p = m->FirstChildElement(); p != nullptr;
            p = p->NextSiblingElement()) {
         const std::string_view ptag = p->Name();
@@ -842,6 +894,14 @@ class Loader {
         if (const char* def = p->Attribute("default")) {
           port.default_value = def;
           port.has_default = true;
+        }
+        if (const char* required = p->Attribute("required")) {
+          const std::optional<bool> value = parse_btcpp_bool(required);
+          if (!value)
+            problem(ReadProblem::Kind::structure, file.where(p, attribute_index(p, "required")),
+                    "`required` of port " + ticked(port.name) + " must be true or false, got " +
+                        ticked(required));
+          port.required = value.value_or(false);
         }
         port.description = trimmed(p->GetText() != nullptr ? p->GetText() : "");
         if (port.description.empty()) port.description = attribute_or_empty(p, "description");

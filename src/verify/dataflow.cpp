@@ -121,6 +121,112 @@ class Flow {
   const TreeLintContext& c_;
 };
 
+// `{@key}` is the root blackboard's `key` (BT.CPP 4): declared when `key` is.
+bool is_declared(const std::set<std::string>& declared, const std::string& key) {
+  return declared.count(key) != 0 || (key.starts_with('@') && declared.count(key.substr(1)) != 0);
+}
+
+// BT038: an entry read that no node writes and the application is not known to set. With
+// entries declared (--blackboard, the task) the application's are known, so it is an error;
+// without, the application may set any entry, so only a likely typo (a did-you-mean over the
+// entries written) is reported, as a warning.
+void report_never_written(TreeLintContext& context, const Access& a,
+                          const std::set<std::string>& declared,
+                          const std::set<std::string>& written_anywhere) {
+  std::vector<std::string> known(declared.begin(), declared.end());
+  known.insert(known.end(), written_anywhere.begin(), written_anywhere.end());
+  for (std::string& name : known)
+    name = "{" + name + "}";
+  // The node models' known entries: the ones their ports default to (`default="{goal}"`).
+  for (const auto* models : {&context.options().models, &context.document().models})
+    for (const tree::NodeModel& model : *models)
+      for (const tree::PortModel& port : model.ports)
+        if (!blackboard_key_of(port.default_value).empty()) known.push_back(port.default_value);
+  // Without declared entries only a one-off typo of an entry written is worth a finding.
+  const std::optional<std::string> typo = one_off_name("{" + a.key + "}", known);
+  if (declared.empty() && !typo) return;
+  const std::string hint =
+      typo ? "; did you mean " + ticked(*typo) + "?" : did_you_mean("{" + a.key + "}", known);
+  const SourceLocation where = a.port->where.known() ? a.port->where : a.node->where;
+  context.add(rules::never_written, declared.empty() ? Severity::warning : Severity::error, where,
+              fmt::format("{} reads the blackboard entry {}, which nothing writes: no node of the "
+                          "tree, and {}{}",
+                          ticked(a.node->type), ticked("{" + a.key + "}"),
+                          declared.empty() ? "no entry is declared as set by the application"
+                                           : "it is not among the entries the application sets",
+                          hint),
+              declared.empty()
+                  ? "correct the name, or declare the entries the application sets (--blackboard)"
+                  : "correct the name, or add it to the entries the application sets "
+                    "(--blackboard, `blackboard` in btcheck.toml, the task's blackboard)");
+}
+
+// Where an entry is created untyped when BehaviorTree.CPP 4.10 loads the tree: a `{key}` port
+// of type AnyTypeAllowed (SetBlackboard's `value`; a node model's port of type
+// `BT::AnyTypeAllowed`, as BT.CPP exports `InputPort("x")`; a model port without `type` says
+// nothing). createNodeFromXML makes the entry with that port's TypeInfo, which has no
+// converter.
+struct UntypedEntry {
+  const tree::Node* node = nullptr;
+  const tree::Port* port = nullptr;
+};
+
+void collect_untyped(const TreeLintContext& c, const tree::Node& node,
+                     std::map<std::string, UntypedEntry>& out) {
+  if (node.category != tree::CategoryTag::subtree) {
+    const ResolvedNode r = c.resolve(node);
+    for (const tree::Port& port : node.ports) {
+      const std::string key = blackboard_key_of(port.value);
+      if (key.empty() || key == "=") continue;
+      bool untyped = false;
+      if (r.builtin) {
+        untyped = node.type == "SetBlackboard" && port.name == "value";
+      } else if (r.model) {
+        for (const tree::PortModel& p : r.model->ports)
+          if (p.name == port.name)
+            untyped = p.type == "BT::AnyTypeAllowed" || p.type == "AnyTypeAllowed";
+      }
+      if (untyped) out.emplace(key, UntypedEntry{&node, &port});
+    }
+  }
+  for (const tree::Node& child : node.children)
+    collect_untyped(c, child, out);
+}
+
+// BT040: SetBlackboard writing a literal into an entry created untyped stores nothing in 4.10
+// (TypeInfo::parseString has no converter) and still returns SUCCESS; the next literal write to
+// it throws.
+void check_untyped_literal_writes(TreeLintContext& c, const tree::Node& root,
+                                  const std::set<std::string>& declared) {
+  std::map<std::string, UntypedEntry> untyped;
+  collect_untyped(c, root, untyped);
+  // An entry the application sets (the task's blackboard, --blackboard) has its value's type.
+  for (const std::string& key : declared)
+    untyped.erase(key);
+  if (untyped.empty()) return;
+  auto visit = [&](const auto& self, const tree::Node& node) -> void {
+    if (node.type == "SetBlackboard" && node.category != tree::CategoryTag::subtree) {
+      const tree::Port* key = node.find_port("output_key");
+      const tree::Port* value = node.find_port("value");
+      if (key && value && blackboard_key_of(key->value).empty() &&
+          blackboard_key_of(value->value).empty())
+        if (const auto it = untyped.find(key->value); it != untyped.end())
+          c.add(rules::literal_into_untyped_entry, value->where.known() ? value->where : node.where,
+                fmt::format("BehaviorTree.CPP 4.10 stores nothing here: the entry {} is created "
+                            "untyped when the tree loads (port {} of {}, line {}), and a literal "
+                            "cannot be converted to it; SetBlackboard still returns SUCCESS, and "
+                            "the next literal write to the entry throws",
+                            ticked("{" + key->value + "}"), ticked(it->second.port->name),
+                            ticked(it->second.node->type), it->second.node->where.line),
+                "give that port a type (in the node's registration and its model), or write "
+                "the entry from a typed port");
+    }
+    for (const tree::Node& child : node.children)
+      self(self, child);
+  };
+  visit(visit, root);
+}
+
 }  // namespace
 
 void check_blackboard_flow(TreeLintContext& context) {
@@ -132,16 +238,26 @@ void check_blackboard_flow(TreeLintContext& context) {
   std::set<std::string> written_anywhere;
   for (const Access& a : flow.accesses)
     if (a.write) written_anywhere.insert(a.key);
-  std::set<std::string> written, reported;
+  // What the application sets before the first tick: --blackboard and the task's blackboard.
+  std::set<std::string> declared(context.options().blackboard.begin(),
+                                 context.options().blackboard.end());
+  declared.insert(doc.blackboard_entries.begin(), doc.blackboard_entries.end());
   if (const domain::Task* task = context.options().task)
     for (const auto& [key, value] : task->blackboard)
-      written.insert(key);
+      declared.insert(key);
+  check_untyped_literal_writes(context, main->root, declared);
+  std::set<std::string> written = declared, reported;
   for (const Access& a : flow.accesses) {
     if (a.write) {
       written.insert(a.key);
       continue;
     }
-    if (written.count(a.key) != 0 || written_anywhere.count(a.key) == 0) continue;
+    if (written.count(a.key) != 0 || is_declared(declared, a.key)) continue;
+    if (written_anywhere.count(a.key) == 0) {
+      if (reported.insert(a.key).second)
+        report_never_written(context, a, declared, written_anywhere);
+      continue;
+    }
     // A node that reads and writes the same entry updates it in place (Nav2's RemovePassedGoals
     // on {goals}): the entry comes from outside the tree.
     const bool updates_in_place =

@@ -11,6 +11,7 @@
 
 #include "btcheck/tree/btcpp_names.hpp"
 #include "verify/lint_context.hpp"
+#include "verify/xml_edits.hpp"
 
 namespace btcheck::verify::detail {
 namespace {
@@ -125,6 +126,7 @@ bool is_reserved_attribute(std::string_view name) {
 struct OtherFormatName {
   std::string_view instead;
   std::string_view why;
+  bool same_kind = false;  // a name of the same kind (a safe fix), not a kind's replacement
 };
 
 std::optional<OtherFormatName> other_format_name(std::string_view type, bool v3_file) {
@@ -134,7 +136,7 @@ std::optional<OtherFormatName> other_format_name(std::string_view type, bool v3_
   if (v3_file) return std::nullopt;
   for (const auto& kind : sim::builtin_node_kinds().kinds()) {
     for (const sim::V3Name& v3 : kind->formats.v3_names)
-      if (v3.name == type) return OtherFormatName{kind->name, v3.why_not_v4};
+      if (v3.name == type) return OtherFormatName{kind->name, v3.why_not_v4, true};
     if (kind->name == type && !kind->formats.v4 && !kind->formats.v4_instead.empty())
       return OtherFormatName{kind->formats.v4_instead, kind->formats.why_not_v4};
   }
@@ -175,11 +177,12 @@ class NodeChecks {
 
   void check(const Node& node) {
     if (const std::optional<OtherFormatName> other = other_format_name(node.type, c_.v3())) {
-      c_.add(
+      Diagnostic& d = c_.add(
           rules::unknown_node_type, node.where,
           fmt::format("{} is not a node type of BehaviorTree.CPP {}: {}", ticked(node.type),
                       c_.v3() ? "format 3" : "format 4", other->why),
           fmt::format("write {} instead (in the start and the end tag)", ticked(other->instead)));
+      if (other->same_kind) d.fix = rename_fix(node, std::string(other->instead));
       return;
     }
     const ResolvedNode r = c_.resolve(node);
@@ -209,6 +212,7 @@ class NodeChecks {
     if (r.builtin) {
       if (node.type == "Parallel") check_parallel(node);
       if (r.builtin->traits.reactive) check_reactive(node);
+      if (node.type == "ReactiveSequence" && !c_.v3()) check_reactive_sequence_loads(node);
       check_dead_children(node, *r.builtin);
     }
   }
@@ -242,21 +246,17 @@ class NodeChecks {
       report = !close.empty() && (!leaf || lowered_equal(close.front(), node.type));
     }
     if (report) {
-      c_.add(rules::unknown_node_type, node.where,
-             fmt::format("unknown node type {}{}", ticked(node.type), hint),
-             c_.has_models() ? "declare it in <TreeNodesModel> or use a built-in node"
-                             : "BehaviorTree.CPP node names are case-sensitive");
+      Diagnostic& d =
+          c_.add(rules::unknown_node_type, node.where,
+                 fmt::format("unknown node type {}{}", ticked(node.type), hint),
+                 c_.has_models() ? "declare it in <TreeNodesModel> or use a built-in node"
+                                 : "BehaviorTree.CPP node names are case-sensitive");
+      if (const std::optional<std::string> name = one_off_name(node.type, c_.known_types()))
+        d.fix = rename_fix(node, *name);
       return;
     }
     // An unchecked custom node: its explicit category still fixes its child count.
     if (tagged) check_child_count(node, *tagged, nullptr);
-  }
-
-  static bool lowered_equal(std::string_view a, std::string_view b) {
-    return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
-             return std::tolower(static_cast<unsigned char>(x)) ==
-                    std::tolower(static_cast<unsigned char>(y));
-           });
   }
 
   void check_category(const Node& node, const ResolvedNode& r) {
@@ -274,15 +274,22 @@ class NodeChecks {
     if (r.builtin) {
       check_child_count(node, r.builtin->category, r.builtin);
     } else if (const auto cls = class_of(r)) {
-      check_child_count(node, *cls, nullptr);
+      check_child_count(node, *cls, nullptr,
+                        r.action || r.condition || r.predicate ? nullptr : r.model);
     }
   }
 
-  void check_child_count(const Node& node, NodeCategory cls, const NodeKind* builtin) {
+  // The counts a built-in's declaration gives, or a node model's `children` (btcheck's
+  // extension), or those of the category.
+  void check_child_count(const Node& node, NodeCategory cls, const NodeKind* builtin,
+                         const tree::NodeModel* model = nullptr) {
     int low = 0, high = 0;
     if (builtin) {
       low = builtin->min_children;
       high = builtin->max_children;
+    } else if (model && model->min_children >= 0) {
+      low = model->min_children;
+      high = model->max_children;
     } else if (cls == NodeCategory::control) {
       low = 1;
       high = -1;
@@ -313,12 +320,15 @@ class NodeChecks {
 
   void check_unknown_port(const Node& node, const tree::Port& port,
                           const std::vector<std::string>& names, const Rule& rule) {
-    c_.add(rule, port_location(node, port),
-           fmt::format(
-               "{} has no port {}{}", ticked(node.type), ticked(port.name),
-               names.empty() ? std::string(" (it has no ports)") : did_you_mean(port.name, names)),
-           names.empty() ? "remove the attribute"
-                         : fmt::format("its ports: {}", fmt::join(names, ", ")));
+    Diagnostic& d = c_.add(rule, port_location(node, port),
+                           fmt::format("{} has no port {}{}", ticked(node.type), ticked(port.name),
+                                       names.empty() ? std::string(" (it has no ports)")
+                                                     : did_you_mean(port.name, names)),
+                           names.empty() ? "remove the attribute"
+                                         : fmt::format("its ports: {}", fmt::join(names, ", ")));
+    const std::optional<std::string> name = one_off_name(port.name, names);
+    if (name && port.where.known() && !node.find_port(*name))
+      d.fix = rename_attribute_fix(c_.document(), port.where, *name);
   }
 
   void check_value(const Node& node, const tree::Port& port, PortType type, bool output,
@@ -345,8 +355,9 @@ class NodeChecks {
 
   void check_builtin_ports(const Node& node, const NodeKind& builtin) {
     if (builtin.category == NodeCategory::subtree) {
-      if (const tree::Port* remap = node.find_port("_autoremap"))
-        check_value(node, *remap, PortType::boolean, false, false);
+      const tree::Port* remap = node.find_port("_autoremap");
+      if (remap) check_value(node, *remap, PortType::boolean, false, false);
+      if (!remap || tree::parse_btcpp_bool(remap->value) != true) check_subtree_model(node);
       return;
     }
     std::vector<std::string> names;
@@ -377,6 +388,22 @@ class NodeChecks {
                fmt::format("add {}=\"...\"", spec.name));
   }
 
+  // BT.CPP 4.10 refuses a <SubTree> that does not remap a port its <SubTree> model in
+  // <TreeNodesModel> declares without a default ("defining a mandatory port ... but you are
+  // not remapping it"), unless _autoremap is on.
+  void check_subtree_model(const Node& node) {
+    const tree::NodeModel* model = c_.find_model(node.subtree_id);
+    if (!model || model->category != "SubTree") return;
+    for (const tree::PortModel& port : model->ports)
+      if (!port.has_default && !node.find_port(port.name))
+        c_.add(rules::missing_required_port, node.where,
+               fmt::format("SubTree {} does not remap {}, which its model ({}) declares without "
+                           "a default; BehaviorTree.CPP 4.10 refuses to load the tree",
+                           ticked(node.subtree_id), ticked(port.name), to_string(model->where)),
+               fmt::format("add {}=\"{{{}}}\" (or a value), or _autoremap=\"true\"", port.name,
+                           port.name));
+  }
+
   void check_model_ports(const Node& node, const tree::NodeModel& model) {
     std::vector<std::string> names;
     for (const auto& p : model.ports)
@@ -391,8 +418,14 @@ class NodeChecks {
       }
       check_value(node, port, value_type_of_model(spec->type), spec->direction == "output", false);
     }
-    // BT004 is not checked for modelled nodes: the model format cannot say "required", and an
-    // input port without a default is often optional (Nav2's server_name); see docs/rules.md.
+    // BT004 for a modelled node only for ports its model marks `required="true"` (btcheck's
+    // extension): an input port without a default is often optional (Nav2's server_name).
+    for (const tree::PortModel& spec : model.ports)
+      if (spec.required && !node.find_port(spec.name))
+        c_.add(rules::missing_required_port, node.where,
+               fmt::format("{} needs the port {} (required by its model, {})", ticked(node.type),
+                           ticked(spec.name), to_string(model.where)),
+               fmt::format("add {}=\"...\"", spec.name));
   }
 
   void check_api_ports(const Node& node, const ResolvedNode& r) {
@@ -500,6 +533,66 @@ class NodeChecks {
                        "others",
                        ticked(node.type), running.size(), fmt::join(lines, ", ")),
            "keep one asynchronous child (the last) and move the others into a <Sequence>");
+  }
+
+  // What BehaviorTree.CPP 4.10's VerifyXML refuses under a ReactiveSequence: a child in the
+  // explicit form (it looks `Action` up as a node type: "Unknown node type: Action"), BT036,
+  // and a second AsyncSequence child ("A ReactiveSequence cannot have more than one async
+  // child"), BT037. docs/bt-semantics.md section 2.4.
+  void check_reactive_sequence_loads(const Node& node) {
+    const Node* first_async = nullptr;
+    for (const Node& child : node.children) {
+      if (child.category != CategoryTag::none && child.category != CategoryTag::subtree) {
+        Diagnostic& d =
+            c_.add(rules::explicit_child_of_reactive_sequence, child.where,
+                   fmt::format("BehaviorTree.CPP 4.10 will not load this file: a child of a "
+                               "ReactiveSequence in the explicit form <{} ID=\"{}\"> is refused "
+                               "(\"Unknown node type: {}\")",
+                               child.tag, child.type, child.tag),
+                   fmt::format("write it in the compact form <{}/>", child.type));
+        d.fix = compact_form_fix(child);
+      }
+      if (child.type != "AsyncSequence") continue;
+      if (!first_async) {
+        first_async = &child;
+        continue;
+      }
+      c_.add(rules::several_async_sequences, child.where,
+             fmt::format("a ReactiveSequence cannot have more than one async child: this "
+                         "AsyncSequence is its second (the first is at line {}); "
+                         "BehaviorTree.CPP 4.10 refuses to load the tree",
+                         first_async->where.line),
+             "make all but one of them a plain <Sequence>, or move them under a <Sequence>");
+    }
+  }
+
+  // <Action ID="a" x="1"/> -> <a x="1"/> (and the end tag); none when the text is not certain.
+  std::optional<Fix> compact_form_fix(const Node& node) const {
+    const auto text = c_.document().texts.find(node.where.file);
+    if (text == c_.document().texts.end()) return std::nullopt;
+    const std::optional<ElementText> element = element_at(text->second, node.where);
+    if (!element || !element->id) return std::nullopt;
+    Fix fix{fmt::format("write <{}/> in the compact form", node.type), {}};
+    const std::string& file = node.where.file;
+    fix.edits.push_back(edit_of(text->second, file, element->name, node.type));
+    fix.edits.push_back(edit_of(text->second, file, *element->id, ""));
+    if (element->end_tag)
+      fix.edits.push_back(edit_of(text->second, file, *element->end_tag, node.type));
+    return fix;
+  }
+
+  // A compact-form element renamed to `name` (its start and end tag); none when uncertain.
+  std::optional<Fix> rename_fix(const Node& node, const std::string& name) const {
+    if (node.tag != node.type) return std::nullopt;
+    const auto text = c_.document().texts.find(node.where.file);
+    if (text == c_.document().texts.end()) return std::nullopt;
+    const std::optional<ElementText> element = element_at(text->second, node.where);
+    if (!element) return std::nullopt;
+    Fix fix{fmt::format("rename `{}` to `{}`", node.type, name), {}};
+    fix.edits.push_back(edit_of(text->second, node.where.file, element->name, name));
+    if (element->end_tag)
+      fix.edits.push_back(edit_of(text->second, node.where.file, *element->end_tag, name));
+    return fix;
   }
 
   Outcome outcome(const Node& node, int follow) const {

@@ -12,6 +12,7 @@
 
 #include "btcheck/sim/compiled_tree.hpp"
 #include "verify/lint_context.hpp"
+#include "verify/xml_edits.hpp"
 
 namespace btcheck::verify::detail {
 namespace {
@@ -92,17 +93,31 @@ void check_main_tree(TreeLintContext& c) {
                       doc.trees.front().id));
     return;
   }
-  if (!doc.find_tree(doc.main_tree))
-    c.add(rules::unknown_main_tree,
-          doc.main_tree_attribute.known() ? doc.main_tree_attribute : doc.where,
-          fmt::format("main_tree_to_execute names {}, which is not a tree{}", ticked(doc.main_tree),
-                      did_you_mean(doc.main_tree, ids)),
-          fmt::format("the trees are: {}", fmt::join(ids, ", ")));
+  if (!doc.find_tree(doc.main_tree)) {
+    Diagnostic& d = c.add(rules::unknown_main_tree,
+                          doc.main_tree_attribute.known() ? doc.main_tree_attribute : doc.where,
+                          fmt::format("main_tree_to_execute names {}, which is not a tree{}",
+                                      ticked(doc.main_tree), did_you_mean(doc.main_tree, ids)),
+                          fmt::format("the trees are: {}", fmt::join(ids, ", ")));
+    const std::optional<std::string> tree = one_off_name(doc.main_tree, ids);
+    if (tree && doc.main_tree_attribute.known())
+      d.fix = attribute_value_fix(doc, doc.main_tree_attribute, *tree);
+  }
 }
 
 void check_duplicates(TreeLintContext& c) {
   std::map<std::string, const tree::BehaviorTree*> first;
   for (const tree::BehaviorTree& t : c.document().trees) {
+    // BT.CPP 4.10's VerifyXML: "The attribute [ID] of tag <BehaviorTree> must not use the name
+    // of a registered Node".
+    const tree::NodeModel* model = c.find_model(t.id);  // a SubTree's model is no node type
+    if (sim::builtin_node_kinds().find_in_format(t.id, c.v3()) ||
+        (model && model->category != "SubTree"))
+      c.add(rules::tree_id_is_node_type, t.where,
+            fmt::format("the tree ID {} is the name of a node type; BehaviorTree.CPP 4.10 "
+                        "refuses to load the file",
+                        ticked(t.id)),
+            "rename the tree (and the <SubTree ID> and main_tree_to_execute that name it)");
     const auto [it, added] = first.emplace(t.id, &t);
     if (added) continue;
     c.add(rules::duplicate_tree_id, t.where,
@@ -155,10 +170,12 @@ void check_subtree_graph(TreeLintContext& c) {
       if (s->subtree_id.empty()) continue;  // reported by the reader
       const auto target = vertex_of.find(s->subtree_id);
       if (target == vertex_of.end()) {
-        c.add(rules::unknown_subtree, s->where,
-              fmt::format("SubTree {} names no BehaviorTree{}", ticked(s->subtree_id),
-                          did_you_mean(s->subtree_id, ids)),
-              fmt::format("the trees are: {}", fmt::join(ids, ", ")));
+        Diagnostic& d = c.add(rules::unknown_subtree, s->where,
+                              fmt::format("SubTree {} names no BehaviorTree{}",
+                                          ticked(s->subtree_id), did_you_mean(s->subtree_id, ids)),
+                              fmt::format("the trees are: {}", fmt::join(ids, ", ")));
+        if (const std::optional<std::string> tree = one_off_name(s->subtree_id, ids))
+          d.fix = element_id_fix(c.document(), *s, *tree);
         continue;
       }
       boost::add_edge(vertex_of.at(id), target->second, EdgeSite{s->where}, g);

@@ -42,6 +42,11 @@ const RuleCatalogue& tree_rule_catalogue() {
       &rules::simulation_verdict,
       &rules::expansion_too_large,
       &rules::besim_class_ignored,
+      &rules::explicit_child_of_reactive_sequence,
+      &rules::several_async_sequences,
+      &rules::never_written,
+      &rules::tree_id_is_node_type,
+      &rules::literal_into_untyped_entry,
       &domain::rules::besim_unknown_key,
       &domain::rules::unused_annotation,
   });

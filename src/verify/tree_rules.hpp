@@ -335,4 +335,62 @@ inline constexpr Rule besim_class_ignored{
     .severity = Severity::warning,
     .docs = kRulesPage};
 
+inline constexpr Rule explicit_child_of_reactive_sequence{
+    .code = "BT036",
+    .name = "Explicit-form child of a ReactiveSequence",
+    .summary =
+        "A direct child of a ReactiveSequence written in the explicit form (<Action ID=\"a\"/>, "
+        "<Condition ID>, <Control ID>, <Decorator ID>): BehaviorTree.CPP 4.10's VerifyXML looks "
+        "the element name up as a node type and refuses the file (\"Unknown node type: "
+        "Action\"). The simulator accepts it.",
+    .fix = "Write the child in the compact form, <a/> (the fix does it).",
+    .severity = Severity::error,
+    .docs = kRulesPage};
+
+inline constexpr Rule several_async_sequences{
+    .code = "BT037",
+    .name = "Several AsyncSequence children of a ReactiveSequence",
+    .summary =
+        "A ReactiveSequence with two or more AsyncSequence children: BehaviorTree.CPP 4.10 "
+        "refuses to load the tree (\"A ReactiveSequence cannot have more than one async "
+        "child\"), and so does `simulate`.",
+    .fix = "Make all but one of them a plain <Sequence>, or group them under a <Sequence>.",
+    .severity = Severity::error,
+    .docs = kRulesPage};
+
+inline constexpr Rule never_written{
+    .code = "BT038",
+    .name = "Blackboard entry never written",
+    .summary =
+        "An input port reads {key} that no node writes and that is not among the entries the "
+        "application sets (--blackboard, the task's blackboard): an error when entries are "
+        "declared, a warning for a likely typo (close to an entry that is written) when none is.",
+    .fix = "Correct the name, or declare the entry as the application's (--blackboard).",
+    .severity = Severity::error,
+    .docs = kRulesPage};
+
+inline constexpr Rule tree_id_is_node_type{
+    .code = "BT039",
+    .name = "Tree ID is a node type",
+    .summary =
+        "A <BehaviorTree ID> that is the name of a built-in node or of a node model: "
+        "BehaviorTree.CPP 4.10's VerifyXML refuses the file (\"must not use the name of a "
+        "registered Node\").",
+    .fix = "Rename the tree, and the <SubTree ID> and main_tree_to_execute that name it.",
+    .severity = Severity::error,
+    .docs = kRulesPage};
+
+inline constexpr Rule literal_into_untyped_entry{
+    .code = "BT040",
+    .name = "Literal written into an untyped entry",
+    .summary =
+        "SetBlackboard writes a literal into an entry that a {key} port of type AnyTypeAllowed "
+        "(a node model's port of type BT::AnyTypeAllowed, SetBlackboard's own `value`) created "
+        "when the tree was loaded: BehaviorTree.CPP 4.10 stores nothing (the entry's TypeInfo "
+        "has no converter), SetBlackboard still returns SUCCESS, and the next literal write "
+        "throws.",
+    .fix = "Give the port a type, or write the entry from a typed port.",
+    .severity = Severity::warning,
+    .docs = kRulesPage};
+
 }  // namespace btcheck::verify::rules

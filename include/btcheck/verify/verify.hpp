@@ -29,6 +29,9 @@ struct VerifyOptions {
   std::vector<std::string> include_roots;  // --include-root (tree::ReadOptions::include_roots)
   // --profile tamp: also the `TP` rules, the TAMP paper's structure (tamp_rule_catalogue()).
   bool tamp_profile = false;
+  // --blackboard: entries the application sets before the first tick (BT018 counts them as
+  // written; with any declared, BT038 reports an entry read that nothing writes as an error).
+  std::vector<std::string> blackboard;
 };
 
 struct TreeLint {
@@ -50,8 +53,15 @@ const std::vector<RuleInfo>& tree_rules();
 const RuleCatalogue& tamp_rule_catalogue();
 const std::vector<RuleInfo>& tamp_rules();
 
-// Reads the <TreeNodesModel> of a file (e.g. Nav2's nav2_tree_nodes.xml) for `--model`.
-// Throws InputError when the file is unusable or holds no node model.
+// Reads the <TreeNodesModel> of a file (e.g. Nav2's nav2_tree_nodes.xml) for `--model`: its
+// node models and the blackboard entries it declares (<BlackboardEntry name="goal"/>, btcheck's
+// extension, which VerifyOptions::blackboard takes). Throws InputError when the file is
+// unusable or declares neither.
+struct NodeModelFile {
+  std::vector<tree::NodeModel> models;
+  std::vector<std::string> blackboard;
+};
+NodeModelFile load_node_model_file(const std::string& path);
 std::vector<tree::NodeModel> load_node_models(const std::string& path);
 
 }  // namespace btcheck::verify
