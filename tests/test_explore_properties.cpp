@@ -220,5 +220,19 @@ RC_GTEST_PROP(ExploreProperty, LazyExplorationEqualsBruteForce, (uint32_t seed))
   RC_ASSERT(lazy_counts(c, 8, false) == expected);
 }
 
+// Seeds that once failed, kept: 4049 has an event whose conditional effect reads an atom still
+// unknown when the event may happen (the explorer treated it as false instead of splitting).
+TEST(ExploreProperty, RegressionSeeds) {
+  for (const uint32_t seed : {4049u}) {
+    SCOPED_TRACE(seed);
+    Generator generator(seed);
+    const RandomCase c = generator.make();
+    const auto expected = brute_force_counts(c);
+    EXPECT_EQ(lazy_counts(c, 1, true), expected);
+    EXPECT_EQ(lazy_counts(c, 1, false), expected);
+    EXPECT_EQ(lazy_counts(c, 2, true), expected);
+  }
+}
+
 }  // namespace
 }  // namespace btcheck

@@ -173,7 +173,16 @@ class Explorer {
             stop.value = problem.variable_of_atom(unknown);
             return stop;
           }
-          if (t == Truth::true_) ++enabled;
+          if (t != Truth::true_) continue;
+          // The effects' conditions are read when the event happens: known before the choice,
+          // as an action's are (a condition still unknown here would silently count as false).
+          if (!engine_.effects_decidable(event.effects, &unknown)) {
+            Stop stop;
+            stop.kind = Stop::Kind::split;
+            stop.value = problem.variable_of_atom(unknown);
+            return stop;
+          }
+          ++enabled;
         }
         if (enabled > 0) {
           Stop stop;
