@@ -43,7 +43,7 @@ TEST(CliCheck, ABadLogicAnswerHasItsCounterexampleAndFeedback) {
   EXPECT_EQ(out["verdict"], "bad_logic");
   ASSERT_EQ(out["simulation"]["counterexamples"].size(), 1u);
   const std::string feedback = out["feedback"];
-  EXPECT_NE(feedback.find("1. bad_logic, line 4: `grasp(cup)`"), std::string::npos) << feedback;
+  EXPECT_NE(feedback.find("1. bad_logic, line 4: `grasp(\"cup\")`"), std::string::npos) << feedback;
 }
 
 TEST(CliCheck, RuleErrorsStopBeforeTheSimulation) {

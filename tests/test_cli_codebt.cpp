@@ -144,18 +144,19 @@ TEST(CliCodeBt, SimulateCodeNamesCodeLines) {
   CliRun bad = run_cli({"simulate", kSessions + "wrong_place.py", "--domain", kDomain, "--task",
                         kTask, "--format", "feedback"});
   EXPECT_EQ(bad.exit_code, 1);
-  EXPECT_EQ(bad.out,
-            "The simulation of fixtures/codebt/sessions/wrong_place.py found problems: bad_logic "
-            "in 1 of 1 initial state (good 0 · bad_logic 1 · unreachable 0 · stuck 0).\n"
-            "1. bad_logic, line 4: `grasp(cup)` at fixtures/codebt/sessions/wrong_place.py:4:12 "
-            "failed: precondition does not hold: `(on cup guest)` is false and `(robot-at "
-            "table)` is false (`go_to` can make it true) and `(robot-at kitchen)` is false "
-            "(`go_to` can make it true)\n"
-            "Never reached in any initial state: line 5 `hand_over(cup)`.\n"
-            "Fix each problem so that the goal holds in every initial state, then reply with "
-            "the corrected code only: Python functions written with nested if / if not ... else, "
-            "calling only the given APIs and functions defined before, each path ending in "
-            "return True or return False.\n");
+  EXPECT_EQ(
+      bad.out,
+      "The simulation of fixtures/codebt/sessions/wrong_place.py found problems: bad_logic "
+      "in 1 of 1 initial state (good 0 · bad_logic 1 · unreachable 0 · stuck 0).\n"
+      "1. bad_logic, line 4: `grasp(\"cup\")` at fixtures/codebt/sessions/wrong_place.py:4:12 "
+      "failed: precondition does not hold: `(on cup guest)` is false and `(robot-at "
+      "table)` is false (`go_to` can make it true) and `(robot-at kitchen)` is false "
+      "(`go_to` can make it true)\n"
+      "Never reached in any initial state: line 5 `hand_over(\"cup\")`.\n"
+      "Fix each problem so that the goal holds in every initial state, then reply with "
+      "the corrected code only: Python functions written with nested if / if not ... else, "
+      "calling only the given APIs and functions defined before, each path ending in "
+      "return True or return False.\n");
 }
 
 TEST(CliCodeBt, SimulateRefusesCodeThatBreaksRules) {
@@ -299,13 +300,13 @@ TEST(CliCodeBt, SimulatingAJsonAnswerNamesCodeLines) {
   feedback_args.insert(feedback_args.end(), {"--format", "feedback"});
   const CliRun feedback = run_cli(feedback_args);
   EXPECT_EQ(feedback.exit_code, 1) << feedback.err;
-  EXPECT_NE(feedback.out.find("1. bad_logic, line 3 of the code: `grasp(cup)` at line 3 of the "
+  EXPECT_NE(feedback.out.find("1. bad_logic, line 3 of the code: `grasp(\"cup\")` at line 3 of the "
                               "code (fixtures/codebt/responses/serve_wrong_place.json:1:106) "
                               "failed: precondition does not hold"),
             std::string::npos)
       << feedback.out;
   EXPECT_NE(feedback.out.find("Never reached in any initial state: line 4 of the code "
-                              "`hand_over(cup)`."),
+                              "`hand_over(\"cup\")`."),
             std::string::npos)
       << feedback.out;
 
@@ -314,7 +315,7 @@ TEST(CliCodeBt, SimulatingAJsonAnswerNamesCodeLines) {
   const nlohmann::json out = nlohmann::json::parse(run_cli(json_args).out);
   bool grasp_found = false;
   for (const auto& node : out["coverage"])
-    if (node["label"] == "grasp(cup)") {
+    if (node["label"] == "grasp(\"cup\")") {
       grasp_found = true;
       EXPECT_EQ(node["line"], 1);
       EXPECT_EQ(node["code_row"], 3);
@@ -333,7 +334,7 @@ TEST(CliCodeBt, SimulateShowsTheWarningsThatExplainAFailure) {
   const CliRun run = run_cli({"simulate", "fixtures/codebt/sessions/forgot_helper.py", "--domain",
                               kDomain, "--task", kTask, "--format", "feedback"});
   EXPECT_EQ(run.exit_code, 1) << run.err;
-  EXPECT_NE(run.out.find("Never reached in any initial state: line 12 `hand_over(cup)`.\n"
+  EXPECT_NE(run.out.find("Never reached in any initial state: line 12 `hand_over(\"cup\")`.\n"
                          "Besides, your code has 1 problem (1 warning):\n"
                          "1. line 1, warning CB024: function `go_to_table` is never called (the "
                          "main tree is `serve_cup`)\n"),

@@ -550,9 +550,11 @@ Trace run_as_tree(const tree::TreeDocument& document, const Script& script) {
   // return is their order of tick.
   for (const auto& returned : runner.returned()) {
     const sim::NodeInfo& info = compiled.info[static_cast<std::size_t>(returned.node)];
+    // The ground call's label (`put(cup, table)`): the node's own shows the code's spelling.
     if (info.is_action || info.is_condition)
-      run.calls.push_back(
-          fmt::format("{} {}", info.is_action ? "Action" : "Condition", info.label));
+      run.calls.push_back(fmt::format("{} {}", info.is_action ? "Action" : "Condition",
+                                      info.is_action ? problem.actions()[info.ground].label
+                                                     : problem.conditions()[info.ground].label));
   }
   return run;
 }

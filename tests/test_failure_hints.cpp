@@ -18,12 +18,15 @@ constexpr const char* kDomain = R"P((define (domain hints)
   (:requirements :strips :typing)
   (:types box ball place)
   (:constants table shelf - place)
-  (:predicates (at ?o - object ?p - place) (kicked ?o - object))
+  (:predicates (at ?o - object ?p - place) (kicked ?o - object) (lifted ?o - object))
   (:action put_on_table :parameters (?o - object) :effect (at ?o table))
   (:action shelve_box :parameters (?b - box) :effect (at ?b shelf))
   (:action drop_anywhere :parameters (?o - object ?p - place) :effect (at ?o ?p))
   (:action kick :parameters (?o - object)
-    :precondition (or (= ?o shelf) (at ?o table)) :effect (kicked ?o))))P";
+    :precondition (or (= ?o shelf) (at ?o table)) :effect (kicked ?o))
+  (:action lift :parameters (?o - object)
+    :precondition (or (not (= ?o ?o)) (at ?o table) (and (at ?o table)))
+    :effect (lifted ?o))))P";
 
 constexpr const char* kTask = R"P((define (problem p) (:domain hints)
   (:objects crate - box football - ball) (:init) (:goal (and))))P";
@@ -86,6 +89,14 @@ TEST(FailureHints, AnUnreachableGoalNamesEveryUnmetAtom) {
             "the root returned SUCCESS but the goal does not hold: `(kicked crate)` is false "
             "(`kick` can make it true) and `(kicked football)` is false (`kick` can make it "
             "true) and `(at football shelf)` is false (`drop_anywhere` can make it true)");
+}
+
+// A failed disjunction says what the reader can change, once: not its constant parts (what
+// `(not (= ?o ?o))` became), not the same literal twice.
+TEST(FailureHints, NoConstantPartsAndNoRepeatedLiterals) {
+  EXPECT_EQ(reason_of_failing(R"(<Action ID="lift" o="crate"/>)"),
+            "`lift(crate)` at m.xml:1:45 failed: precondition does not hold: `(at crate table)` "
+            "is false (`put_on_table`, `drop_anywhere` can make it true)");
 }
 
 }  // namespace

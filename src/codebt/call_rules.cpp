@@ -85,6 +85,21 @@ std::optional<tree::Node> CallRules::subtree_call(const Expr& call, const Expr& 
 
 namespace {
 
+// A call as reports quote it: on one line (a call written over several keeps single spaces),
+// at most 120 characters.
+std::string one_line(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    const bool space = c == ' ' || c == '\n' || c == '\t' || c == '\r';
+    if (space && (out.empty() || out.back() == ' ' || out.back() == '(')) continue;
+    if (c == ')' && !out.empty() && out.back() == ' ') out.pop_back();
+    out.push_back(space ? ' ' : c);
+  }
+  constexpr std::size_t kLongest = 120;
+  if (out.size() > kLongest) out = out.substr(0, kLongest - 3) + "...";
+  return out;
+}
+
 // Python's builtins an LLM reaches for, and what Code-BT writes instead.
 std::optional<std::string> builtin_help(const std::string& name) {
   if (name == "all")
@@ -208,6 +223,7 @@ std::optional<tree::Node> CallRules::api_call(const Expr& call, const Api& api) 
   node.category = api.kind == Api::Kind::action ? CategoryTag::action : CategoryTag::condition;
   node.where = context_.location(call.span.line, call.span.column);
   node.code_where = context_.code_location(call.span.line, call.span.column);
+  node.code_text = one_line(context_.source_text(call.span));
   std::optional<std::vector<tree::Port>> ports = arguments(call, api);
   if (!ports) return std::nullopt;
   node.ports = std::move(*ports);

@@ -522,6 +522,7 @@ class Compiler {
       bound.dynamic_call = static_cast<int32_t>(out_.dynamic_calls.size());
       out_.dynamic_calls.push_back(std::move(call));
     }
+    if (!node.code_text.empty()) info.label = node.code_text;  // as the code wrote the call
     const int32_t index = new_node(kind, parent, std::move(info));
     // The leaf's parameters and memory are the kind's to lay out (leaves.cpp).
     Configurator ctx(*this, node, *kind, index, scope, bound);

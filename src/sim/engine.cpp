@@ -290,6 +290,26 @@ struct Evaluator {
     return eval(i, &u);
   }
 
+  // True when node i reads no atom: its value is fixed (a constant, a connective of constants).
+  bool is_constant(int32_t i) const {
+    const FormulaNode& n = nodes[i];
+    switch (n.op) {
+      case FormulaNode::Op::truth:
+      case FormulaNode::Op::falsity:
+        return true;
+      case FormulaNode::Op::negation:
+        return is_constant(i + 1);
+      case FormulaNode::Op::conjunction:
+      case FormulaNode::Op::disjunction: {
+        for (int32_t c : children(i))
+          if (!is_constant(c)) return false;
+        return true;
+      }
+      default:
+        return false;
+    }
+  }
+
   // Why node i is false (wanted == false) or true (wanted == true), shortest reason first.
   std::string explain(int32_t i, bool wanted_false) const {
     const FormulaNode& n = nodes[i];
@@ -326,16 +346,17 @@ struct Evaluator {
             if (value_of(c) == (wanted_false ? Truth::false_ : Truth::true_))
               return explain(c, wanted_false);
         }
-        // Every child counts; constants (type traits, `=`) say nothing the reader can change.
-        std::string out;
+        // Every child counts; constants (type traits, `=`, what simplification left of them)
+        // say nothing the reader can change, and a literal two children share is said once.
+        std::vector<std::string> parts;
         for (int32_t c : children(i)) {
-          const FormulaNode::Op op = nodes[c].op;
-          if (op == FormulaNode::Op::truth || op == FormulaNode::Op::falsity) continue;
-          if (!out.empty()) out += " and ";
-          out += explain(c, wanted_false);
+          if (is_constant(c)) continue;
+          std::string part = explain(c, wanted_false);
+          if (std::find(parts.begin(), parts.end(), part) == parts.end())
+            parts.push_back(std::move(part));
         }
-        return out.empty() ? fmt::format("`{}` is {}", text(i), wanted_false ? "false" : "true")
-                           : out;
+        return parts.empty() ? fmt::format("`{}` is {}", text(i), wanted_false ? "false" : "true")
+                             : fmt::format("{}", fmt::join(parts, " and "));
       }
       case FormulaNode::Op::at_most:
       case FormulaNode::Op::at_least: {

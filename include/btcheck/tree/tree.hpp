@@ -45,6 +45,10 @@ struct Node {
   // (file: the code's source name, "answer.json#code"), since `where`, in the JSON, is no line
   // a model wrote. Unknown for everything else.
   SourceLocation code_where;
+  // For an API call converted from Code-BT code: the call as the code wrote it
+  // (`grasp("cup")`), which reports show instead of the ground action's `grasp(cup)`. Not
+  // written to XML.
+  std::string code_text;
   // For SubTree nodes (category subtree): the ID of the tree it runs. Its remapping attributes
   // (`item="{target}"`, `_autoremap="true"`) are in `ports`; format-3 `__autoremap` and
   // `__shared_blackboard="true"` become `_autoremap`.
