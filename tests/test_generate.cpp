@@ -340,20 +340,52 @@ TEST(Generate, CommandLineRefusals) {
   fs::remove(plan);
 }
 
-TEST(Generate, AFormulaWithoutAConditionIsRefusedAtItsPlace) {
-  // detect_grasp_pose's precondition (an `exists`) is tested by no condition of the domain.
+TEST(Generate, AQuantifierNoConditionTestsIsExpandedOverTheObjects) {
+  // detect_grasp_pose's precondition, `(exists (?r - region) (and (at ?obj ?r) (arm-at ?r)))`,
+  // is tested by no condition of the domain: it becomes a Fallback over the regions.
   const std::string d = kTamp + "pick_place/domain.json";
   const auto loaded = domain::load_domain_and_task(d, kTamp + "pick_place/tasks/place_one.json");
   std::vector<plan::PlanStep> steps{{1, {"cube"}, "(detect_grasp_pose cube)"}};
-  std::string domain_file = d;
+  const auto trees = plan::generate_trees(loaded.domain, loaded.task,
+                                          plan::nominal_initial_state(loaded.domain, loaded.task),
+                                          steps, plan::TreeStyle::tamp);
+  const auto file = std::find_if(trees.files.begin(), trees.files.end(), [](const auto& f) {
+    return f.name == "detect_grasp_pose_behavior.xml";
+  });
+  ASSERT_NE(file, trees.files.end());
+  EXPECT_NE(file->text.find("<Fallback>\n"
+                            "        <Sequence>\n"
+                            "          <object_at obj=\"{obj}\" region=\"home\"/>\n"
+                            "          <arm_at region=\"home\"/>\n"
+                            "        </Sequence>\n"
+                            "        <Sequence>\n"
+                            "          <object_at obj=\"{obj}\" region=\"a\"/>\n"
+                            "          <arm_at region=\"a\"/>\n"
+                            "        </Sequence>\n"
+                            "        <Sequence>\n"
+                            "          <object_at obj=\"{obj}\" region=\"b\"/>\n"
+                            "          <arm_at region=\"b\"/>\n"
+                            "        </Sequence>\n"
+                            "      </Fallback>"),
+            std::string::npos)
+      << file->text;
+}
+
+TEST(Generate, AFormulaWithoutAConditionIsRefusedAtItsPlace) {
+  // Without the condition `arm_at`, nothing tests `(arm-at home)`, which the plan relies on in
+  // the initial state: refused at the task.
+  const std::string d = kTamp + "pick_place/domain.json";
+  auto loaded = domain::load_domain_and_task(d, kTamp + "pick_place/tasks/place_one.json");
+  std::erase_if(loaded.domain.conditions, [](const auto& c) { return c.name == "arm_at"; });
+  std::vector<plan::PlanStep> steps{{1, {"cube"}, "(detect_grasp_pose cube)"}};
   EXPECT_EQ(input_error_text([&] {
               plan::generate_trees(loaded.domain, loaded.task,
                                    plan::nominal_initial_state(loaded.domain, loaded.task), steps,
                                    plan::TreeStyle::tamp);
             }),
-            domain_file +
-                ":45:23: no condition of domain `tamp_pick_place` tests `(exists (?r - region) "
-                "(and (at ?obj ?r) (arm-at ?r)))`, which the generated tree must check");
+            kTamp +
+                "pick_place/tasks/place_one.json:2:11: no condition of domain `tamp_pick_place` "
+                "tests `(arm-at home)`, which the generated tree must check");
 }
 
 // Names from the domain and task end up in comments and file names: `--` is spaced out of the

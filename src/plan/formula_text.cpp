@@ -71,4 +71,21 @@ std::string formula_text(const Formula& f, const Binding& b, const sim::GroundPr
   return "(and)";
 }
 
+Formula substitute(Formula f, const std::map<std::string, std::string>& values) {
+  for (auto& t : f.args) {
+    if (t.kind != domain::Term::Kind::variable) continue;
+    bool shadowed = false;
+    for (const auto& v : f.variables)
+      shadowed = shadowed || v.name == t.name;
+    if (const auto it = values.find(t.name); it != values.end() && !shadowed)
+      t = domain::Term::constant(it->second, t.where);
+  }
+  std::map<std::string, std::string> inner = values;
+  for (const auto& v : f.variables)
+    inner.erase(v.name);
+  for (auto& c : f.children)
+    c = substitute(std::move(c), inner);
+  return f;
+}
+
 }  // namespace btcheck::plan

@@ -2,6 +2,7 @@
 // comments and errors.
 #pragma once
 
+#include <map>
 #include <string>
 
 #include "btcheck/domain/domain.hpp"
@@ -13,5 +14,9 @@ namespace btcheck::plan {
 // variables are written `?name`.
 std::string formula_text(const domain::Formula& f, const sim::GroundProblem::Binding& binding,
                          const sim::GroundProblem& problem);
+
+// `f` with its free variables named in `values` replaced by those constants (quantified
+// variables shadow them).
+domain::Formula substitute(domain::Formula f, const std::map<std::string, std::string>& values);
 
 }  // namespace btcheck::plan

@@ -125,10 +125,36 @@ class ConditionMatcher {
   std::vector<std::pair<std::string, std::string>> renames_;
 };
 
+bool is_constant(const Node& n, bool value) {
+  return n.children.empty() && n.type == (value ? "AlwaysSuccess" : "AlwaysFailure");
+}
+
+// Sequence (all) or Fallback (any) over `parts`, folding the constants that expanding
+// quantifiers and static atoms produce: a Sequence drops AlwaysSuccess and is AlwaysFailure
+// with one, a Fallback the other way round.
+Node fold(bool all, std::vector<Node> parts) {
+  std::vector<Node> kept;
+  for (auto& p : parts) {
+    if (is_constant(p, !all)) return element(all ? "AlwaysFailure" : "AlwaysSuccess");
+    if (!is_constant(p, all)) kept.push_back(std::move(p));
+  }
+  if (kept.empty()) return element(all ? "AlwaysSuccess" : "AlwaysFailure");
+  return group(all ? "Sequence" : "Fallback", std::move(kept));
+}
+
+Node negated(Node n) {
+  if (is_constant(n, true)) return element("AlwaysFailure");
+  if (is_constant(n, false)) return element("AlwaysSuccess");
+  return element("Inverter", {}, {std::move(n)});
+}
+
+// Most instances a quantifier is expanded into, over the objects of its variables' types.
+constexpr std::size_t kMaxQuantifierInstances = 4096;
+
 class ConditionTrees {
  public:
   ConditionTrees(const Domain& domain, const sim::GroundProblem& problem)
-      : domain_(domain), problem_(problem) {}
+      : changing_(changing_predicates(domain)), domain_(domain), problem_(problem) {}
 
   // A tree that succeeds exactly when `f` holds: a condition of the domain whose formula is
   // `f`, else And -> Sequence, Or -> Fallback, Not -> Inverter over the parts.
@@ -149,6 +175,29 @@ class ConditionTrees {
         return element(p->name, std::move(ports));
       }
     }
+    switch (f.kind) {
+      case Formula::Kind::forall:
+      case Formula::Kind::exists:
+      case Formula::Kind::at_least:
+      case Formula::Kind::at_most:
+        return quantified(f, values);
+      case Formula::Kind::implication:
+        return fold(false,
+                    {negated(tree(f.children.at(0), values)), tree(f.children.at(1), values)});
+      case Formula::Kind::falsity:
+        return element("AlwaysFailure");
+      case Formula::Kind::equal:
+        if (f.args.size() == 2 && f.args[0].kind == Term::Kind::constant &&
+            f.args[1].kind == Term::Kind::constant)
+          return element(f.args[0].name == f.args[1].name ? "AlwaysSuccess" : "AlwaysFailure");
+        break;
+      case Formula::Kind::atom:
+        if (auto value = static_value(f))
+          return element(*value ? "AlwaysSuccess" : "AlwaysFailure");
+        break;
+      default:
+        break;
+    }
     std::vector<Node> parts;
     for (const auto& child : f.children)
       parts.push_back(tree(child, values));
@@ -156,11 +205,11 @@ class ConditionTrees {
       case Formula::Kind::truth:
         return element("AlwaysSuccess");
       case Formula::Kind::conjunction:
-        return group("Sequence", std::move(parts));
+        return fold(true, std::move(parts));
       case Formula::Kind::disjunction:
-        return group("Fallback", std::move(parts));
+        return fold(false, std::move(parts));
       case Formula::Kind::negation:
-        return element("Inverter", {}, std::move(parts));
+        return negated(std::move(parts.front()));
       default:
         break;
     }
@@ -172,6 +221,88 @@ class ConditionTrees {
   }
 
  private:
+  // A ground atom of a predicate that no action or event changes (a type trait, `inroom`), as
+  // its value in the initial state; nullopt for any other atom.
+  std::optional<bool> static_value(const Formula& f) const {
+    const domain::Predicate* p = domain_.find_predicate(f.predicate);
+    if (p == nullptr || changing_.count(f.predicate) != 0) return std::nullopt;
+    GroundAtom atom{f.predicate, {}, {}};
+    for (const auto& t : f.args) {
+      if (t.kind != Term::Kind::constant) return std::nullopt;
+      atom.args.push_back(t.name);
+    }
+    if (p->is_trait()) {
+      if (atom.args.size() != 1) return std::nullopt;
+      const int object = problem_.find_object(atom.args.front());
+      return object >= 0 && p->trait_holds_for(problem_.object_type(object), domain_);
+    }
+    const auto& init = problem_.task().init;
+    return std::find(init.begin(), init.end(), atom) != init.end();
+  }
+
+  // A quantifier no condition tests, expanded over the objects of its variables' types: forall
+  // a Sequence, exists a Fallback, at-least N a Parallel that succeeds when N instances do, at-most
+  // N the same over the negated instances (at least k - N of the k instances fail).
+  Node quantified(const Formula& f, const PortValues& values) const {
+    std::vector<std::vector<int>> domains;
+    std::size_t count = 1;
+    for (const auto& v : f.variables) {
+      domains.push_back(problem_.objects_of_type(v.type));
+      count *= domains.back().size();
+      if (count > kMaxQuantifierInstances)
+        throw InputError(f.where,
+                         fmt::format("`{}` would be expanded into more than {} instances, over "
+                                     "the objects of its variables' types",
+                                     formula_text(f, {}, problem_), kMaxQuantifierInstances),
+                         "declare a condition with this formula in the domain");
+    }
+    const bool negate = f.kind == Formula::Kind::at_most;
+    std::vector<Node> instances;
+    for (std::size_t n = 0; n < count; ++n) {
+      std::map<std::string, std::string> binding;
+      for (std::size_t i = 0, rest = n; i < domains.size(); ++i) {
+        binding[f.variables[i].name] = problem_.object_name(domains[i][rest % domains[i].size()]);
+        rest /= domains[i].size();
+      }
+      Formula body = substitute(f.children.at(0), binding);
+      located(body, f.where);
+      Node instance = tree(body, values);
+      instances.push_back(negate ? negated(std::move(instance)) : std::move(instance));
+    }
+    if (f.kind == Formula::Kind::forall) return fold(true, std::move(instances));
+    if (f.kind == Formula::Kind::exists) return fold(false, std::move(instances));
+    // at_least N of the instances (at_most N: at least k - N of the negated ones).
+    const long k = static_cast<long>(instances.size());
+    const long need = negate ? k - f.bound : f.bound;
+    std::vector<Node> open;
+    long certain = 0;
+    for (auto& i : instances) {
+      if (is_constant(i, true))
+        ++certain;
+      else if (!is_constant(i, false))
+        open.push_back(std::move(i));
+    }
+    const long still = need - certain;
+    if (still <= 0) return element("AlwaysSuccess");
+    if (still > static_cast<long>(open.size())) return element("AlwaysFailure");
+    if (still == static_cast<long>(open.size())) return fold(true, std::move(open));
+    if (still == 1) return fold(false, std::move(open));
+    const long failures = static_cast<long>(open.size()) - still + 1;
+    return element("Parallel",
+                   {{"success_count", std::to_string(still), {}},
+                    {"failure_count", std::to_string(failures), {}}},
+                   std::move(open));
+  }
+
+  // Parts of a formula without a place of their own in the quantifier's file are at `where`, the
+  // quantifier's.
+  static void located(Formula& f, const SourceLocation& where) {
+    if (!f.where.known() || f.where.file != where.file) f.where = where;
+    for (auto& c : f.children)
+      located(c, f.where);
+  }
+
+  std::set<std::string> changing_;
   const Domain& domain_;
   const sim::GroundProblem& problem_;
 };
@@ -188,24 +319,6 @@ Formula conjunction(std::vector<Formula> parts) {
   Formula f;
   f.kind = Formula::Kind::conjunction;
   f.children = std::move(parts);
-  return f;
-}
-
-// `f` with the free variables of `values` replaced by constants.
-Formula substitute(Formula f, const std::map<std::string, std::string>& values) {
-  for (auto& t : f.args) {
-    if (t.kind != Term::Kind::variable) continue;
-    bool shadowed = false;
-    for (const auto& v : f.variables)
-      shadowed = shadowed || v.name == t.name;
-    if (const auto it = values.find(t.name); it != values.end() && !shadowed)
-      t = Term::constant(it->second, t.where);
-  }
-  std::map<std::string, std::string> inner = values;
-  for (const auto& v : f.variables)
-    inner.erase(v.name);
-  for (auto& c : f.children)
-    c = substitute(std::move(c), inner);
   return f;
 }
 
@@ -443,7 +556,7 @@ class Generator {
                                            false)});
     for (std::size_t t = 0; t < types.size(); ++t) {
       tree::TreeDocument doc;
-      doc.trees.push_back(action_level(types[t]));
+      doc.trees.push_back(action_level(types[t], out.notes));
       out.files.push_back(
           {includes[t], btcpp_xml(doc, {},
                                   "Action Level behavior of `" +
@@ -552,8 +665,10 @@ class Generator {
       by_text.emplace(replay_.problem().atom_text(a), a);
     }
     std::vector<Formula> parts;
-    for (const auto& [text, atom] : by_text)
+    for (const auto& [text, atom] : by_text) {
       parts.push_back(atom_formula_of(atom));
+      parts.back().where = task_.where;  // refused: at the task
+    }
     if (parts.empty()) return element("AlwaysSuccess");
     return conditions_.tree(conjunction(std::move(parts)), {});
   }
@@ -598,11 +713,40 @@ class Generator {
     return out.empty() ? adds : out;
   }
 
-  tree::BehaviorTree action_level(int type) const {
+  // The conjuncts of `f` (flattened) that conditions can test, as one tree; those that none can
+  // are left out and named in `left_out`. Rethrows when `f` is no conjunction.
+  Node testable_part(const Formula& f, std::vector<std::string>& left_out) const {
+    try {
+      return conditions_.tree(f, {});
+    } catch (const InputError&) {
+      if (f.kind != Formula::Kind::conjunction) throw;
+    }
+    std::vector<Node> parts;
+    for (const auto& c : f.children) {
+      try {
+        parts.push_back(testable_part(c, left_out));
+      } catch (const InputError&) {
+        left_out.push_back(formula_text(c, {}, replay_.problem()));
+      }
+    }
+    return fold(true, std::move(parts));
+  }
+
+  tree::BehaviorTree action_level(int type, std::vector<std::string>& notes) const {
     const Action& action = domain_.actions[static_cast<std::size_t>(type)];
     std::vector<Node> steps;
     if (!action.precondition.is_truth()) {
-      Node pre = conditions_.tree(action.precondition, {});
+      std::vector<std::string> left_out;
+      Node pre = testable_part(action.precondition, left_out);
+      if (!left_out.empty()) {
+        std::string list;
+        for (const auto& l : left_out)
+          list += (list.empty() ? "`" : ", `") + l + "`";
+        notes.push_back(fmt::format(
+            "the pre-condition check of `{}` leaves out {}, which no condition of the domain "
+            "tests (the action itself still requires it when it runs)",
+            action.name, list));
+      }
       if (action.recovery.empty()) {
         steps.push_back(std::move(pre));
       } else {
@@ -736,6 +880,26 @@ class Generator {
 };
 
 }  // namespace
+
+std::set<std::string> changing_predicates(const Domain& domain) {
+  std::set<std::string> out;
+  const auto take = [&](const std::vector<domain::Effect>& effects) {
+    for (const auto& e : effects) {
+      for (const auto& a : e.add)
+        out.insert(a.predicate);
+      for (const auto& a : e.del)
+        out.insert(a.predicate);
+    }
+  };
+  for (const auto& a : domain.actions) {
+    take(a.effects);
+    for (const auto& o : a.failure_outcomes)
+      take(o.effects);
+  }
+  for (const auto& e : domain.events)
+    take(e.effects);
+  return out;
+}
 
 std::vector<GroundAtom> nominal_initial_state(const Domain& domain, const Task& task) {
   std::set<GroundAtom> atoms(task.init.begin(), task.init.end());

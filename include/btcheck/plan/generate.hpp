@@ -10,6 +10,7 @@
 // else Sequence / Fallback / Inverter over its parts).
 #pragma once
 
+#include <set>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,10 @@ inline constexpr const char* kExecuteActionPlanFile = "execute_action_plan.xml";
 // unknown atoms are false (closed world). Sorted.
 std::vector<domain::GroundAtom> nominal_initial_state(const domain::Domain& domain,
                                                       const domain::Task& task);
+
+// The predicates that some action (any outcome) or exogenous event adds or deletes; the others
+// are static: a tree can know their atoms from the task (type traits, `inroom`).
+std::set<std::string> changing_predicates(const domain::Domain& domain);
 
 struct GeneratedFile {
   std::string name;  // relative to the output folder: "task_level.xml", "pick_behavior.xml"
