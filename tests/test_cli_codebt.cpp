@@ -151,6 +151,8 @@ TEST(CliCodeBt, SimulateCodeNamesCodeLines) {
             "failed: precondition does not hold: `(on cup guest)` is false and `(robot-at "
             "table)` is false (`go_to` can make it true) and `(robot-at kitchen)` is false "
             "(`go_to` can make it true)\n"
+            "   Hint: run `go_to(table)` before `grasp(cup)`: that makes its precondition hold "
+            "there.\n"
             "Never reached in any initial state: line 5 `hand_over(cup)`.\n"
             "Fix each problem so that the goal holds in every initial state, then reply with "
             "the corrected code only: Python functions written with nested if / if not ... else, "

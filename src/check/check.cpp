@@ -139,6 +139,80 @@ std::string with_warnings(std::string feedback, const CheckResult& result) {
   return feedback.substr(0, at) + warnings + feedback.substr(at);
 }
 
+// The atoms true where counterexample `cx` failed: the problem's initial state with the
+// counterexample's uncertain atoms, then every effect its trace records, in order. (The trace is
+// the replay of the run, so this needs nothing from the engine.)
+std::vector<domain::GroundAtom> failing_state(const sim::GroundProblem& problem,
+                                              const sim::Counterexample& cx) {
+  std::set<std::string> state;
+  for (const sim::AtomId atom : problem.initially_true())
+    state.insert(problem.atom_text(atom));
+  for (const auto& a : cx.initial_state) {
+    if (a.value)
+      state.insert(a.atom);
+    else
+      state.erase(a.atom);
+  }
+  for (const auto& e : cx.trace) {
+    if (e.kind != sim::TraceEvent::Kind::effects) continue;
+    for (const auto& d : e.deleted)
+      state.erase(d);
+    for (const auto& a : e.added)
+      state.insert(a);
+  }
+  std::vector<domain::GroundAtom> out;
+  for (const auto& text : state)
+    out.push_back(domain::parse_ground_atom(text, {}));
+  return out;
+}
+
+// Whether the unconditional effects of `action` all hold in `state` already (`open(box)` on an
+// open box): then the run needs a guard, not the steps that would undo them first.
+bool already_done(const sim::GroundProblem& problem, const sim::GroundAction& action,
+                  const std::vector<domain::GroundAtom>& state) {
+  std::set<std::string> holds;
+  for (const auto& a : state)
+    holds.insert(domain::to_string(a));
+  bool any = false;
+  for (const auto& e : action.effects) {
+    if (e.condition != sim::kNoFormula) continue;
+    for (const sim::AtomId a : e.add) {
+      if (!holds.count(problem.atom_text(a))) return false;
+      any = true;
+    }
+    for (const sim::AtomId a : e.del) {
+      if (holds.count(problem.atom_text(a))) return false;
+      any = true;
+    }
+  }
+  return any;
+}
+
+// Counterexample::repair for each bad_logic counterexample whose failing node is an action
+// (bound to one ground action when compiled) that failed on its precondition.
+void add_repair_hints(const domain::DomainAndTask& task, const CheckOptions& options,
+                      CheckResult& out) {
+  const sim::CompiledTree& tree = out.simulation->compiled;
+  for (auto& cx : out.simulation->result.counterexamples) {
+    if (cx.verdict != sim::Verdict::bad_logic || cx.failing_node < 0) continue;
+    const sim::NodeInfo& info = tree.info[static_cast<std::size_t>(cx.failing_node)];
+    if (!info.is_action || info.ground < 0 ||
+        cx.reason.find("failed: precondition does not hold") == std::string::npos)
+      continue;
+    const sim::GroundAction& action = out.problem->actions()[static_cast<std::size_t>(info.ground)];
+    const std::vector<domain::GroundAtom> state = failing_state(*out.problem, cx);
+    if (already_done(*out.problem, action, state)) continue;
+    std::vector<std::string> args;
+    for (const int object : action.args)
+      args.push_back(out.problem->object_name(object));
+    const auto steps =
+        plan::plan_precondition(task.domain, task.task, action.action, args, state, options.repair);
+    if (!steps) continue;
+    for (const auto& step : *steps)
+      cx.repair.push_back(plan::call_label(task.domain, step));
+  }
+}
+
 }  // namespace
 
 CheckResult run_check(const domain::DomainAndTask& task, const Scenario& scenario,
@@ -158,6 +232,7 @@ CheckResult run_check(const domain::DomainAndTask& task, const Scenario& scenari
   if (document)
     out.simulation =
         sim::simulate_tree(*document, *out.problem, options.compile, options.simulation);
+  if (out.simulation && options.repair_hints) add_repair_hints(task, options, out);
   return out;
 }
 

@@ -38,6 +38,16 @@ nlohmann::ordered_json node_json(const sim::CompiledTree& tree, int32_t node) {
   return j;
 }
 
+// "run `open(fridge)`, `grasp(milk)` before `place_inside(milk, fridge)`", or empty without a
+// repair hint.
+std::string repair_hint(const sim::CompiledTree& tree, const sim::Counterexample& cx) {
+  if (cx.repair.empty() || cx.failing_node < 0) return {};
+  std::string out = "run ";
+  for (std::size_t i = 0; i < cx.repair.size(); ++i)
+    out += (i ? ", `" : "`") + cx.repair[i] + "`";
+  return out + " before `" + tree.info[cx.failing_node].label + "`";
+}
+
 // A counterexample's initial state and environment choices, one line each, indented.
 void describe_situation(const sim::Counterexample& cx, std::string_view indent, std::string& out) {
   if (!cx.initial_state.empty()) {
@@ -107,6 +117,10 @@ std::string render_simulation_text(const sim::CompiledTree& tree,
     out += fmt::format("\ncounterexample ({}):\n", sim::to_string(cx.verdict));
     describe_situation(cx, "  ", out);
     out += "  reason: " + cx.reason + "\n";
+    if (const std::string hint = repair_hint(tree, cx); !hint.empty())
+      out += "  hint: " + hint +
+             ": the shortest sequence of domain actions that makes its "
+             "precondition hold from the state where it failed\n";
     if (options.trace) {
       out += "  trace:\n";
       int tick = 0;
@@ -167,6 +181,8 @@ std::string render_simulation_feedback(const sim::CompiledTree& tree,
       out += fmt::format(", line {}", tree.info[cx.failing_node].where.line);
     out += ": " + cx.reason + "\n";
     describe_situation(cx, "   ", out);
+    if (const std::string hint = repair_hint(tree, cx); !hint.empty())
+      out += "   Hint: " + hint + ": that makes its precondition hold there.\n";
   }
   std::vector<std::string> never;
   for (const auto& c : result.coverage)
@@ -209,6 +225,11 @@ nlohmann::ordered_json simulation_json(const sim::CompiledTree& tree,
     c["verdict"] = sim::to_string(cx.verdict);
     c["reason"] = cx.reason;
     c["failing_node"] = cx.failing_node >= 0 ? node_json(tree, cx.failing_node) : nullptr;
+    if (const std::string hint = repair_hint(tree, cx); !hint.empty())
+      c["repair"] = {
+          {"run", cx.repair}, {"before", tree.info[cx.failing_node].label}, {"hint", hint}};
+    else
+      c["repair"] = nullptr;
     nlohmann::ordered_json initial = nlohmann::ordered_json::object();
     for (const auto& a : cx.initial_state)
       initial[a.atom] = a.value;

@@ -17,6 +17,7 @@
 #include "btcheck/diagnostics/diagnostics.hpp"
 #include "btcheck/domain/domain.hpp"
 #include "btcheck/domain/load.hpp"
+#include "btcheck/plan/repair.hpp"
 #include "btcheck/report/simulation_report.hpp"
 #include "btcheck/sim/simulate.hpp"
 #include "btcheck/tree/tree.hpp"
@@ -55,6 +56,11 @@ struct CheckOptions {
   // With lint_trees: a tree with an error finding is not simulated (an LLM loop's check: the
   // answer goes back with its findings first).
   bool simulate_only_clean_trees = false;
+  // A bad_logic counterexample whose failing node is an action with an unmet precondition gets
+  // the planner's shortest sequence of actions that makes it hold there (Counterexample::repair;
+  // docs/repair-hints.md). Bounded by `repair.max_states`; off: no planning after simulating.
+  bool repair_hints = true;
+  plan::RepairOptions repair;
 };
 
 struct CheckResult {

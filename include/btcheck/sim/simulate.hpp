@@ -45,6 +45,10 @@ struct Counterexample {
   std::string reason;
   int32_t failing_node = -1;  // the leaf whose failure decided the run, if any
   int ticks = 0;
+  // A repair hint, filled by the facade (check::run_check), not the simulator: when the failing
+  // node is an action whose precondition did not hold, the calls ("open(fridge)") of the
+  // planner's shortest sequence of domain actions that makes it hold from the state there.
+  std::vector<std::string> repair;
 };
 
 struct NodeCoverage {
