@@ -11,6 +11,7 @@
 #include "btcheck/check/check.hpp"
 #include "btcheck/domain/load.hpp"
 #include "btcheck/plan/repair.hpp"
+#include "cli_test_support.hpp"
 
 namespace btcheck {
 namespace {
@@ -108,6 +109,25 @@ TEST(RepairHints, BoundedAndOptional) {
   EXPECT_TRUE(
       bad_logic(check_mutant("bringing_in_mail", "bad_logic_close_before_grasp.xml", off).result)
           .repair.empty());
+}
+
+TEST(RepairHints, SimulateNoHintsLeavesThemOut) {
+  const std::string a = "domains/household/activities/bringing_in_mail/";
+  const std::vector<std::string> args{"simulate",     a + "bad_logic_close_before_grasp.xml",
+                                      "--domain",     "domains/household/domain.json",
+                                      "--task",       a + "task.json",
+                                      "--no-coverage"};
+  const auto with = testing::run_cli(args);
+  EXPECT_EQ(with.exit_code, 1);
+  EXPECT_NE(with.out.find("\n  hint: run `open(mailbox.n.01_1)` before `grasp(mail.n.04_1)`: "),
+            std::string::npos)
+      << with.out;
+  auto without_args = args;
+  without_args.push_back("--no-hints");
+  const auto without = testing::run_cli(without_args);
+  EXPECT_EQ(without.exit_code, 1);
+  EXPECT_EQ(without.out.find("hint:"), std::string::npos) << without.out;
+  EXPECT_NE(without.out.find("reason: `grasp(mail.n.04_1)`"), std::string::npos) << without.out;
 }
 
 TEST(RepairHints, PlanPreconditionGivesNothingWhenItAlreadyHolds) {

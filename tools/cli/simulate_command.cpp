@@ -35,6 +35,7 @@ struct SimulateArgs {
   bool no_memo = false;
   bool stats = false;
   bool no_coverage = false;
+  bool no_hints = false;
   std::vector<std::string> include_roots;
   CodeInputArgs code;
   domain::DomainOptions domain_options;
@@ -73,6 +74,7 @@ int run_simulate(const SimulateArgs& args) {
   options.simulation.parallel_after_forks = args.parallel_after_forks;
   options.simulation.memo_bytes = args.memo_mb << 20;
   options.simulation.memoize = !args.no_memo;
+  options.repair_hints = !args.no_hints;
   {
     codebt::CodeLintOptions code = code_lint_options(args.code, loaded.domain);
     options.program = code.program;
@@ -136,6 +138,9 @@ Command add_simulate_command(CLI::App& app) {
   simulate->add_flag("--no-memo", args->no_memo, "do not memoise configurations (for benchmarks)");
   simulate->add_flag("--stats", args->stats, "exploration statistics");
   simulate->add_flag("--no-coverage", args->no_coverage, "leave node coverage out");
+  simulate->add_flag("--no-hints", args->no_hints,
+                     "no repair hints (the planner's steps that make a failed action's "
+                     "precondition hold; docs/repair-hints.md)");
 
   add_include_root_option(*simulate, args->include_roots);
   add_domain_options(*simulate, args->domain_options);
