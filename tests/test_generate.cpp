@@ -371,6 +371,44 @@ TEST(Generate, AQuantifierNoConditionTestsIsExpandedOverTheObjects) {
       << file->text;
 }
 
+// A counting goal no condition tests: `(at-most 1 (?x) (ontable ?x))` over four blocks is a
+// Parallel that succeeds when 3 of the negated instances do and fails when 2 fail; the plan
+// stacks two blocks and holds a third, and the generated tree is good.
+TEST(Generate, ACountingGoalIsAParallelOverItsInstances) {
+  const std::string ipc = kSource + "/fixtures/pddl/ipc/";
+  Generated g{
+      domain::load_domain_and_task(ipc + "blocksworld-domain.pddl", ipc + "blocksworld-4-0.pddl"),
+      {},
+      {}};
+  g.loaded.task.goal = domain::parse_formula_text("(at-most 1 (?x) (ontable ?x))", {"goal", 1, 1});
+  g.nominal = plan::nominal_initial_state(g.loaded.domain, g.loaded.task);
+  plan::PlanOptions options;
+  options.initial_state = g.nominal;
+  g.plan = plan::find_plan(g.loaded.domain, g.loaded.task, options);
+  ASSERT_EQ(g.plan.status, plan::PlanStatus::solved);
+  EXPECT_EQ(g.plan.cost, 5);  // the last block held is off the table too
+  const auto trees = generate(g, plan::TreeStyle::tamp);
+  const fs::path out =
+      fs::temp_directory_path() / ("btcheck_generate_count_" + std::to_string(getpid()));
+  fs::remove_all(out);
+  fs::create_directories(out);
+  for (const auto& file : trees.files)
+    std::ofstream(out / file.name, std::ios::binary) << file.text;
+  const std::string plan_file = read((out / plan::kExecuteActionPlanFile).string());
+  EXPECT_NE(plan_file.find("  <BehaviorTree ID=\"GoalHolds\">\n"
+                           "    <Parallel success_count=\"3\" failure_count=\"2\">\n"
+                           "      <Inverter>\n"
+                           "        <ontable x=\"D\"/>\n"
+                           "      </Inverter>\n"),
+            std::string::npos)
+      << plan_file;
+  const tree::TreeDocument doc = tree::load_tree_file((out / plan::kTaskLevelFile).string());
+  sim::GroundProblem problem(g.loaded.domain, g.loaded.task);
+  const auto run = sim::simulate_tree(doc, problem);
+  EXPECT_EQ(run.result.verdict, sim::Verdict::good);
+  fs::remove_all(out);
+}
+
 TEST(Generate, AFormulaWithoutAConditionIsRefusedAtItsPlace) {
   // Without the condition `arm_at`, nothing tests `(arm-at home)`, which the plan relies on in
   // the initial state: refused at the task.
