@@ -1,0 +1,55 @@
+// Issue 10, item 7 on three BEHAVIOR-1K activity definitions read in place: plan, generate in
+// the tamp style and simulate, through the CLI, as bench/scale/household_scale.cpp does for all
+// of them (docs/household-scale.md); and an activity the library cannot express.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+#include <filesystem>
+#include <string>
+
+#include "cli_test_support.hpp"
+#include "shared_fixtures.hpp"
+
+namespace btcheck::testing {
+namespace {
+
+std::string activity(const std::string& name) {
+  return shared_external("bddl/bddl/activity_definitions/" + name + "/problem0.bddl");
+}
+
+TEST(HouseholdScale, PlannedGeneratedAndGood) {
+  BTCHECK_REQUIRE_SHARED();
+  const fs::path out = fs::temp_directory_path() / ("btcheck_scale_" + std::to_string(getpid()));
+  for (const std::string name :
+       {"bringing_in_mail", "emptying_ashtray", "adding_chemicals_to_pool"}) {
+    const auto plan =
+        run_cli({"plan", "-d", "domains/household/domain.json", "-t", activity(name)});
+    EXPECT_EQ(plan.exit_code, 0) << name << plan.err;
+    EXPECT_NE(plan.out.find("; cost 7\n"), std::string::npos) << name << plan.out;
+    fs::remove_all(out);
+    const auto generated = run_cli({"generate", "-d", "domains/household/domain.json", "-t",
+                                    activity(name), "-o", out.string()});
+    EXPECT_EQ(generated.exit_code, 0) << name << generated.err;
+    const auto simulated =
+        run_cli({"simulate", (out / "task_level.xml").string(), "-d",
+                 "domains/household/domain.json", "-t", activity(name), "--no-coverage"});
+    EXPECT_EQ(simulated.exit_code, 0) << name << simulated.out;
+    EXPECT_NE(simulated.out.find(": good in all 1 initial state\n"), std::string::npos)
+        << name << simulated.out;
+  }
+  fs::remove_all(out);
+}
+
+TEST(HouseholdScale, ObjectCreationCannotBeExpressed) {
+  BTCHECK_REQUIRE_SHARED();
+  // Boiled water is a new object (`future`/`real` in BDDL); no household action creates one.
+  const auto plan =
+      run_cli({"plan", "-d", "domains/household/domain.json", "-t", activity("boil_water")});
+  EXPECT_EQ(plan.exit_code, 1);
+  EXPECT_EQ(plan.out,
+            "; unsolvable: the goal atom (real cooked__water.n.01_1) is unreachable: no sequence "
+            "of actions makes it true, even ignoring every delete (relaxed reachability)\n");
+}
+
+}  // namespace
+}  // namespace btcheck::testing
