@@ -167,6 +167,10 @@ if(BTCHECK_BUILD_BENCH)
     target_compile_definitions(btcheck_bench PRIVATE BTCHECK_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
     target_link_libraries(btcheck_bench PRIVATE btcheck_lib benchmark::benchmark)
   endif()
+  # Plan -> generate -> simulate over every BEHAVIOR-1K activity (docs/household-scale.md).
+  add_executable(btcheck_scale ${CMAKE_CURRENT_SOURCE_DIR}/bench/scale/household_scale.cpp)
+  target_compile_options(btcheck_scale PRIVATE ${BTCHECK_WARNINGS})
+  target_link_libraries(btcheck_scale PRIVATE btcheck_lib)
 endif()
 
 # libFuzzer targets (fuzz/, docs/testing.md "Fuzzing"): the library instrumented for coverage
