@@ -51,5 +51,17 @@ TEST(HouseholdScale, ObjectCreationCannotBeExpressed) {
             "of actions makes it true, even ignoring every delete (relaxed reachability)\n");
 }
 
+TEST(HouseholdScale, ANegativeGoalNoActionCanMakeTrueIsProvenUnsolvable) {
+  BTCHECK_REQUIRE_SHARED();
+  // The only tool is a tissue, which is no cleaning tool: no ground action that can apply
+  // deletes the dirt, which relaxed reachability (adds only) cannot see.
+  const auto plan =
+      run_cli({"plan", "-d", "domains/household/domain.json", "-t", activity("clean_a_watch")});
+  EXPECT_EQ(plan.exit_code, 1);
+  EXPECT_EQ(plan.out,
+            "; unsolvable: the goal needs (covered watch.n.01_1 dirt.n.02_1) false, but it is true "
+            "initially and no action that can ever apply deletes it\n");
+}
+
 }  // namespace
 }  // namespace btcheck::testing

@@ -232,7 +232,14 @@ CheckResult run_check(const domain::DomainAndTask& task, const Scenario& scenari
   if (document)
     out.simulation =
         sim::simulate_tree(*document, *out.problem, options.compile, options.simulation);
-  if (out.simulation && options.repair_hints) add_repair_hints(task, options, out);
+  if (out.simulation && options.repair_hints) {
+    try {
+      add_repair_hints(task, options, out);
+    } catch (const InputError&) {
+      // A hint is an extra: a state the planner cannot take (over its grounding bounds) gives
+      // none, never an error for a candidate that was simulated.
+    }
+  }
   return out;
 }
 

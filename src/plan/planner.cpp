@@ -35,6 +35,19 @@ bool unsolvable_without_search(const PlanningTask& task, PlanResult& result) {
     result.reason = "the goal is false in every state (it contradicts itself or the types)";
     return true;
   }
+  if (task.unreachable_goal_atoms().empty() && !task.undeletable_goal_atoms().empty()) {
+    for (AtomId atom : task.undeletable_goal_atoms())
+      result.unreachable_goals.push_back("(not " + task.atom_text(atom) + ")");
+    std::vector<std::string> atoms;
+    for (AtomId atom : task.undeletable_goal_atoms())
+      atoms.push_back(task.atom_text(atom));
+    const std::size_t n = atoms.size();
+    result.reason = fmt::format(
+        "the goal needs {} false, but {} true initially and no action that can ever apply "
+        "deletes {}",
+        fmt::join(atoms, ", "), n == 1 ? "it is" : "they are", n == 1 ? "it" : "them");
+    return true;
+  }
   if (task.unreachable_goal_atoms().empty()) return false;
   for (AtomId atom : task.unreachable_goal_atoms())
     result.unreachable_goals.push_back(task.atom_text(atom));

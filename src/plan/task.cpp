@@ -459,6 +459,14 @@ void PlanningTask::prune_unreachable() {
   operators_ = std::move(kept);
   for (AtomId atom : goal_literals_.positive)
     if (!reached[atom]) unreachable_goals_.push_back(atom);
+  std::vector<char> deleted(static_cast<std::size_t>(atom_count_), 0);
+  for (const Operator& op : operators_)
+    for (const OperatorEffect& e : op.effects)
+      for (AtomId atom : e.del)
+        deleted[static_cast<std::size_t>(atom)] = 1;
+  for (AtomId atom : goal_literals_.negative)
+    if (holds(initial_.data(), atom) && !deleted[static_cast<std::size_t>(atom)])
+      undeletable_goals_.push_back(atom);
 }
 
 }  // namespace btcheck::plan

@@ -99,6 +99,9 @@ class PlanningTask {
   const std::vector<std::string>& notes() const { return notes_; }
   // Goal atoms that relaxed reachability shows can never become true (empty: none found).
   const std::vector<AtomId>& unreachable_goal_atoms() const { return unreachable_goals_; }
+  // Atoms the goal needs false that are true initially and that no ground action left after
+  // pruning deletes, so they stay true (empty: none found).
+  const std::vector<AtomId>& undeletable_goal_atoms() const { return undeletable_goals_; }
   // Ground actions that grounding produced before reachability pruning.
   std::size_t grounded_operators() const { return grounded_; }
 
@@ -139,6 +142,7 @@ class PlanningTask {
   FormulaId goal_ = sim::kNoFormula;
   Literals goal_literals_;
   std::vector<AtomId> unreachable_goals_;
+  std::vector<AtomId> undeletable_goals_;
   std::vector<std::string> notes_;
   double started_ = 0;
 };
