@@ -6,6 +6,7 @@
 #include <unistd.h>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "cli_test_support.hpp"
 #include "shared_fixtures.hpp"
@@ -40,27 +41,27 @@ TEST(HouseholdScale, PlannedGeneratedAndGood) {
   fs::remove_all(out);
 }
 
-TEST(HouseholdScale, ObjectCreationCannotBeExpressed) {
+// Activities the library cannot express, proven unsolvable without search, with the reason.
+TEST(HouseholdScale, UnsolvableActivitiesSayWhy) {
   BTCHECK_REQUIRE_SHARED();
-  // Boiled water is a new object (`future`/`real` in BDDL); no household action creates one.
-  const auto plan =
-      run_cli({"plan", "-d", "domains/household/domain.json", "-t", activity("boil_water")});
-  EXPECT_EQ(plan.exit_code, 1);
-  EXPECT_EQ(plan.out,
+  struct Case {
+    std::string activity, out;
+  };
+  for (const Case& c : std::vector<Case>{
+           // Boiled water is a new object (`future`/`real` in BDDL); no action creates one.
+           {"boil_water",
             "; unsolvable: the goal atom (real cooked__water.n.01_1) is unreachable: no sequence "
-            "of actions makes it true, even ignoring every delete (relaxed reachability)\n");
-}
-
-TEST(HouseholdScale, ANegativeGoalNoActionCanMakeTrueIsProvenUnsolvable) {
-  BTCHECK_REQUIRE_SHARED();
-  // The only tool is a tissue, which is no cleaning tool: no ground action that can apply
-  // deletes the dirt, which relaxed reachability (adds only) cannot see.
-  const auto plan =
-      run_cli({"plan", "-d", "domains/household/domain.json", "-t", activity("clean_a_watch")});
-  EXPECT_EQ(plan.exit_code, 1);
-  EXPECT_EQ(plan.out,
-            "; unsolvable: the goal needs (covered watch.n.01_1 dirt.n.02_1) false, but it is true "
-            "initially and no action that can ever apply deletes it\n");
+            "of actions makes it true, even ignoring every delete (relaxed reachability)\n"},
+           // The only tool is a tissue, which is no cleaning tool: no ground action that can
+           // apply deletes the dirt, which relaxed reachability (adds only) cannot see.
+           {"clean_a_watch",
+            "; unsolvable: the goal needs (covered watch.n.01_1 dirt.n.02_1) false, but it is "
+            "true initially and no action that can ever apply deletes it\n"}}) {
+    const auto plan =
+        run_cli({"plan", "-d", "domains/household/domain.json", "-t", activity(c.activity)});
+    EXPECT_EQ(plan.exit_code, 1) << c.activity;
+    EXPECT_EQ(plan.out, c.out);
+  }
 }
 
 }  // namespace
