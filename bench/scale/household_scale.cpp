@@ -119,22 +119,36 @@ int main(int argc, char** argv) {
       row.plan = now() - t;
       if (result.status != plan::PlanStatus::solved) {
         const auto changeable = plan::changing_predicates(loaded.domain);
-        std::set<std::string> fixed;
-        for (const auto& atom : result.unreachable_goals)
-          if (!changeable.count(predicate_of(atom))) fixed.insert(predicate_of(atom));
+        // Goal atoms proven unreachable, "(not (p ..))" for one that must become false: by
+        // predicate, split into those no action changes at all and the others.
+        std::set<std::string> fixed, unreachable, undeletable;
+        for (const auto& atom : result.unreachable_goals) {
+          const bool negative = atom.rfind("(not ", 0) == 0;
+          const std::string p = predicate_of(negative ? atom.substr(5) : atom);
+          if (!changeable.count(p))
+            fixed.insert(p);
+          else
+            (negative ? undeletable : unreachable).insert(p);
+        }
+        const auto names = [](const std::set<std::string>& ps) {
+          std::string out;
+          for (const auto& p : ps)
+            out += (out.empty() ? "`" : ", `") + p + "`";
+          return out;
+        };
         if (!fixed.empty()) {
           row.stage = "express";
-          row.detail = "goal needs";
-          for (const auto& p : fixed)
-            row.detail += " `" + p + "`";
-          row.detail += ", which no action changes";
+          row.detail = "goal needs " + names(fixed) + ", which no action changes";
         } else {
           ++expressible;
-          row.detail = result.status == plan::PlanStatus::unsolvable
-                           ? (result.unreachable_goals.empty()
-                                  ? "unsolvable (search exhausted)"
-                                  : "unsolvable (goal atoms unreachable by relaxed reachability)")
-                           : std::string(plan::status_name(result.status));
+          row.detail =
+              result.status != plan::PlanStatus::unsolvable
+                  ? std::string(plan::status_name(result.status))
+              : !unreachable.empty()
+                  ? "unsolvable: no action that can apply makes " + names(unreachable) + " true"
+              : !undeletable.empty()
+                  ? "unsolvable: no action that can apply makes " + names(undeletable) + " false"
+                  : "unsolvable (search exhausted)";
         }
       } else {
         ++expressible;
