@@ -18,6 +18,7 @@
 #include "btcheck/diagnostics/diagnostics.hpp"
 #include "btcheck/domain/domain.hpp"
 #include "btcheck/domain/load.hpp"
+#include "btcheck/plan/repair.hpp"
 #include "btcheck/report/simulation_report.hpp"
 #include "btcheck/sim/simulate.hpp"
 #include "btcheck/tree/tree.hpp"
@@ -60,6 +61,11 @@ struct CheckOptions {
   // The task's shortest plan for the quality score, when the caller caches it (a dataset's
   // rows share tasks); unset: planned for this check.
   std::function<std::optional<std::size_t>()> shortest_plan;
+  // A bad_logic counterexample whose failing node is an action with an unmet precondition gets
+  // the planner's shortest sequence of actions that makes it hold there (Counterexample::repair;
+  // docs/repair-hints.md). Bounded by `repair.max_states`; off: no planning after simulating.
+  bool repair_hints = true;
+  plan::RepairOptions repair;
 };
 
 struct CheckResult {
