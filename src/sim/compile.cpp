@@ -2,6 +2,7 @@
 #include <charconv>
 #include <functional>
 #include <map>
+#include <stdexcept>
 #include <unordered_map>
 
 #include <fmt/format.h>
@@ -284,6 +285,13 @@ class Compiler {
       for (int32_t t : timers)
         c_.out_.timer_slots.push_back(n.slots_begin + t);
       c_.out_.slot_count += count;
+    }
+    void set_immediate(const ImmediateLeaf& leaf) override {
+      CompiledNode& n = c_.out_.nodes[index_];
+      if (!is_leaf(kind_.category) || !node_.children.empty())
+        throw std::logic_error("ConfigureContext::set_immediate: " + kind_.name + " is no leaf");
+      n.immediate = true;
+      n.test = leaf;
     }
     [[noreturn]] void fail(const SourceLocation& where, const std::string& message) override {
       throw InputError(where, message);

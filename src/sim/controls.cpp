@@ -3,6 +3,7 @@
 // machine: tick() starts, resume() continues after the child it asked for returns; loop
 // variables live in slots so the engine can stop between children.
 #include <algorithm>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -25,33 +26,10 @@ constexpr int32_t kIdle = static_cast<int32_t>(Status::idle);
 // previous status was IDLE).
 enum SeqFlags : int32_t { kFallback = 1, kMemory = 2, kAsync = 4 };
 
+// What the loop does once child m[0] returned `child`: the step to return, or nothing when
+// it goes on to the next child.
 template <int32_t Flags>
-Step seq_next(NodeContext& ctx) {
-  int32_t* m = ctx.slots();
-  const int32_t n = ctx.child_count();
-  if (m[0] < n) {
-    m[2] = static_cast<int32_t>(ctx.child_status(m[0]));
-    return Step::tick_child(m[0]);
-  }
-  const bool all_skipped = m[1] == n;
-  if (m[0] == n) {
-    ctx.halt_children();
-    m[0] = 0;
-    m[1] = 0;
-  }
-  m[2] = 0;
-  if (all_skipped) return finish(Status::skipped);
-  return finish((Flags & kFallback) ? Status::failure : Status::success);
-}
-
-template <int32_t Flags>
-Step seq_tick(NodeContext& ctx) {
-  if (!active(ctx.status())) ctx.slots()[1] = 0;
-  return seq_next<Flags>(ctx);
-}
-
-template <int32_t Flags>
-Step seq_resume(NodeContext& ctx, Status child) {
+std::optional<Step> seq_after_child(NodeContext& ctx, Status child) {
   int32_t* m = ctx.slots();
   const int32_t previous = m[2];
   constexpr Status stop = (Flags & kFallback) ? Status::success : Status::failure;
@@ -78,11 +56,46 @@ Step seq_resume(NodeContext& ctx, Status child) {
       ctx.wake_up();
       return finish(Status::running);
     }
-    return seq_next<Flags>(ctx);
+    return std::nullopt;
   }
   // SKIPPED
   ++m[0];
   ++m[1];
+  return std::nullopt;
+}
+
+// Ticks the children from m[0] on: an immediate leaf (ImmediateLeaf) is ticked right here, in
+// this loop; any other child is asked of the engine, which resumes this node with its status.
+template <int32_t Flags>
+Step seq_next(NodeContext& ctx) {
+  int32_t* m = ctx.slots();
+  const int32_t n = ctx.child_count();
+  while (m[0] < n) {
+    m[2] = static_cast<int32_t>(ctx.child_status(m[0]));
+    Status returned;
+    if (!ctx.tick_child_immediate(m[0], &returned)) return Step::tick_child(m[0]);
+    if (const std::optional<Step> step = seq_after_child<Flags>(ctx, returned)) return *step;
+  }
+  const bool all_skipped = m[1] == n;
+  if (m[0] == n) {
+    ctx.halt_children();
+    m[0] = 0;
+    m[1] = 0;
+  }
+  m[2] = 0;
+  if (all_skipped) return finish(Status::skipped);
+  return finish((Flags & kFallback) ? Status::failure : Status::success);
+}
+
+template <int32_t Flags>
+Step seq_tick(NodeContext& ctx) {
+  if (!active(ctx.status())) ctx.slots()[1] = 0;
+  return seq_next<Flags>(ctx);
+}
+
+template <int32_t Flags>
+Step seq_resume(NodeContext& ctx, Status child) {
+  if (const std::optional<Step> step = seq_after_child<Flags>(ctx, child)) return *step;
   return seq_next<Flags>(ctx);
 }
 

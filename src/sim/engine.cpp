@@ -60,6 +60,7 @@ Engine::Engine(const CompiledTree& tree)
       nodes_(tree.nodes.data()),
       child_nodes_(tree.child_nodes.data()),
       params_(tree.params.data()),
+      actions_(tree.problem->actions().data()),
       layout_(tree) {}
 
 Config Engine::initial_config() const {
@@ -112,6 +113,11 @@ std::string Engine::describe_pending_choice(int32_t option) {
   return kind.describe_choice(ctx, option);
 }
 
+Step Engine::resume_node(int32_t node, Status child_status) {
+  NodeContext ctx(*this, node);
+  return nodes_[node].kind->resume(ctx, child_status);
+}
+
 EngineStop Engine::run() {
   int32_t& depth = misc_[kStackLen];
   if (depth == 0) stack_[depth++] = tree_->root;
@@ -120,22 +126,30 @@ EngineStop Engine::run() {
   for (;;) {
     switch (step.kind) {
       case Step::Kind::tick_child: {
-        node = child(node, step.value);
+        const int32_t next = child(node, step.value);
+        Status returned;
+        if (tick_immediate(next, &returned)) {
+          step = resume_node(node, returned);
+          break;
+        }
+        // A node goes on the stack only when its tick does not finish at once (no tick sees
+        // the stack): a leaf that returns is recorded and its parent resumed directly.
+        step = tick_node(next);
+        if (step.kind == Step::Kind::finish) {
+          record_return(next, step.status);
+          step = resume_node(node, step.status);
+          break;
+        }
+        node = next;
         stack_[depth++] = node;
-        step = tick_node(node);
         break;
       }
       case Step::Kind::finish: {
-        // SKIPPED is returned but never stored (TreeNode::executeTick).
-        if (step.status != Status::skipped) status_[node] = static_cast<int8_t>(step.status);
-        if (coverage)
-          coverage[node] |= static_cast<uint8_t>(1u << static_cast<unsigned>(step.status));
-        if (observer) observer->on_status(node, step.status);
+        record_return(node, step.status);
         if (--depth == 0) return {EngineStop::Kind::root_returned, step.status, 0};
         stack_[depth] = 0;  // keep the unused stack zero: configurations compare bytewise
         node = stack_[depth - 1];
-        NodeContext ctx(*this, node);
-        step = nodes_[node].kind->resume(ctx, step.status);
+        step = resume_node(node, step.status);
         break;
       }
       case Step::Kind::split:
@@ -148,14 +162,11 @@ EngineStop Engine::run() {
   }
 }
 
-void Engine::halt(int32_t node) {
-  if (status_[node] == static_cast<int8_t>(Status::running)) {
-    NodeContext ctx(*this, node);
-    const NodeKind* kind = nodes_[node].kind;
-    if (kind->halt) kind->halt(ctx);
-    if (observer) observer->on_halt(node);
-  }
-  status_[node] = static_cast<int8_t>(Status::idle);
+void Engine::halt_running(int32_t node) {
+  NodeContext ctx(*this, node);
+  const NodeKind* kind = nodes_[node].kind;
+  if (kind->halt) kind->halt(ctx);
+  if (observer) observer->on_halt(node);
 }
 
 void Engine::assign(int32_t variable, int32_t value) {

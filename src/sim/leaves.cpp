@@ -130,7 +130,10 @@ Step action_tick(NodeContext& ctx) {
   mem[0] = 0;
   mem[1] = 0;
   if (choice == 0) {
-    engine.apply_effects(ctx.node(), action.effects);
+    if (action.unconditional && !engine.explaining())
+      engine.apply_edits(action.edits);
+    else
+      engine.apply_effects(ctx.node(), action.effects);
     return Step::finish(Status::success);
   }
   const GroundOutcome& outcome = action.failure_outcomes[choice - 1];
@@ -157,6 +160,12 @@ void configure_action(ConfigureContext& ctx) {
   const ConfigureContext::BoundCall call = ctx.bound_call();
   ctx.set_params({call.ground, call.dynamic_call, -1, 0});
   ctx.declare_slots(2, {0});  // slot 0 counts down the duration
+  if (call.ground < 0) return;
+  // An action bound statically that takes no time, cannot fail by the environment's choice and
+  // has no conditional effect is, for action_tick, its precondition's test and its effects.
+  const GroundAction& action = ctx.problem().actions()[call.ground];
+  if (action.duration_ticks == 0 && action.failure_outcomes.empty() && action.unconditional)
+    ctx.set_immediate({.formula = action.precondition, .action = call.ground});
 }
 
 void configure_condition(ConfigureContext& ctx) {
@@ -170,10 +179,13 @@ void configure_condition(ConfigureContext& ctx) {
   const FormulaId f = ctx.problem().conditions()[call.ground].formula;
   if (nodes[f].op == FormulaNode::Op::atom) {
     ctx.set_params({call.ground, -1, nodes[f].arg, 0});
+    ctx.set_immediate({.atom = nodes[f].arg});
   } else if (nodes[f].op == FormulaNode::Op::negation && nodes[f + 1].op == FormulaNode::Op::atom) {
     ctx.set_params({call.ground, -1, nodes[f + 1].arg, 1});
+    ctx.set_immediate({.atom = nodes[f + 1].arg, .negated = true});
   } else {
     ctx.set_params({call.ground, -1, -1, 0});
+    ctx.set_immediate({.formula = f});  // condition_tick: SUCCESS when the formula holds
   }
 }
 
@@ -192,6 +204,12 @@ Step always_success_tick(NodeContext&) {
 }
 Step always_failure_tick(NodeContext&) {
   return Step::finish(Status::failure);
+}
+void configure_always_success(ConfigureContext& ctx) {
+  ctx.set_immediate({});  // a test that always holds: SUCCESS
+}
+void configure_always_failure(ConfigureContext& ctx) {
+  ctx.set_immediate({.if_true = Status::failure});
 }
 
 void configure_sleep(ConfigureContext& ctx) {
@@ -316,9 +334,11 @@ void register_leaf_nodes(NodeKindRegistry& registry) {
 
   NodeKind always_success = leaf("AlwaysSuccess", always_success_tick, "returns SUCCESS");
   always_success.traits.result = ResultRule::always_success;
+  always_success.configure = configure_always_success;
   registry.add(always_success);
   NodeKind always_failure = leaf("AlwaysFailure", always_failure_tick, "returns FAILURE");
   always_failure.traits.result = ResultRule::always_failure;
+  always_failure.configure = configure_always_failure;
   registry.add(always_failure);
 
   NodeKind sleep = leaf("Sleep", sleep_tick, "RUNNING for `msec` milliseconds, then SUCCESS");

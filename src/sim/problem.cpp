@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <map>
 
 #include <fmt/format.h>
 
@@ -362,6 +363,25 @@ GroundProblem::Binding bind(const std::vector<domain::Parameter>& params,
 }
 }  // namespace
 
+std::vector<WordEdit> word_edits(const std::vector<GroundEffect>& effects) {
+  std::map<int32_t, WordEdit> by_word;
+  auto mark = [&](AtomId a, uint64_t WordEdit::*field) {
+    WordEdit& edit = by_word[a >> 6];
+    edit.word = a >> 6;
+    edit.*field |= uint64_t{1} << (a & 63);
+  };
+  for (const auto& effect : effects) {
+    for (AtomId a : effect.del)
+      mark(a, &WordEdit::del);
+    for (AtomId a : effect.add)
+      mark(a, &WordEdit::add);
+  }
+  std::vector<WordEdit> out;
+  for (const auto& [word, edit] : by_word)
+    out.push_back(edit);
+  return out;
+}
+
 int GroundProblem::ground_action(int action, const std::vector<int>& args) {
   const std::string key = atom_key(action, args);
   auto it = action_index_.find(key);
@@ -377,6 +397,10 @@ int GroundProblem::ground_action(int action, const std::vector<int>& args) {
   ground.duration_ticks = decl.duration_ticks;
   for (const auto& outcome : decl.failure_outcomes)
     ground.failure_outcomes.push_back({outcome.name, ground_effects(outcome.effects, binding)});
+  ground.unconditional =
+      std::all_of(ground.effects.begin(), ground.effects.end(),
+                  [](const GroundEffect& e) { return e.condition == kNoFormula; });
+  if (ground.unconditional) ground.edits = word_edits(ground.effects);
   actions_.push_back(std::move(ground));
   return action_index_[key] = static_cast<int>(actions_.size() - 1);
 }

@@ -16,8 +16,25 @@
 
 namespace btcheck::sim {
 
+// A leaf whose tick, while no trace is being explained, depends on the world alone: SUCCESS or
+// FAILURE by a test (one literal, or a formula), and on SUCCESS an action's unconditional
+// effects. A kind declares it from configure() (ConfigureContext::set_immediate) when its
+// tick() computes exactly that; the engine and the controls of the Sequence family then
+// evaluate the leaf in their own loop, without calling its functions or pushing it on the
+// stack. While the test's atoms are unknown, or the leaf is RUNNING, or a trace asks for
+// failure reasons, the kind's tick() runs as usual. Declaring nothing is always correct.
+struct ImmediateLeaf {
+  AtomId atom = -1;                // the test is this atom (negated: its negation), or else
+  bool negated = false;            // ... the formula below
+  FormulaId formula = kNoFormula;  // kNoFormula: true
+  Status if_true = Status::success;
+  Status if_false = Status::failure;
+  int32_t action = -1;  // a ground action whose effects (all unconditional) apply when true
+};
+
 struct CompiledNode {
   const NodeKind* kind = nullptr;
+  bool immediate = false;      // `test` applies
   int32_t children_begin = 0;  // into CompiledTree::child_nodes
   int32_t child_count = 0;
   int32_t slots_begin = 0;  // into the configuration's slot region
@@ -25,6 +42,7 @@ struct CompiledNode {
   int32_t params_begin = 0;  // into CompiledTree::params
   int32_t param_count = 0;
   int32_t parent = -1;
+  ImmediateLeaf test;
 };
 
 // What reports say about a node.
@@ -115,6 +133,9 @@ class ConfigureContext {
   virtual void set_params(std::vector<int32_t> params) = 0;
   // Declares `count` memory slots; the ones listed in `timers` are counted down by the clock.
   virtual void declare_slots(int32_t count, std::vector<int32_t> timers = {}) = 0;
+  // Declares this leaf immediate (see ImmediateLeaf): only for a kind whose tick() returns
+  // exactly what the test says whenever it is decided and no trace is explained.
+  virtual void set_immediate(const ImmediateLeaf& leaf) = 0;
   [[noreturn]] virtual void fail(const SourceLocation& where, const std::string& message) = 0;
 
   // Helpers over port(): parse with BehaviorTree.CPP's conversions, failing with a message.

@@ -120,6 +120,14 @@ class Engine {
   // Evaluates effect conditions; false when one is unknown (then *unknown is set).
   bool effects_decidable(const std::vector<GroundEffect>& effects, AtomId* unknown) const;
   void apply_effects(int32_t node, const std::vector<GroundEffect>& effects);
+  // Unconditional effects as word edits (GroundAction::edits): what apply_effects does for
+  // them when no trace records effects.
+  void apply_edits(const std::vector<WordEdit>& edits) {
+    for (const WordEdit& e : edits) {
+      values_[e.word] = (values_[e.word] & ~e.del) | e.add;
+      known_[e.word] |= e.del | e.add;
+    }
+  }
 
   // --- node state ---
   Status status(int32_t node) const { return static_cast<Status>(status_[node]); }
@@ -131,7 +139,32 @@ class Engine {
   const CompiledNode& compiled(int32_t node) const { return nodes_[node]; }
   // BehaviorTree.CPP's haltNode + resetStatus: halts a RUNNING node (and its running
   // descendants); any node's status becomes IDLE.
-  void halt(int32_t node);
+  void halt(int32_t node) {
+    if (status_[node] == static_cast<int8_t>(Status::running)) halt_running(node);
+    status_[node] = static_cast<int8_t>(Status::idle);
+  }
+  // Ticks an immediate leaf (CompiledNode::test) without its kind's functions, when its test
+  // is decided and no trace is being explained: records the status it returns as a finished
+  // tick does and sets *returned. False (nothing done) otherwise: then tick it as usual.
+  bool tick_immediate(int32_t node, Status* returned) {
+    const CompiledNode& n = nodes_[node];
+    if (!n.immediate || status_[node] == static_cast<int8_t>(Status::running) || explaining())
+      return false;
+    bool holds;
+    if (n.test.atom >= 0) {
+      if (!known(n.test.atom)) return false;
+      holds = value(n.test.atom) != n.test.negated;
+    } else {
+      AtomId unknown = -1;
+      const Truth t = evaluate(n.test.formula, &unknown);
+      if (t == Truth::unknown) return false;
+      holds = t == Truth::true_;
+    }
+    if (holds && n.test.action >= 0) apply_edits(actions_[n.test.action].edits);
+    *returned = holds ? n.test.if_true : n.test.if_false;
+    record_return(node, *returned);
+    return true;
+  }
   void reset_status(int32_t node) { status_[node] = static_cast<int8_t>(Status::idle); }
   void set_running(int32_t node) { status_[node] = static_cast<int8_t>(Status::running); }
   int32_t* blackboard() { return bb_; }
@@ -177,12 +210,22 @@ class Engine {
 
  private:
   Step tick_node(int32_t node);
+  Step resume_node(int32_t node, Status child_status);
+  void halt_running(int32_t node);
+  // What every returned status leaves: stored (SKIPPED never is: TreeNode::executeTick),
+  // coverage, the observer.
+  void record_return(int32_t node, Status status) {
+    if (status != Status::skipped) status_[node] = static_cast<int8_t>(status);
+    if (coverage) coverage[node] |= static_cast<uint8_t>(1u << static_cast<unsigned>(status));
+    if (observer) observer->on_status(node, status);
+  }
 
   const CompiledTree* tree_;
   // The compiled tree's arrays, read on every tick.
   const CompiledNode* nodes_;
   const int32_t* child_nodes_;
   const int32_t* params_;
+  const GroundAction* actions_;
   ConfigLayout layout_;
   uint64_t* values_ = nullptr;
   uint64_t* known_ = nullptr;
@@ -210,6 +253,10 @@ class NodeContext {
   int32_t child_count() const { return self_.child_count; }
   int32_t child(int32_t position) const { return engine_.child(node_, position); }
   Status child_status(int32_t position) const { return engine_.status(child(position)); }
+  // Engine::tick_immediate for a child: true when it was ticked here (*returned: its status).
+  bool tick_child_immediate(int32_t position, Status* returned) {
+    return engine_.tick_immediate(child(position), returned);
+  }
   void halt_child(int32_t position) { engine_.halt(child(position)); }
   // ControlNode::resetChildren / haltChildren(from): halt every child from `from` on.
   void halt_children(int32_t from = 0) {

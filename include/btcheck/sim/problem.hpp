@@ -45,6 +45,17 @@ struct GroundEffect {
   std::vector<AtomId> del;
 };
 
+// One 64-bit word of the state bits that an effect list changes: the atoms it deletes and the
+// atoms it adds there (an atom in both ends true: deletes apply first).
+struct WordEdit {
+  int32_t word = 0;
+  uint64_t del = 0;
+  uint64_t add = 0;
+};
+
+// The edits of a list of unconditional effects, one per word it touches, in word order.
+std::vector<WordEdit> word_edits(const std::vector<GroundEffect>& effects);
+
 struct GroundOutcome {
   std::string name;
   std::vector<GroundEffect> effects;
@@ -59,6 +70,10 @@ struct GroundAction {
   std::vector<GroundEffect> effects;
   int duration_ticks = 0;
   std::vector<GroundOutcome> failure_outcomes;
+  // When no effect has a condition: the effects as word edits (the engine applies them with
+  // one mask per word instead of one atom at a time).
+  bool unconditional = false;
+  std::vector<WordEdit> edits;
 };
 
 // A condition applied to concrete objects (or a PDDL predicate used as a condition).
