@@ -292,6 +292,19 @@ class Compiler {
         throw std::logic_error("ConfigureContext::set_immediate: " + kind_.name + " is no leaf");
       n.immediate = true;
       n.test = leaf;
+      // The engine tests one literal, or nothing, without evaluating a formula.
+      const auto& f = c_.problem_.formula_nodes();
+      ImmediateLeaf& t = n.test;
+      if (t.atom >= 0 || t.formula == kNoFormula) return;
+      if (f[t.formula].op == FormulaNode::Op::truth) {
+        t.formula = kNoFormula;
+      } else if (f[t.formula].op == FormulaNode::Op::atom) {
+        t.atom = f[t.formula].arg;
+      } else if (f[t.formula].op == FormulaNode::Op::negation &&
+                 f[t.formula + 1].op == FormulaNode::Op::atom) {
+        t.atom = f[t.formula + 1].arg;
+        t.negated = !t.negated;
+      }
     }
     [[noreturn]] void fail(const SourceLocation& where, const std::string& message) override {
       throw InputError(where, message);

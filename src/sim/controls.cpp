@@ -3,7 +3,6 @@
 // machine: tick() starts, resume() continues after the child it asked for returns; loop
 // variables live in slots so the engine can stop between children.
 #include <algorithm>
-#include <optional>
 
 #include <fmt/format.h>
 
@@ -26,12 +25,13 @@ constexpr int32_t kIdle = static_cast<int32_t>(Status::idle);
 // previous status was IDLE).
 enum SeqFlags : int32_t { kFallback = 1, kMemory = 2, kAsync = 4 };
 
-// What the loop does once child m[0] returned `child`: the step to return, or nothing when
-// it goes on to the next child.
+// What the loop does once child i (m[0]) returned `child`, its status before that tick being
+// `previous` (m[2]): the step to return, or kGoOn when it goes on to child i + 1. (A Step,
+// not an optional: returned in a register, it costs no store and reload per child.)
+constexpr Step kGoOn = Step::tick_child(-1);
+
 template <int32_t Flags>
-std::optional<Step> seq_after_child(NodeContext& ctx, Status child) {
-  int32_t* m = ctx.slots();
-  const int32_t previous = m[2];
+Step seq_after_child(NodeContext& ctx, int32_t* m, int32_t i, int32_t previous, Status child) {
   constexpr Status stop = (Flags & kFallback) ? Status::success : Status::failure;
   constexpr Status go_on = (Flags & kFallback) ? Status::failure : Status::success;
   if (child == Status::running) {
@@ -41,7 +41,7 @@ std::optional<Step> seq_after_child(NodeContext& ctx, Status child) {
   if (child == stop) {
     if (Flags & kMemory) {
       // SequenceWithMemory keeps its index on failure and halts from the failed child on.
-      ctx.halt_children(m[0]);
+      ctx.halt_children(i);
     } else {
       ctx.halt_children();
       m[0] = 0;
@@ -49,32 +49,37 @@ std::optional<Step> seq_after_child(NodeContext& ctx, Status child) {
     m[2] = 0;
     return finish(stop);
   }
+  m[0] = i + 1;
   if (child == go_on) {
-    ++m[0];
-    if ((Flags & (kMemory | kAsync)) && previous == kIdle && m[0] < ctx.child_count()) {
+    if ((Flags & (kMemory | kAsync)) && previous == kIdle && i + 1 < ctx.child_count()) {
       m[2] = 0;
       ctx.wake_up();
       return finish(Status::running);
     }
-    return std::nullopt;
+    return kGoOn;
   }
-  // SKIPPED
-  ++m[0];
-  ++m[1];
-  return std::nullopt;
+  ++m[1];  // SKIPPED
+  return kGoOn;
 }
 
-// Ticks the children from m[0] on: an immediate leaf (ImmediateLeaf) is ticked right here, in
-// this loop; any other child is asked of the engine, which resumes this node with its status.
+// Ticks the children from m[0] on, each in this loop (Engine::tick_child_here) while they
+// return at once; a child that does not is left to the engine, which resumes this node with
+// its status. The index and the child's previous status stay in registers meanwhile.
 template <int32_t Flags>
 Step seq_next(NodeContext& ctx) {
   int32_t* m = ctx.slots();
   const int32_t n = ctx.child_count();
-  while (m[0] < n) {
-    m[2] = static_cast<int32_t>(ctx.child_status(m[0]));
+  const int32_t* children = ctx.children();
+  Engine& engine = ctx.engine();
+  for (int32_t i = m[0]; i < n; ++i) {
+    const Status previous = engine.status(children[i]);
     Status returned;
-    if (!ctx.tick_child_immediate(m[0], &returned)) return Step::tick_child(m[0]);
-    if (const std::optional<Step> step = seq_after_child<Flags>(ctx, returned)) return *step;
+    if (!engine.tick_child_here(children[i], &returned)) {
+      m[2] = static_cast<int32_t>(previous);
+      return Step::tick_child(i);
+    }
+    const Step step = seq_after_child<Flags>(ctx, m, i, static_cast<int32_t>(previous), returned);
+    if (step.kind != kGoOn.kind) return step;
   }
   const bool all_skipped = m[1] == n;
   if (m[0] == n) {
@@ -95,8 +100,9 @@ Step seq_tick(NodeContext& ctx) {
 
 template <int32_t Flags>
 Step seq_resume(NodeContext& ctx, Status child) {
-  if (const std::optional<Step> step = seq_after_child<Flags>(ctx, child)) return *step;
-  return seq_next<Flags>(ctx);
+  int32_t* m = ctx.slots();
+  const Step step = seq_after_child<Flags>(ctx, m, m[0], m[2], child);
+  return step.kind != kGoOn.kind ? step : seq_next<Flags>(ctx);
 }
 
 template <int32_t Flags>

@@ -1,6 +1,7 @@
 #include "btcheck/sim/engine.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
@@ -88,7 +89,7 @@ void Engine::attach(Config& config) {
   values_ = w;
   known_ = w + layout_.world_words;
   int32_t* ints = reinterpret_cast<int32_t*>(w + 2 * layout_.world_words);
-  status_ = reinterpret_cast<int8_t*>(ints + layout_.status_off);
+  status_ = reinterpret_cast<Status*>(ints + layout_.status_off);
   slots_ = ints + layout_.slots_off;
   bb_ = ints + layout_.bb_off;
   events_ = ints + layout_.events_off;
@@ -100,7 +101,7 @@ Step Engine::tick_node(int32_t node) {
   NodeContext ctx(*this, node);
   const NodeKind* kind = nodes_[node].kind;
   const Step step = kind->tick(ctx);
-  if (kind->traits.marks_running_on_tick) status_[node] = static_cast<int8_t>(Status::running);
+  if (kind->traits.marks_running_on_tick) status_[node] = Status::running;
   return step;
 }
 
@@ -122,11 +123,22 @@ EngineStop Engine::run() {
   int32_t& depth = misc_[kStackLen];
   if (depth == 0) stack_[depth++] = tree_->root;
   int32_t node = stack_[depth - 1];
+  here_depth_ = 0;
+  deferred_count_ = 0;
   Step step = tick_node(node);
   for (;;) {
     switch (step.kind) {
       case Step::Kind::tick_child: {
         const int32_t next = child(node, step.value);
+        if (deferred_count_ > 0) {
+          // Ticked already by tick_child_here, from its parent's loop: go on with its step.
+          const Deferred& d = deferred_[--deferred_count_];
+          if (d.node != next) throw std::logic_error("tick_child_here: a child was not asked for");
+          node = next;
+          stack_[depth++] = node;
+          step = d.step;
+          break;
+        }
         Status returned;
         if (tick_immediate(next, &returned)) {
           step = resume_node(node, returned);

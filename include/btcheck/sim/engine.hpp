@@ -66,6 +66,9 @@ class RunObserver {
   virtual void on_halt(int32_t node) = 0;
 };
 
+// A node's coverage byte, as the engine writes it (see Engine::coverage).
+enum class CoverageBits : uint8_t {};
+
 struct EngineStop {
   enum class Kind : uint8_t { root_returned, split, choose, abort };
   Kind kind = Kind::root_returned;
@@ -130,30 +133,32 @@ class Engine {
   }
 
   // --- node state ---
-  Status status(int32_t node) const { return static_cast<Status>(status_[node]); }
+  Status status(int32_t node) const { return status_[node]; }
   int32_t* slots(int32_t node) { return slots_ + nodes_[node].slots_begin; }
   const int32_t* params(int32_t node) const { return params_ + nodes_[node].params_begin; }
   int32_t child(int32_t node, int32_t position) const {
     return child_nodes_[nodes_[node].children_begin + position];
   }
+  const int32_t* children(int32_t node) const { return child_nodes_ + nodes_[node].children_begin; }
   const CompiledNode& compiled(int32_t node) const { return nodes_[node]; }
   // BehaviorTree.CPP's haltNode + resetStatus: halts a RUNNING node (and its running
   // descendants); any node's status becomes IDLE.
   void halt(int32_t node) {
-    if (status_[node] == static_cast<int8_t>(Status::running)) halt_running(node);
-    status_[node] = static_cast<int8_t>(Status::idle);
+    if (status_[node] == Status::running) halt_running(node);
+    status_[node] = Status::idle;
   }
   // Ticks an immediate leaf (CompiledNode::test) without its kind's functions, when its test
   // is decided and no trace is being explained: records the status it returns as a finished
   // tick does and sets *returned. False (nothing done) otherwise: then tick it as usual.
   bool tick_immediate(int32_t node, Status* returned) {
     const CompiledNode& n = nodes_[node];
-    if (!n.immediate || status_[node] == static_cast<int8_t>(Status::running) || explaining())
-      return false;
+    if (!n.immediate || status_[node] == Status::running || explaining()) return false;
     bool holds;
     if (n.test.atom >= 0) {
       if (!known(n.test.atom)) return false;
       holds = value(n.test.atom) != n.test.negated;
+    } else if (n.test.formula == kNoFormula) {
+      holds = true;
     } else {
       AtomId unknown = -1;
       const Truth t = evaluate(n.test.formula, &unknown);
@@ -165,8 +170,27 @@ class Engine {
     record_return(node, *returned);
     return true;
   }
-  void reset_status(int32_t node) { status_[node] = static_cast<int8_t>(Status::idle); }
-  void set_running(int32_t node) { status_[node] = static_cast<int8_t>(Status::running); }
+  // Ticks child `node` of a node whose tick() or resume() is running, from within that loop
+  // (the Sequence family's): immediately when it is an immediate leaf, else through its
+  // kind's tick(). True when the child returned (*returned: its status, recorded). False when
+  // it did not: then the caller must return Step::tick_child for it at once, and the engine
+  // goes on with the step the child's tick gave (kept here), as if it had ticked it itself.
+  bool tick_child_here(int32_t node, Status* returned) {
+    if (tick_immediate(node, returned)) return true;
+    if (here_depth_ == kMaxHereDepth) return false;
+    ++here_depth_;
+    const Step step = tick_node(node);
+    --here_depth_;
+    if (step.kind == Step::Kind::finish) {
+      *returned = step.status;
+      record_return(node, step.status);
+      return true;
+    }
+    deferred_[deferred_count_++] = {node, step};
+    return false;
+  }
+  void reset_status(int32_t node) { status_[node] = Status::idle; }
+  void set_running(int32_t node) { status_[node] = Status::running; }
   int32_t* blackboard() { return bb_; }
 
   // --- the run's registers, for the explorer and the runner ---
@@ -215,8 +239,13 @@ class Engine {
   // What every returned status leaves: stored (SKIPPED never is: TreeNode::executeTick),
   // coverage, the observer.
   void record_return(int32_t node, Status status) {
-    if (status != Status::skipped) status_[node] = static_cast<int8_t>(status);
-    if (coverage) coverage[node] |= static_cast<uint8_t>(1u << static_cast<unsigned>(status));
+    if (status != Status::skipped) status_[node] = status;
+    if (coverage) {
+      // Through a non-character type, for the reason given at status_.
+      CoverageBits& bits = reinterpret_cast<CoverageBits*>(coverage)[node];
+      bits = static_cast<CoverageBits>(static_cast<unsigned>(bits) |
+                                       (1u << static_cast<unsigned>(status)));
+    }
     if (observer) observer->on_status(node, status);
   }
 
@@ -226,10 +255,23 @@ class Engine {
   const int32_t* child_nodes_;
   const int32_t* params_;
   const GroundAction* actions_;
+  // tick_child_here: how deep ticks run inside their parents' loops (bounded, so that a deep
+  // tree does not deepen the C++ stack without limit), and the steps of children that did
+  // not return there, innermost first, which run() takes over in reverse order.
+  static constexpr int32_t kMaxHereDepth = 32;
+  struct Deferred {
+    int32_t node;
+    Step step;
+  };
+  int32_t here_depth_ = 0;
+  int32_t deferred_count_ = 0;
+  Deferred deferred_[kMaxHereDepth + 1];
   ConfigLayout layout_;
   uint64_t* values_ = nullptr;
   uint64_t* known_ = nullptr;
-  int8_t* status_ = nullptr;
+  // Status, not int8_t: a store through a character type may alias anything, and would make
+  // the compiler reload every engine register after each status written.
+  Status* status_ = nullptr;
   int32_t* slots_ = nullptr;
   int32_t* bb_ = nullptr;
   int32_t* events_ = nullptr;
@@ -252,11 +294,9 @@ class NodeContext {
   Status status() const { return engine_.status(node_); }
   int32_t child_count() const { return self_.child_count; }
   int32_t child(int32_t position) const { return engine_.child(node_, position); }
+  const int32_t* children() const { return engine_.children(node_); }
   Status child_status(int32_t position) const { return engine_.status(child(position)); }
-  // Engine::tick_immediate for a child: true when it was ticked here (*returned: its status).
-  bool tick_child_immediate(int32_t position, Status* returned) {
-    return engine_.tick_immediate(child(position), returned);
-  }
+
   void halt_child(int32_t position) { engine_.halt(child(position)); }
   // ControlNode::resetChildren / haltChildren(from): halt every child from `from` on.
   void halt_children(int32_t from = 0) {
