@@ -7,19 +7,19 @@
 
 namespace btcheck::sim {
 
-std::size_t DecisionDiagram::NodeHash::operator()(const Node& n) const {
+std::size_t DecisionDiagram::NodeHash::operator()(const NodeView& n) const {
   uint64_t h = static_cast<uint64_t>(n.variable) * 0x9E3779B97F4A7C15ull;
-  for (Id c : n.children)
-    h = (h ^ static_cast<uint64_t>(c)) * 0xC4CEB9FE1A85EC53ull + 0x7F4A7C15;
+  for (std::size_t i = 0; i < n.count; ++i)
+    h = (h ^ static_cast<uint64_t>(n.children[i])) * 0xC4CEB9FE1A85EC53ull + 0x7F4A7C15;
   return static_cast<std::size_t>(h ^ (h >> 31));
 }
 
-DecisionDiagram::Id DecisionDiagram::make(int32_t variable, const std::vector<Id>& children) {
-  if (std::all_of(children.begin(), children.end(), [&](Id c) { return c == children[0]; }))
+DecisionDiagram::Id DecisionDiagram::make(int32_t variable, const Id* children, std::size_t count) {
+  if (std::all_of(children, children + count, [&](Id c) { return c == children[0]; }))
     return children[0];
-  Node node{variable, children};
-  auto it = unique_.find(node);
+  auto it = unique_.find(NodeView{variable, children, count});
   if (it != unique_.end()) return it->second;
+  Node node{variable, std::vector<Id>(children, children + count)};
   if (nodes_.size() >= max_nodes_)
     throw InputError({}, fmt::format("the exploration needs more than {} decision nodes; raise "
                                      "the limit or reduce the uncertainty",

@@ -4,6 +4,7 @@
 // a path's weight is the number of initial states that agree with it.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <unordered_map>
@@ -24,7 +25,11 @@ class DecisionDiagram {
   static bool is_leaf(Id id) { return id < kVerdictCount; }
   static Verdict verdict(Id id) { return static_cast<Verdict>(id); }
 
-  Id make(int32_t variable, const std::vector<Id>& children);
+  Id make(int32_t variable, const std::vector<Id>& children) {
+    return make(variable, children.data(), children.size());
+  }
+  // The same from an array; finding an existing node allocates nothing.
+  Id make(int32_t variable, const Id* children, std::size_t count);
   // Per initial state, the worse of the two.
   Id worst(Id a, Id b);
   // The diagram under variable == value.
@@ -47,13 +52,27 @@ class DecisionDiagram {
     int32_t variable;
     std::vector<Id> children;
   };
+  // A node to look up, without a copy of its children.
+  struct NodeView {
+    int32_t variable;
+    const Id* children;
+    std::size_t count;
+  };
+  static NodeView view(const Node& n) { return {n.variable, n.children.data(), n.children.size()}; }
   struct NodeHash {
-    std::size_t operator()(const Node& n) const;
+    using is_transparent = void;
+    std::size_t operator()(const NodeView& n) const;
+    std::size_t operator()(const Node& n) const { return (*this)(view(n)); }
   };
   struct NodeEq {
-    bool operator()(const Node& a, const Node& b) const {
-      return a.variable == b.variable && a.children == b.children;
+    using is_transparent = void;
+    static bool same(const NodeView& a, const NodeView& b) {
+      return a.variable == b.variable && a.count == b.count &&
+             std::equal(a.children, a.children + a.count, b.children);
     }
+    bool operator()(const Node& a, const Node& b) const { return same(view(a), view(b)); }
+    bool operator()(const NodeView& a, const Node& b) const { return same(a, view(b)); }
+    bool operator()(const Node& a, const NodeView& b) const { return same(view(a), b); }
   };
 
   std::size_t max_nodes_;

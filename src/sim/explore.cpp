@@ -60,6 +60,14 @@ struct CycleDetector {
   uint64_t power = 1, length = 0;
   bool armed = false;
 
+  // Starts over; the saved configuration's buffer is kept for the next one.
+  void reset() {
+    saved_tick = 0;
+    power = 1;
+    length = 0;
+    armed = false;
+  }
+
   bool repeats(const Config& c, int tick) {
     if (armed && c == saved) return true;
     if (!armed || length == power) {
@@ -112,7 +120,69 @@ struct KeyEq {
   bool operator()(const KeyView& a, const ConfigKey& b) const { return (*this)(b, a); }
   bool operator()(const ConfigKey& a, const ConfigKey& b) const { return a == b; }
 };
-using PathMap = std::unordered_map<KeyView, int32_t, KeyHash, KeyEq>;
+// The configurations of the forks on the current path (each with its fork depth), seen
+// through their words: an open-addressing table (linear probing, deletion by backward shift)
+// that allocates only when it grows, not per fork as a node-based map does.
+class PathSet {
+ public:
+  struct Entry {
+    KeyView key{0, nullptr, 0};  // words == nullptr: a free slot
+    int32_t depth = 0;
+  };
+
+  const Entry* find(const KeyView& key) const {
+    if (count_ == 0) return nullptr;
+    for (std::size_t i = key.hash & mask_;; i = (i + 1) & mask_) {
+      const Entry& e = slots_[i];
+      if (e.key.words == nullptr) return nullptr;
+      if (KeyEq()(e.key, key)) return &e;
+    }
+  }
+  // Adds `key` unless it is there already.
+  void emplace(const KeyView& key, int32_t depth) {
+    if (find(key)) return;
+    if (2 * (count_ + 1) > slots_.size()) grow();
+    std::size_t i = key.hash & mask_;
+    while (slots_[i].key.words != nullptr)
+      i = (i + 1) & mask_;
+    slots_[i] = {key, depth};
+    ++count_;
+  }
+  void erase(const KeyView& key) {
+    const Entry* e = find(key);
+    if (!e) return;
+    std::size_t hole = static_cast<std::size_t>(e - slots_.data());
+    slots_[hole] = Entry{};
+    --count_;
+    // Move back every entry of the run after the hole that may not stay behind it.
+    for (std::size_t j = (hole + 1) & mask_; slots_[j].key.words != nullptr; j = (j + 1) & mask_) {
+      const std::size_t home = slots_[j].key.hash & mask_;
+      const bool stays = hole < j ? (home > hole && home <= j) : (home > hole || home <= j);
+      if (stays) continue;
+      slots_[hole] = slots_[j];
+      slots_[j] = Entry{};
+      hole = j;
+    }
+  }
+  void clear() {
+    std::fill(slots_.begin(), slots_.end(), Entry{});
+    count_ = 0;
+  }
+
+ private:
+  void grow() {
+    std::vector<Entry> old = std::move(slots_);
+    slots_.assign(std::max<std::size_t>(64, 2 * old.size()), Entry{});
+    mask_ = slots_.size() - 1;
+    count_ = 0;
+    for (const Entry& e : old)
+      if (e.key.words != nullptr) emplace(e.key, e.depth);
+  }
+
+  std::vector<Entry> slots_;
+  std::size_t mask_ = 0;
+  std::size_t count_ = 0;
+};
 
 ConfigKey key_of(const Config& c) {
   return {c.hash(), std::vector<uint64_t>(c.words(), c.words() + c.size_words())};
@@ -123,15 +193,26 @@ ConfigKey key_of(const Config& c) {
 constexpr int32_t kMaxForkDepth = 100000;
 constexpr std::size_t kStackBytes = std::size_t{1} << 30;
 
-class Explorer {
+// Bytes that keep two threads' data off one cache line.
+constexpr std::size_t kCacheLine = 64;
+
+// Aligned to a cache line, and its coverage bytes (written on every node tick) padded by one
+// on either side: the workers of a parallel exploration each have one, allocated one after
+// the other, and must not share a line.
+class alignas(kCacheLine) Explorer {
  public:
   Explorer(const CompiledTree& tree, const SimulationOptions& options, DecisionDiagram& dd)
-      : tree_(tree), options_(options), dd_(dd), engine_(tree), coverage_(tree.nodes.size(), 0) {
-    engine_.coverage = coverage_.data();
+      : tree_(tree),
+        options_(options),
+        dd_(dd),
+        engine_(tree),
+        coverage_(tree.nodes.size() + 2 * kCacheLine, 0) {
+    engine_.coverage = coverage_.data() + kCacheLine;
   }
 
   Engine& engine() { return engine_; }
-  const std::vector<uint8_t>& coverage() const { return coverage_; }
+  // Per node: the statuses it returned, as bits (Engine::coverage).
+  const uint8_t* coverage() const { return coverage_.data() + kCacheLine; }
   SimulationStats& stats() { return stats_; }
 
   // Runs from `c` until a fork or the end of the run. `ticks` counts tickOnce calls.
@@ -292,7 +373,31 @@ class Explorer {
     fork_budget_ = fork_budget;
   }
 
+  // Explores from `c`, at fork depth `depth` of the current path.
   Outcome explore(Config c, int ticks, int32_t depth) {
+    Level& level = level_at(depth);
+    level.config = std::move(c);
+    return explore_level(depth, ticks);
+  }
+
+  PathSet& path() { return path_; }
+
+ private:
+  // What explore() needs at one fork depth, kept from fork to fork so that a fork allocates
+  // nothing once the deepest path has been reached: the configuration (its words are the
+  // path's key while the fork is on it) and the cycle detector's saved configuration.
+  struct Level {
+    Config config;
+    CycleDetector cycles;
+  };
+  Level& level_at(int32_t depth) {
+    while (levels_.size() <= static_cast<std::size_t>(depth))
+      levels_.emplace_back();  // a deque: the levels above keep their addresses
+    return levels_[depth];
+  }
+
+  Outcome explore_level(int32_t depth, int ticks) {
+    Config& c = levels_[depth].config;
     if (depth > depth_limit_) {
       if (depth_limit_ < kMaxForkDepth) throw NeedsBigStack{};
       throw InputError({}, fmt::format("a run has more than {} environment choices and splits in a "
@@ -300,14 +405,15 @@ class Explorer {
                                        kMaxForkDepth));
     }
     if (stats_.forks > fork_budget_) throw OverBudget{};
-    CycleDetector cycles;
+    CycleDetector& cycles = levels_[depth].cycles;
+    cycles.reset();
     const Stop stop = advance(c, ticks, cycles);
     if (stop.kind == Stop::Kind::final)
       return {DecisionDiagram::leaf(stop.verdict), INT32_MAX, stop.budget};
     ++stats_.forks;
     const KeyView key{c.hash(), c.words(), c.size_words()};
-    if (auto it = path_.find(key); it != path_.end())
-      return {DecisionDiagram::leaf(Verdict::stuck), it->second, false};
+    if (const PathSet::Entry* on_path = path_.find(key))
+      return {DecisionDiagram::leaf(Verdict::stuck), on_path->depth, false};
     if (options_.memoize) {
       if (auto it = memo_.find(key); it != memo_.end()) {
         ++stats_.memo_hits;
@@ -317,23 +423,27 @@ class Explorer {
     path_.emplace(key, depth);
     Outcome result;
     result.dd = DecisionDiagram::leaf(Verdict::good);
-    std::vector<DecisionDiagram::Id> children;
+    // A split's children's diagrams, on a stack shared by the levels.
+    const std::size_t children = child_ids_.size();
     const int32_t options = option_count(stop);
-    if (stop.kind == Stop::Kind::split) children.reserve(options);
+    Config& branch = level_at(depth + 1).config;
     for (int32_t option = 0; option < options; ++option) {
-      Config branch = c;
+      branch = c;  // into the level's buffer: no allocation once it has the size
       apply(branch, stop, option);
-      const Outcome o = explore(std::move(branch), ticks, depth + 1);
+      const Outcome o = explore_level(depth + 1, ticks);
       result.cycle_depth = std::min(result.cycle_depth, o.cycle_depth);
       result.budget = result.budget || o.budget;
       if (stop.kind == Stop::Kind::split)
-        children.push_back(o.dd);
+        child_ids_.push_back(o.dd);
       else
         result.dd = dd_.worst(result.dd, o.dd);
       // Every branch is explored even when the verdict is already settled: coverage is
       // over all runs, and must not depend on how the work was split between threads.
     }
-    if (stop.kind == Stop::Kind::split) result.dd = dd_.make(stop.value, children);
+    if (stop.kind == Stop::Kind::split) {
+      result.dd = dd_.make(stop.value, child_ids_.data() + children, child_ids_.size() - children);
+      child_ids_.resize(children);
+    }
     path_.erase(key);
     if (result.cycle_depth >= depth) result.cycle_depth = INT32_MAX;  // the loop closes here
     if (options_.memoize && result.cycle_depth == INT32_MAX && !result.budget) {
@@ -349,15 +459,14 @@ class Explorer {
     return result;
   }
 
-  PathMap& path() { return path_; }
-
- private:
   const CompiledTree& tree_;
   const SimulationOptions& options_;
   DecisionDiagram& dd_;
   Engine engine_;
   std::vector<uint8_t> coverage_;
-  PathMap path_;
+  PathSet path_;
+  std::deque<Level> levels_;
+  std::vector<DecisionDiagram::Id> child_ids_;
   std::unordered_map<ConfigKey, DecisionDiagram::Id, KeyHash, KeyEq> memo_;
   std::size_t memo_bytes_ = 0;
   SimulationStats stats_;
@@ -511,7 +620,7 @@ Counterexample witness(Explorer& explorer, const CompiledTree& tree, DecisionDia
     }
     ConfigKey key = key_of(c);
     const int fork_tick = stop.kind == Stop::Kind::events ? ticks : ticks + 1;
-    if (auto it = on_path.find(view_of(key)); it != on_path.end()) {
+    if (on_path.find(view_of(key))) {
       out.ticks = ticks + 1;
       int first_tick = fork_tick;
       for (const auto& [k, t] : fork_ticks)
@@ -820,7 +929,7 @@ SimulationResult simulate(const CompiledTree& tree, const SimulationOptions& opt
       result.verdict = static_cast<Verdict>(v);
       break;
     }
-  std::vector<uint8_t> coverage = explorer.coverage();
+  std::vector<uint8_t> coverage(explorer.coverage(), explorer.coverage() + tree.nodes.size());
   result.stats = explorer.stats();
   for (const auto& w : workers) {
     for (std::size_t n = 0; n < coverage.size(); ++n)
