@@ -141,6 +141,11 @@ if(BTCHECK_BUILD_TESTS)
   include(GoogleTest)
   gtest_discover_tests(btcheck_tests WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
                        DISCOVERY_TIMEOUT 60)
+  # Counts heap allocations with its own global operator new, hence a binary of its own.
+  add_executable(btcheck_alloc_tests tests/alloc/test_fork_allocations.cpp)
+  target_compile_options(btcheck_alloc_tests PRIVATE ${BTCHECK_WARNINGS})
+  target_link_libraries(btcheck_alloc_tests PRIVATE btcheck_lib GTest::gtest GTest::gtest_main)
+  gtest_discover_tests(btcheck_alloc_tests WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DBTCHECK_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}
                                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_layering.cmake)
   # The build refuses an upward include: compiled against the tree module's include tree, a

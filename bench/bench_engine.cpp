@@ -10,21 +10,21 @@
 // their rates (initial states per second) from wall time (UseRealTime).
 //
 // Every benchmark also reports "allocs_per_iter": heap allocations per iteration, counted by
-// the global operator new below (one relaxed atomic increment per allocation, a few ns, which
-// the library's allocations also pay here). A steady-state tick that allocates shows up there.
+// the global operator new of tests/alloc/counting_new.hpp (one relaxed atomic increment per
+// allocation, a few ns, which the library's allocations also pay here). A steady-state tick
+// that allocates shows up there.
 #include <benchmark/benchmark.h>
 
 #include <atomic>
 #include <cstdint>
-#include <cstdlib>
 #include <ctime>
 #include <memory>
-#include <new>
 #include <string>
 #include <vector>
 
 #include <fmt/format.h>
 
+#include "../tests/alloc/counting_new.hpp"
 #include "btcheck/domain/domain.hpp"
 #include "btcheck/domain/pddl.hpp"
 #include "btcheck/sim/compiled_tree.hpp"
@@ -34,38 +34,12 @@
 #include "btcheck/sim/simulate.hpp"
 #include "btcheck/tree/tree.hpp"
 
-// ---- allocation counter --------------------------------------------------------------------
+// ---- allocation counter: tests/alloc/counting_new.hpp ----------------------------------------
 
 namespace {
-std::atomic<uint64_t> g_allocations{0};
-// Off while several threads allocate: one counter shared by every thread would bounce its
-// cache line between cores on every allocation and slow the measured code down.
-std::atomic<bool> g_count_allocations{true};
+std::atomic<uint64_t>& g_allocations = counting_new::allocations;
+std::atomic<bool>& g_count_allocations = counting_new::counting;
 }  // namespace
-
-// Out of line, so that GCC does not pair the inlined malloc with a delete expression
-// (-Wmismatched-new-delete).
-[[gnu::noinline]] void* operator new(std::size_t size) {
-  if (g_count_allocations.load(std::memory_order_relaxed))
-    g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-[[gnu::noinline]] void* operator new[](std::size_t size) {
-  return ::operator new(size);
-}
-[[gnu::noinline]] void operator delete(void* p) noexcept {
-  std::free(p);
-}
-[[gnu::noinline]] void operator delete[](void* p) noexcept {
-  std::free(p);
-}
-[[gnu::noinline]] void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
-[[gnu::noinline]] void operator delete[](void* p, std::size_t) noexcept {
-  std::free(p);
-}
 
 namespace {
 
