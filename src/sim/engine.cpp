@@ -43,13 +43,25 @@ ConfigLayout::ConfigLayout(const CompiledTree& tree) {
 
 uint64_t Config::hash() const {
   // A multiply-rotate mix per word and a final avalanche: configurations differ in few bits,
-  // so every bit must reach the whole hash.
-  uint64_t h = 0x243F6A8885A308D3ull ^ (words_.size() * 0x9E3779B97F4A7C15ull);
-  for (uint64_t w : words_) {
+  // so every bit must reach the whole hash. Four independent lanes (word i goes to lane
+  // i % 4): one lane's chain of multiplications would make the hash of a fork's
+  // configuration cost about 5 cycles a word.
+  auto mix = [](uint64_t h, uint64_t w) {
     h ^= w * 0xFF51AFD7ED558CCDull;
     h = (h << 31) | (h >> 33);
-    h *= 0xC4CEB9FE1A85EC53ull;
-  }
+    return h * 0xC4CEB9FE1A85EC53ull;
+  };
+  const uint64_t seed = 0x243F6A8885A308D3ull ^ (words_.size() * 0x9E3779B97F4A7C15ull);
+  uint64_t lane[4] = {seed, seed ^ 0x13198A2E03707344ull, seed ^ 0xA4093822299F31D0ull,
+                      seed ^ 0x082EFA98EC4E6C89ull};
+  const std::size_t n = words_.size();
+  std::size_t i = 0;
+  for (; i + 4 <= n; i += 4)
+    for (int l = 0; l < 4; ++l)
+      lane[l] = mix(lane[l], words_[i + l]);
+  for (int l = 0; i < n; ++i, ++l)
+    lane[l] = mix(lane[l], words_[i]);
+  uint64_t h = mix(mix(mix(lane[0], lane[1]), lane[2]), lane[3]);
   h ^= h >> 33;
   h *= 0xFF51AFD7ED558CCDull;
   h ^= h >> 29;

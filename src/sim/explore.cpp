@@ -109,7 +109,8 @@ struct KeyEq {
   using is_transparent = void;
   static bool same(uint64_t ha, const uint64_t* a, std::size_t na, uint64_t hb, const uint64_t* b,
                    std::size_t nb) {
-    return ha == hb && na == nb && std::equal(a, a + na, b);
+    // The same words (a fork's own entry on the path, when it leaves it): no compare.
+    return ha == hb && na == nb && (a == b || std::equal(a, a + na, b));
   }
   bool operator()(const KeyView& a, const KeyView& b) const {
     return same(a.hash, a.words, a.size, b.hash, b.words, b.size);
