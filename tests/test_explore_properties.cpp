@@ -220,5 +220,20 @@ RC_GTEST_PROP(ExploreProperty, LazyExplorationEqualsBruteForce, (uint32_t seed))
   RC_ASSERT(lazy_counts(c, 8, false) == expected);
 }
 
+// Found by the property (seed 4049): event `e` (guard true) deletes p0 `when (p2)`, with p2
+// still unknown when the environment chose it. The event was applied as if its condition were
+// false, so two initial states (p0 and p2 true) counted good; after the event, action a1's
+// precondition (p0) fails on Repeat's second cycle and the tree fails. The explorer now
+// splits on an enabled event's unknown `when` conditions first, as it does for an action's.
+TEST(ExploreProperty, EventWithUnknownWhenConditionSplitsFirst) {
+  Generator generator(4049);
+  const RandomCase c = generator.make();
+  const std::array<uint64_t, sim::kVerdictCount> expected{6, 0, 0, 6};
+  EXPECT_EQ(brute_force_counts(c), expected);
+  EXPECT_EQ(lazy_counts(c, 1, true), expected);
+  EXPECT_EQ(lazy_counts(c, 1, false), expected);
+  EXPECT_EQ(lazy_counts(c, 2, true), expected);
+}
+
 }  // namespace
 }  // namespace btcheck

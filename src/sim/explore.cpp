@@ -249,7 +249,11 @@ class alignas(kCacheLine) Explorer {
           if (engine_.event_count(e) >= event.max_occurrences) continue;
           AtomId unknown = -1;
           const Truth t = engine_.evaluate(event.guard, &unknown);
-          if (t == Truth::unknown) {
+          // An enabled event's `when` conditions must be known before the environment may
+          // choose it, as an action's are before its outcome (apply_effects reads an unknown
+          // condition as false).
+          if (t == Truth::unknown ||
+              (t == Truth::true_ && !engine_.effects_decidable(event.effects, &unknown))) {
             Stop stop;
             stop.kind = Stop::Kind::split;
             stop.value = problem.variable_of_atom(unknown);
