@@ -296,7 +296,6 @@ class NodeContext {
   int32_t child(int32_t position) const { return engine_.child(node_, position); }
   const int32_t* children() const { return engine_.children(node_); }
   Status child_status(int32_t position) const { return engine_.status(child(position)); }
-
   void halt_child(int32_t position) { engine_.halt(child(position)); }
   // ControlNode::resetChildren / haltChildren(from): halt every child from `from` on.
   void halt_children(int32_t from = 0) {
