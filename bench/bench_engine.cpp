@@ -133,6 +133,13 @@ double thread_cpu_ns() {
   return static_cast<double>(ts.tv_sec) * 1e9 + static_cast<double>(ts.tv_nsec);
 }
 
+// CPU time of the whole process (every thread), in nanoseconds.
+double process_cpu_ns() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) * 1e9 + static_cast<double>(ts.tv_nsec);
+}
+
 // items_processed = node ticks; ns_per_node_tick = the timed loop's thread CPU time (taken
 // around it; the loop's own overhead is a few ns per iteration) / node ticks.
 void report_node_ticks(benchmark::State& state, int64_t ticks_per_iteration, double cpu_ns) {
@@ -280,12 +287,21 @@ void run_simulate(benchmark::State& state, const Fixture& f, bool memoize,
   const bool single_threaded = options.threads == 1;
   g_count_allocations.store(single_threaded, std::memory_order_relaxed);
   const uint64_t before = g_allocations.load(std::memory_order_relaxed);
+  double critical_ns = 0;
   for (auto _ : state) {
+    const double cpu_before = process_cpu_ns();
     const sim::SimulationResult result = sim::simulate(f.tree, options);
+    // The process's CPU time with the workers' replaced by the busiest one's: the time the
+    // run takes when each thread has a core of its own, which a loaded machine does not show.
+    critical_ns += process_cpu_ns() - cpu_before -
+                   static_cast<double>(result.stats.worker_cpu_ns_sum) +
+                   static_cast<double>(result.stats.worker_cpu_ns_max);
     stats = result.stats;
     states = result.initial_states;
     benchmark::DoNotOptimize(result.verdict);
   }
+  state.counters["critical_path_ms"] =
+      state.iterations() == 0 ? 0.0 : critical_ns / 1e6 / static_cast<double>(state.iterations());
   const double allocations = single_threaded ? report_allocations(state, before) : 0.0;
   g_count_allocations.store(true, std::memory_order_relaxed);
   state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(states));

@@ -54,5 +54,10 @@ for name in order:
         if name in runs[side] and two in runs[side]:
             one_wall = statistics.median(s["real_time"] for s in runs[side][name])
             two_wall = statistics.median(s["real_time"] for s in runs[side][two])
-            print(f"{side}: {name.split('/')[0]} 2 threads {one_wall / two_wall:.2f}x 1 thread")
+            line = f"{side}: {name.split('/')[0]} 2 threads {one_wall / two_wall:.2f}x 1 thread (wall)"
+            if "critical_path_ms" in runs[side][two][0]:
+                one_cpu = statistics.median(s["critical_path_ms"] for s in runs[side][name])
+                two_cpu = statistics.median(s["critical_path_ms"] for s in runs[side][two])
+                line += f", {one_cpu / two_cpu:.2f}x by critical path ({one_cpu:.0f} / {two_cpu:.0f} ms)"
+            print(line)
 PY

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <atomic>
 #include <climits>
+#include <ctime>
 #include <deque>
 #include <exception>
 #include <functional>
@@ -824,7 +825,14 @@ struct Exploration {
   DecisionDiagram::Id root = 0;
   std::vector<std::unique_ptr<DecisionDiagram>> worker_dds;
   std::vector<std::unique_ptr<Explorer>> workers;
+  std::vector<uint64_t> worker_cpu_ns;  // per worker: its thread's CPU time
 };
+
+uint64_t thread_cpu_ns() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<uint64_t>(ts.tv_sec) * 1000000000u + static_cast<uint64_t>(ts.tv_nsec);
+}
 
 void explore_in_parallel(Exploration& x, const CompiledTree& tree, const SimulationOptions& options,
                          int threads) {
@@ -845,8 +853,10 @@ void explore_in_parallel(Exploration& x, const CompiledTree& tree, const Simulat
       x.worker_dds.push_back(std::make_unique<DecisionDiagram>(options.max_decision_nodes));
       x.workers.push_back(std::make_unique<Explorer>(tree, options, *x.worker_dds.back()));
     }
+    x.worker_cpu_ns.assign(worker_count, 0);
     for (int w = 0; w < worker_count; ++w)
       jobs.emplace_back([&, w] {
+        const uint64_t start = thread_cpu_ns();
         Explorer& mine = *x.workers[w];
         for (std::size_t t; (t = next.fetch_add(1)) < frontier.tasks.size();) {
           Task& task = frontier.tasks[t];
@@ -856,6 +866,7 @@ void explore_in_parallel(Exploration& x, const CompiledTree& tree, const Simulat
           task.worker = w;
           mine.path().clear();
         }
+        x.worker_cpu_ns[w] = thread_cpu_ns() - start;  // its own slot, read after the join
       });
     run_on_big_stack(std::move(jobs));
     std::vector<std::unordered_map<DecisionDiagram::Id, DecisionDiagram::Id>> imported(
@@ -944,6 +955,10 @@ SimulationResult simulate(const CompiledTree& tree, const SimulationOptions& opt
     result.stats.memo_entries += w->stats().memo_entries;
     result.stats.root_ticks += w->stats().root_ticks;
     result.stats.memo_full = result.stats.memo_full || w->stats().memo_full;
+  }
+  for (const uint64_t ns : x->worker_cpu_ns) {
+    result.stats.worker_cpu_ns_max = std::max(result.stats.worker_cpu_ns_max, ns);
+    result.stats.worker_cpu_ns_sum += ns;
   }
   result.stats.decision_nodes = dd.size();
   for (std::size_t n = 0; n < tree.nodes.size(); ++n)

@@ -60,6 +60,11 @@ struct SimulationStats {
   uint64_t root_ticks = 0;
   uint64_t decision_nodes = 0;
   bool memo_full = false;
+  // A parallel exploration's workers: the CPU time of the busiest one and of all, in ns (0 on
+  // one thread). Timing, so not deterministic; no report shows it. The benchmarks derive the
+  // critical path from it: what 2 free cores would take, whatever else loads the machine.
+  uint64_t worker_cpu_ns_max = 0;
+  uint64_t worker_cpu_ns_sum = 0;
 };
 
 struct SimulationResult {
