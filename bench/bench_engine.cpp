@@ -10,21 +10,21 @@
 // their rates (initial states per second) from wall time (UseRealTime).
 //
 // Every benchmark also reports "allocs_per_iter": heap allocations per iteration, counted by
-// the global operator new below (one relaxed atomic increment per allocation, a few ns, which
-// the library's allocations also pay here). A steady-state tick that allocates shows up there.
+// the global operator new of tests/alloc/counting_new.hpp (one relaxed atomic increment per
+// allocation, a few ns, which the library's allocations also pay here). A steady-state tick
+// that allocates shows up there.
 #include <benchmark/benchmark.h>
 
 #include <atomic>
 #include <cstdint>
-#include <cstdlib>
 #include <ctime>
 #include <memory>
-#include <new>
 #include <string>
 #include <vector>
 
 #include <fmt/format.h>
 
+#include "../tests/alloc/counting_new.hpp"
 #include "btcheck/domain/domain.hpp"
 #include "btcheck/domain/pddl.hpp"
 #include "btcheck/sim/compiled_tree.hpp"
@@ -34,38 +34,12 @@
 #include "btcheck/sim/simulate.hpp"
 #include "btcheck/tree/tree.hpp"
 
-// ---- allocation counter --------------------------------------------------------------------
+// ---- allocation counter: tests/alloc/counting_new.hpp ----------------------------------------
 
 namespace {
-std::atomic<uint64_t> g_allocations{0};
-// Off while several threads allocate: one counter shared by every thread would bounce its
-// cache line between cores on every allocation and slow the measured code down.
-std::atomic<bool> g_count_allocations{true};
+std::atomic<uint64_t>& g_allocations = counting_new::allocations;
+std::atomic<bool>& g_count_allocations = counting_new::counting;
 }  // namespace
-
-// Out of line, so that GCC does not pair the inlined malloc with a delete expression
-// (-Wmismatched-new-delete).
-[[gnu::noinline]] void* operator new(std::size_t size) {
-  if (g_count_allocations.load(std::memory_order_relaxed))
-    g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-[[gnu::noinline]] void* operator new[](std::size_t size) {
-  return ::operator new(size);
-}
-[[gnu::noinline]] void operator delete(void* p) noexcept {
-  std::free(p);
-}
-[[gnu::noinline]] void operator delete[](void* p) noexcept {
-  std::free(p);
-}
-[[gnu::noinline]] void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
-[[gnu::noinline]] void operator delete[](void* p, std::size_t) noexcept {
-  std::free(p);
-}
 
 namespace {
 
@@ -156,6 +130,13 @@ double report_allocations(benchmark::State& state, uint64_t before) {
 double thread_cpu_ns() {
   timespec ts{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) * 1e9 + static_cast<double>(ts.tv_nsec);
+}
+
+// CPU time of the whole process (every thread), in nanoseconds.
+double process_cpu_ns() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
   return static_cast<double>(ts.tv_sec) * 1e9 + static_cast<double>(ts.tv_nsec);
 }
 
@@ -306,12 +287,21 @@ void run_simulate(benchmark::State& state, const Fixture& f, bool memoize,
   const bool single_threaded = options.threads == 1;
   g_count_allocations.store(single_threaded, std::memory_order_relaxed);
   const uint64_t before = g_allocations.load(std::memory_order_relaxed);
+  double critical_ns = 0;
   for (auto _ : state) {
+    const double cpu_before = process_cpu_ns();
     const sim::SimulationResult result = sim::simulate(f.tree, options);
+    // The process's CPU time with the workers' replaced by the busiest one's: the time the
+    // run takes when each thread has a core of its own, which a loaded machine does not show.
+    critical_ns += process_cpu_ns() - cpu_before -
+                   static_cast<double>(result.stats.worker_cpu_ns_sum) +
+                   static_cast<double>(result.stats.worker_cpu_ns_max);
     stats = result.stats;
     states = result.initial_states;
     benchmark::DoNotOptimize(result.verdict);
   }
+  state.counters["critical_path_ms"] =
+      state.iterations() == 0 ? 0.0 : critical_ns / 1e6 / static_cast<double>(state.iterations());
   const double allocations = single_threaded ? report_allocations(state, before) : 0.0;
   g_count_allocations.store(true, std::memory_order_relaxed);
   state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(states));

@@ -2,6 +2,7 @@
 #include <charconv>
 #include <functional>
 #include <map>
+#include <stdexcept>
 #include <unordered_map>
 
 #include <fmt/format.h>
@@ -298,6 +299,26 @@ class Compiler {
       for (int32_t t : timers)
         c_.out_.timer_slots.push_back(n.slots_begin + t);
       c_.out_.slot_count += count;
+    }
+    void set_immediate(const ImmediateLeaf& leaf) override {
+      CompiledNode& n = c_.out_.nodes[index_];
+      if (!is_leaf(kind_.category) || !node_.children.empty())
+        throw std::logic_error("ConfigureContext::set_immediate: " + kind_.name + " is no leaf");
+      n.immediate = true;
+      n.test = leaf;
+      // The engine tests one literal, or nothing, without evaluating a formula.
+      const auto& f = c_.problem_.formula_nodes();
+      ImmediateLeaf& t = n.test;
+      if (t.atom >= 0 || t.formula == kNoFormula) return;
+      if (f[t.formula].op == FormulaNode::Op::truth) {
+        t.formula = kNoFormula;
+      } else if (f[t.formula].op == FormulaNode::Op::atom) {
+        t.atom = f[t.formula].arg;
+      } else if (f[t.formula].op == FormulaNode::Op::negation &&
+                 f[t.formula + 1].op == FormulaNode::Op::atom) {
+        t.atom = f[t.formula + 1].arg;
+        t.negated = !t.negated;
+      }
     }
     [[noreturn]] void fail(const SourceLocation& where, const std::string& message) override {
       throw InputError(where, message);

@@ -25,13 +25,61 @@ constexpr int32_t kIdle = static_cast<int32_t>(Status::idle);
 // previous status was IDLE).
 enum SeqFlags : int32_t { kFallback = 1, kMemory = 2, kAsync = 4 };
 
+// What the loop does once child i (m[0]) returned `child`, its status before that tick being
+// `previous` (m[2]): the step to return, or kGoOn when it goes on to child i + 1. (A Step,
+// not an optional: returned in a register, it costs no store and reload per child.)
+constexpr Step kGoOn = Step::tick_child(-1);
+
+template <int32_t Flags>
+Step seq_after_child(NodeContext& ctx, int32_t* m, int32_t i, int32_t previous, Status child) {
+  constexpr Status stop = (Flags & kFallback) ? Status::success : Status::failure;
+  constexpr Status go_on = (Flags & kFallback) ? Status::failure : Status::success;
+  if (child == Status::running) {
+    m[2] = 0;
+    return finish(Status::running);
+  }
+  if (child == stop) {
+    if (Flags & kMemory) {
+      // SequenceWithMemory keeps its index on failure and halts from the failed child on.
+      ctx.halt_children(i);
+    } else {
+      ctx.halt_children();
+      m[0] = 0;
+    }
+    m[2] = 0;
+    return finish(stop);
+  }
+  m[0] = i + 1;
+  if (child == go_on) {
+    if ((Flags & (kMemory | kAsync)) && previous == kIdle && i + 1 < ctx.child_count()) {
+      m[2] = 0;
+      ctx.wake_up();
+      return finish(Status::running);
+    }
+    return kGoOn;
+  }
+  ++m[1];  // SKIPPED
+  return kGoOn;
+}
+
+// Ticks the children from m[0] on, each in this loop (Engine::tick_child_here) while they
+// return at once; a child that does not is left to the engine, which resumes this node with
+// its status. The index and the child's previous status stay in registers meanwhile.
 template <int32_t Flags>
 Step seq_next(NodeContext& ctx) {
   int32_t* m = ctx.slots();
   const int32_t n = ctx.child_count();
-  if (m[0] < n) {
-    m[2] = static_cast<int32_t>(ctx.child_status(m[0]));
-    return Step::tick_child(m[0]);
+  const int32_t* children = ctx.children();
+  Engine& engine = ctx.engine();
+  for (int32_t i = m[0]; i < n; ++i) {
+    const Status previous = engine.status(children[i]);
+    Status returned;
+    if (!engine.tick_child_here(children[i], &returned)) {
+      m[2] = static_cast<int32_t>(previous);
+      return Step::tick_child(i);
+    }
+    const Step step = seq_after_child<Flags>(ctx, m, i, static_cast<int32_t>(previous), returned);
+    if (step.kind != kGoOn.kind) return step;
   }
   const bool all_skipped = m[1] == n;
   if (m[0] == n) {
@@ -53,37 +101,8 @@ Step seq_tick(NodeContext& ctx) {
 template <int32_t Flags>
 Step seq_resume(NodeContext& ctx, Status child) {
   int32_t* m = ctx.slots();
-  const int32_t previous = m[2];
-  constexpr Status stop = (Flags & kFallback) ? Status::success : Status::failure;
-  constexpr Status go_on = (Flags & kFallback) ? Status::failure : Status::success;
-  if (child == Status::running) {
-    m[2] = 0;
-    return finish(Status::running);
-  }
-  if (child == stop) {
-    if (Flags & kMemory) {
-      // SequenceWithMemory keeps its index on failure and halts from the failed child on.
-      ctx.halt_children(m[0]);
-    } else {
-      ctx.halt_children();
-      m[0] = 0;
-    }
-    m[2] = 0;
-    return finish(stop);
-  }
-  if (child == go_on) {
-    ++m[0];
-    if ((Flags & (kMemory | kAsync)) && previous == kIdle && m[0] < ctx.child_count()) {
-      m[2] = 0;
-      ctx.wake_up();
-      return finish(Status::running);
-    }
-    return seq_next<Flags>(ctx);
-  }
-  // SKIPPED
-  ++m[0];
-  ++m[1];
-  return seq_next<Flags>(ctx);
+  const Step step = seq_after_child<Flags>(ctx, m, m[0], m[2], child);
+  return step.kind != kGoOn.kind ? step : seq_next<Flags>(ctx);
 }
 
 template <int32_t Flags>

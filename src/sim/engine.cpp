@@ -1,6 +1,7 @@
 #include "btcheck/sim/engine.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
@@ -42,13 +43,25 @@ ConfigLayout::ConfigLayout(const CompiledTree& tree) {
 
 uint64_t Config::hash() const {
   // A multiply-rotate mix per word and a final avalanche: configurations differ in few bits,
-  // so every bit must reach the whole hash.
-  uint64_t h = 0x243F6A8885A308D3ull ^ (words_.size() * 0x9E3779B97F4A7C15ull);
-  for (uint64_t w : words_) {
+  // so every bit must reach the whole hash. Four independent lanes (word i goes to lane
+  // i % 4): one lane's chain of multiplications would make the hash of a fork's
+  // configuration cost about 5 cycles a word.
+  auto mix = [](uint64_t h, uint64_t w) {
     h ^= w * 0xFF51AFD7ED558CCDull;
     h = (h << 31) | (h >> 33);
-    h *= 0xC4CEB9FE1A85EC53ull;
-  }
+    return h * 0xC4CEB9FE1A85EC53ull;
+  };
+  const uint64_t seed = 0x243F6A8885A308D3ull ^ (words_.size() * 0x9E3779B97F4A7C15ull);
+  uint64_t lane[4] = {seed, seed ^ 0x13198A2E03707344ull, seed ^ 0xA4093822299F31D0ull,
+                      seed ^ 0x082EFA98EC4E6C89ull};
+  const std::size_t n = words_.size();
+  std::size_t i = 0;
+  for (; i + 4 <= n; i += 4)
+    for (int l = 0; l < 4; ++l)
+      lane[l] = mix(lane[l], words_[i + l]);
+  for (int l = 0; i < n; ++i, ++l)
+    lane[l] = mix(lane[l], words_[i]);
+  uint64_t h = mix(mix(mix(lane[0], lane[1]), lane[2]), lane[3]);
   h ^= h >> 33;
   h *= 0xFF51AFD7ED558CCDull;
   h ^= h >> 29;
@@ -60,6 +73,7 @@ Engine::Engine(const CompiledTree& tree)
       nodes_(tree.nodes.data()),
       child_nodes_(tree.child_nodes.data()),
       params_(tree.params.data()),
+      actions_(tree.problem->actions().data()),
       layout_(tree) {}
 
 Config Engine::initial_config() const {
@@ -87,7 +101,7 @@ void Engine::attach(Config& config) {
   values_ = w;
   known_ = w + layout_.world_words;
   int32_t* ints = reinterpret_cast<int32_t*>(w + 2 * layout_.world_words);
-  status_ = reinterpret_cast<int8_t*>(ints + layout_.status_off);
+  status_ = reinterpret_cast<Status*>(ints + layout_.status_off);
   slots_ = ints + layout_.slots_off;
   bb_ = ints + layout_.bb_off;
   events_ = ints + layout_.events_off;
@@ -99,7 +113,7 @@ Step Engine::tick_node(int32_t node) {
   NodeContext ctx(*this, node);
   const NodeKind* kind = nodes_[node].kind;
   const Step step = kind->tick(ctx);
-  if (kind->traits.marks_running_on_tick) status_[node] = static_cast<int8_t>(Status::running);
+  if (kind->traits.marks_running_on_tick) status_[node] = Status::running;
   return step;
 }
 
@@ -112,30 +126,54 @@ std::string Engine::describe_pending_choice(int32_t option) {
   return kind.describe_choice(ctx, option);
 }
 
+Step Engine::resume_node(int32_t node, Status child_status) {
+  NodeContext ctx(*this, node);
+  return nodes_[node].kind->resume(ctx, child_status);
+}
+
 EngineStop Engine::run() {
   int32_t& depth = misc_[kStackLen];
   if (depth == 0) stack_[depth++] = tree_->root;
   int32_t node = stack_[depth - 1];
+  here_depth_ = 0;
+  deferred_count_ = 0;
   Step step = tick_node(node);
   for (;;) {
     switch (step.kind) {
       case Step::Kind::tick_child: {
-        node = child(node, step.value);
+        const int32_t next = child(node, step.value);
+        if (deferred_count_ > 0) {
+          // Ticked already by tick_child_here, from its parent's loop: go on with its step.
+          const Deferred& d = deferred_[--deferred_count_];
+          if (d.node != next) throw std::logic_error("tick_child_here: a child was not asked for");
+          node = next;
+          stack_[depth++] = node;
+          step = d.step;
+          break;
+        }
+        Status returned;
+        if (tick_immediate(next, &returned)) {
+          step = resume_node(node, returned);
+          break;
+        }
+        // A node goes on the stack only when its tick does not finish at once (no tick sees
+        // the stack): a leaf that returns is recorded and its parent resumed directly.
+        step = tick_node(next);
+        if (step.kind == Step::Kind::finish) {
+          record_return(next, step.status);
+          step = resume_node(node, step.status);
+          break;
+        }
+        node = next;
         stack_[depth++] = node;
-        step = tick_node(node);
         break;
       }
       case Step::Kind::finish: {
-        // SKIPPED is returned but never stored (TreeNode::executeTick).
-        if (step.status != Status::skipped) status_[node] = static_cast<int8_t>(step.status);
-        if (coverage)
-          coverage[node] |= static_cast<uint8_t>(1u << static_cast<unsigned>(step.status));
-        if (observer) observer->on_status(node, step.status);
+        record_return(node, step.status);
         if (--depth == 0) return {EngineStop::Kind::root_returned, step.status, 0};
         stack_[depth] = 0;  // keep the unused stack zero: configurations compare bytewise
         node = stack_[depth - 1];
-        NodeContext ctx(*this, node);
-        step = nodes_[node].kind->resume(ctx, step.status);
+        step = resume_node(node, step.status);
         break;
       }
       case Step::Kind::split:
@@ -148,14 +186,11 @@ EngineStop Engine::run() {
   }
 }
 
-void Engine::halt(int32_t node) {
-  if (status_[node] == static_cast<int8_t>(Status::running)) {
-    NodeContext ctx(*this, node);
-    const NodeKind* kind = nodes_[node].kind;
-    if (kind->halt) kind->halt(ctx);
-    if (observer) observer->on_halt(node);
-  }
-  status_[node] = static_cast<int8_t>(Status::idle);
+void Engine::halt_running(int32_t node) {
+  NodeContext ctx(*this, node);
+  const NodeKind* kind = nodes_[node].kind;
+  if (kind->halt) kind->halt(ctx);
+  if (observer) observer->on_halt(node);
 }
 
 void Engine::assign(int32_t variable, int32_t value) {

@@ -66,6 +66,9 @@ class RunObserver {
   virtual void on_halt(int32_t node) = 0;
 };
 
+// A node's coverage byte, as the engine writes it (see Engine::coverage).
+enum class CoverageBits : uint8_t {};
+
 struct EngineStop {
   enum class Kind : uint8_t { root_returned, split, choose, abort };
   Kind kind = Kind::root_returned;
@@ -120,20 +123,74 @@ class Engine {
   // Evaluates effect conditions; false when one is unknown (then *unknown is set).
   bool effects_decidable(const std::vector<GroundEffect>& effects, AtomId* unknown) const;
   void apply_effects(int32_t node, const std::vector<GroundEffect>& effects);
+  // Unconditional effects as word edits (GroundAction::edits): what apply_effects does for
+  // them when no trace records effects.
+  void apply_edits(const std::vector<WordEdit>& edits) {
+    for (const WordEdit& e : edits) {
+      values_[e.word] = (values_[e.word] & ~e.del) | e.add;
+      known_[e.word] |= e.del | e.add;
+    }
+  }
 
   // --- node state ---
-  Status status(int32_t node) const { return static_cast<Status>(status_[node]); }
+  Status status(int32_t node) const { return status_[node]; }
   int32_t* slots(int32_t node) { return slots_ + nodes_[node].slots_begin; }
   const int32_t* params(int32_t node) const { return params_ + nodes_[node].params_begin; }
   int32_t child(int32_t node, int32_t position) const {
     return child_nodes_[nodes_[node].children_begin + position];
   }
+  const int32_t* children(int32_t node) const { return child_nodes_ + nodes_[node].children_begin; }
   const CompiledNode& compiled(int32_t node) const { return nodes_[node]; }
   // BehaviorTree.CPP's haltNode + resetStatus: halts a RUNNING node (and its running
   // descendants); any node's status becomes IDLE.
-  void halt(int32_t node);
-  void reset_status(int32_t node) { status_[node] = static_cast<int8_t>(Status::idle); }
-  void set_running(int32_t node) { status_[node] = static_cast<int8_t>(Status::running); }
+  void halt(int32_t node) {
+    if (status_[node] == Status::running) halt_running(node);
+    status_[node] = Status::idle;
+  }
+  // Ticks an immediate leaf (CompiledNode::test) without its kind's functions, when its test
+  // is decided and no trace is being explained: records the status it returns as a finished
+  // tick does and sets *returned. False (nothing done) otherwise: then tick it as usual.
+  bool tick_immediate(int32_t node, Status* returned) {
+    const CompiledNode& n = nodes_[node];
+    if (!n.immediate || status_[node] == Status::running || explaining()) return false;
+    bool holds;
+    if (n.test.atom >= 0) {
+      if (!known(n.test.atom)) return false;
+      holds = value(n.test.atom) != n.test.negated;
+    } else if (n.test.formula == kNoFormula) {
+      holds = true;
+    } else {
+      AtomId unknown = -1;
+      const Truth t = evaluate(n.test.formula, &unknown);
+      if (t == Truth::unknown) return false;
+      holds = t == Truth::true_;
+    }
+    if (holds && n.test.action >= 0) apply_edits(actions_[n.test.action].edits);
+    *returned = holds ? n.test.if_true : n.test.if_false;
+    record_return(node, *returned);
+    return true;
+  }
+  // Ticks child `node` of a node whose tick() or resume() is running, from within that loop
+  // (the Sequence family's): immediately when it is an immediate leaf, else through its
+  // kind's tick(). True when the child returned (*returned: its status, recorded). False when
+  // it did not: then the caller must return Step::tick_child for it at once, and the engine
+  // goes on with the step the child's tick gave (kept here), as if it had ticked it itself.
+  bool tick_child_here(int32_t node, Status* returned) {
+    if (tick_immediate(node, returned)) return true;
+    if (here_depth_ == kMaxHereDepth) return false;
+    ++here_depth_;
+    const Step step = tick_node(node);
+    --here_depth_;
+    if (step.kind == Step::Kind::finish) {
+      *returned = step.status;
+      record_return(node, step.status);
+      return true;
+    }
+    deferred_[deferred_count_++] = {node, step};
+    return false;
+  }
+  void reset_status(int32_t node) { status_[node] = Status::idle; }
+  void set_running(int32_t node) { status_[node] = Status::running; }
   int32_t* blackboard() { return bb_; }
 
   // --- the run's registers, for the explorer and the runner ---
@@ -177,16 +234,44 @@ class Engine {
 
  private:
   Step tick_node(int32_t node);
+  Step resume_node(int32_t node, Status child_status);
+  void halt_running(int32_t node);
+  // What every returned status leaves: stored (SKIPPED never is: TreeNode::executeTick),
+  // coverage, the observer.
+  void record_return(int32_t node, Status status) {
+    if (status != Status::skipped) status_[node] = status;
+    if (coverage) {
+      // Through a non-character type, for the reason given at status_.
+      CoverageBits& bits = reinterpret_cast<CoverageBits*>(coverage)[node];
+      bits = static_cast<CoverageBits>(static_cast<unsigned>(bits) |
+                                       (1u << static_cast<unsigned>(status)));
+    }
+    if (observer) observer->on_status(node, status);
+  }
 
   const CompiledTree* tree_;
   // The compiled tree's arrays, read on every tick.
   const CompiledNode* nodes_;
   const int32_t* child_nodes_;
   const int32_t* params_;
+  const GroundAction* actions_;
+  // tick_child_here: how deep ticks run inside their parents' loops (bounded, so that a deep
+  // tree does not deepen the C++ stack without limit), and the steps of children that did
+  // not return there, innermost first, which run() takes over in reverse order.
+  static constexpr int32_t kMaxHereDepth = 32;
+  struct Deferred {
+    int32_t node;
+    Step step;
+  };
+  int32_t here_depth_ = 0;
+  int32_t deferred_count_ = 0;
+  Deferred deferred_[kMaxHereDepth + 1];
   ConfigLayout layout_;
   uint64_t* values_ = nullptr;
   uint64_t* known_ = nullptr;
-  int8_t* status_ = nullptr;
+  // Status, not int8_t: a store through a character type may alias anything, and would make
+  // the compiler reload every engine register after each status written.
+  Status* status_ = nullptr;
   int32_t* slots_ = nullptr;
   int32_t* bb_ = nullptr;
   int32_t* events_ = nullptr;
@@ -209,6 +294,7 @@ class NodeContext {
   Status status() const { return engine_.status(node_); }
   int32_t child_count() const { return self_.child_count; }
   int32_t child(int32_t position) const { return engine_.child(node_, position); }
+  const int32_t* children() const { return engine_.children(node_); }
   Status child_status(int32_t position) const { return engine_.status(child(position)); }
   void halt_child(int32_t position) { engine_.halt(child(position)); }
   // ControlNode::resetChildren / haltChildren(from): halt every child from `from` on.
