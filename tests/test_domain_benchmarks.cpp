@@ -1,4 +1,4 @@
-// Every row of the domain benchmarks (domains/*/benchmark.json: household, tamp) scores its
+// Every row of the domain benchmarks (domains/*/benchmark.json: household, tamp, nav2) scores its
 // expected verdict, counts and reason, through the score library exactly as `btcheck score`
 // runs it. One test per row. A benchmark file that does not exist (yet) is one skipped test
 // saying so; rows that read ../shared (none of the shipped ones) are skipped, counted, without it.
@@ -72,7 +72,7 @@ std::string gtest_name(const std::string& text) {
 
 std::vector<BenchmarkCase> load_cases() {
   std::vector<BenchmarkCase> cases;
-  for (const char* benchmark : {"household", "tamp"}) {
+  for (const char* benchmark : {"household", "tamp", "nav2"}) {
     const fs::path file = kSource / "domains" / benchmark / "benchmark.json";
     BenchmarkCase head;
     head.name = std::string(benchmark) + "_manifest";

@@ -1550,5 +1550,222 @@ TEST(NodeKindReplanTasks, FailsAtOnceAndChangesNothing) {
   EXPECT_FALSE(b.holds("(done-b)"));
 }
 
+// ---------------------------------------------------------------------------------------------
+// Nav2's controls and decorators (§8; src/sim/nav2_nodes.cpp). `(flag)` and its events are not
+// used: every world here is deterministic.
+namespace nav2 {
+
+TEST(NodeKindPipelineSequence, ReTicksEarlierChildrenWhileALaterOneRuns) {
+  // a runs 3 ticks, b 1 tick: pipeline_sequence.cpp's table, A RUNNING then B.
+  Bench b({{{"a", 0}, {"b", 2}}, R"(<PipelineSequence><a/><b/></PipelineSequence>)"});
+  EXPECT_EQ(b.tick(), running);
+  EXPECT_EQ(b.of("a()"), Statuses{success});
+  EXPECT_EQ(b.of("b()"), Statuses{running});
+  // a is ticked again (and succeeds again) before b goes on.
+  EXPECT_EQ(b.tick(), running);
+  EXPECT_EQ(b.of("a()"), Statuses{success});
+  EXPECT_EQ(b.of("b()"), Statuses{running});
+  EXPECT_EQ(b.tick(), success);
+  EXPECT_EQ(b.of("a()"), Statuses{success});
+  EXPECT_EQ(b.of("b()"), Statuses{success});
+  EXPECT_EQ(b.stored("b()"), idle);  // halted by the wrap-up
+}
+
+TEST(NodeKindPipelineSequence, AnEarlierRunningChildDoesNotStopTheLaterOnes) {
+  // a (3 ticks) runs first; once b has run, a RUNNING a lets the pipeline go on to b.
+  Bench b(
+      {{{"a", 3}, {"b", 5}},
+       R"(<PipelineSequence><RetryUntilSuccessful num_attempts="-1"><a/></RetryUntilSuccessful><b/></PipelineSequence>)"});
+  for (int i = 0; i < 3; ++i)
+    EXPECT_EQ(b.tick(), running);
+  EXPECT_EQ(b.of("a()"), Statuses{running});
+  EXPECT_EQ(b.of("b()"), Statuses{});
+  EXPECT_EQ(b.tick(), running);  // a succeeds, b starts
+  EXPECT_EQ(b.of("b()"), Statuses{running});
+}
+
+TEST(NodeKindPipelineSequence, AFailureHaltsEveryChild) {
+  Bench b({{{"a", 2}, {"b", 0, "(flag)"}}, R"(<PipelineSequence><a/><b/></PipelineSequence>)"});
+  EXPECT_EQ(b.tick(), running);
+  EXPECT_EQ(b.tick(), running);
+  EXPECT_EQ(b.tick(), failure);
+  EXPECT_EQ(b.of("b()"), Statuses{failure});
+  EXPECT_EQ(b.stored("a()"), idle);
+}
+
+TEST(NodeKindRecoveryNode, RetriesTheFirstChildAfterEachSuccessfulRecovery) {
+  // a needs (flag), which never holds; the recovery r succeeds: 2 retries, then FAILURE.
+  Bench b({{{"a", 0, "(flag)"}, {"r"}},
+           R"(<RecoveryNode number_of_retries="2"><a/><r/></RecoveryNode>)"});
+  EXPECT_EQ(b.tick(), failure);
+  EXPECT_EQ(b.of("a()"), (Statuses{failure, failure, failure}));
+  EXPECT_EQ(b.of("r()"), (Statuses{success, success}));
+}
+
+TEST(NodeKindRecoveryNode, SucceedsWhenTheRecoveryFixesTheFirstChild) {
+  Bench b(
+      {{{"a", 0, "(flag)"}, {"r", 1, "", "(flag)"}}, R"(<RecoveryNode><a/><r/></RecoveryNode>)"});
+  EXPECT_EQ(b.tick(), running);
+  EXPECT_EQ(b.of("a()"), Statuses{failure});
+  EXPECT_EQ(b.of("r()"), Statuses{running});
+  EXPECT_EQ(b.tick(), success);
+  EXPECT_EQ(b.of("r()"), Statuses{success});
+  EXPECT_EQ(b.of("a()"), Statuses{success});
+}
+
+TEST(NodeKindRecoveryNode, AFailingRecoveryFailsAtOnceAndZeroRetriesNeverRecover) {
+  Bench failing({{{"a", 0, "(flag)"}, {"r", 0, "(flag)"}},
+                 R"(<RecoveryNode number_of_retries="5"><a/><r/></RecoveryNode>)"});
+  EXPECT_EQ(failing.tick(), failure);
+  EXPECT_EQ(failing.of("r()"), Statuses{failure});
+  Bench zero({{{"a", 0, "(flag)"}, {"r"}},
+              R"(<RecoveryNode number_of_retries="0"><a/><r/></RecoveryNode>)"});
+  EXPECT_EQ(zero.tick(), failure);
+  EXPECT_EQ(zero.of("r()"), Statuses{});
+  EXPECT_THROW(Bench({kSync, R"(<RecoveryNode><a/></RecoveryNode>)"}), InputError);
+}
+
+TEST(NodeKindRoundRobin, StartsEachActivationAtTheChildAfterTheLastSuccess) {
+  Bench b({kSync, R"(<RoundRobin><a/><b/><c/></RoundRobin>)"});
+  EXPECT_EQ(b.tick_exactly_once(), success);
+  EXPECT_EQ(b.of("a()"), Statuses{success});
+  EXPECT_EQ(b.tick_exactly_once(), success);
+  EXPECT_EQ(b.of("a()"), Statuses{});
+  EXPECT_EQ(b.of("b()"), Statuses{success});
+  EXPECT_EQ(b.tick_exactly_once(), success);
+  EXPECT_EQ(b.of("c()"), Statuses{success});
+  EXPECT_EQ(b.tick_exactly_once(), success);
+  EXPECT_EQ(b.of("a()"), Statuses{success});
+}
+
+TEST(NodeKindRoundRobin, FailuresMoveOnAndAllFailingIsFailure) {
+  Bench b({{{"a", 0, "(flag)"}, {"b"}, {"c", 0, "(flag)"}},
+           R"(<RoundRobin><a/><b/><c/></RoundRobin>)"});
+  EXPECT_EQ(b.tick_exactly_once(), success);
+  EXPECT_EQ(b.of("a()"), Statuses{failure});
+  EXPECT_EQ(b.of("b()"), Statuses{success});
+  Bench none({{{"a", 0, "(flag)"}, {"b", 0, "(flag)"}}, R"(<RoundRobin><a/><b/></RoundRobin>)"});
+  EXPECT_EQ(none.tick_exactly_once(), failure);
+  EXPECT_EQ(none.of("a()"), Statuses{failure});
+  EXPECT_EQ(none.of("b()"), Statuses{failure});
+}
+
+// Under a PipelineSequence whose last child `z` keeps running, as in Nav2's trees: the
+// controllers are not halted between ticks. `ticked` lists the ticks (1-based) at which `a()`
+// returned something.
+std::vector<int> ticks_of_a(Bench& b, int ticks) {
+  std::vector<int> out;
+  for (int i = 1; i <= ticks; ++i) {
+    EXPECT_EQ(b.tick(), running);
+    if (!b.of("a()").empty()) out.push_back(i);
+  }
+  return out;
+}
+
+TEST(NodeKindRateController, TicksTheChildOncePerPeriodAndRunsMeanwhile) {
+  // hz=5 at 100 ms per tick: a period of 2 ticks from each SUCCESS.
+  Bench b(
+      {{{"a"}, {"z", 50}},
+       R"(<PipelineSequence><RateController hz="5"><a/></RateController><z/></PipelineSequence>)"});
+  EXPECT_EQ(b.tick(), running);
+  EXPECT_EQ(b.of("a()"), Statuses{success});
+  EXPECT_EQ(b.of("RateController"), Statuses{success});
+  EXPECT_EQ(b.tick(), running);
+  EXPECT_EQ(b.of("a()"), Statuses{});
+  EXPECT_EQ(b.of("RateController"), Statuses{running});  // its own status, set on tick
+  EXPECT_EQ(b.of("z()"), Statuses{running});             // the pipeline goes on
+  EXPECT_EQ(b.tick(), running);
+  EXPECT_EQ(b.of("a()"), Statuses{success});
+  EXPECT_EQ(ticks_of_a(b, 4), (std::vector<int>{2, 4}));  // ticks 5 and 7
+}
+
+TEST(NodeKindRateController, ARunningChildIsTickedEveryTick) {
+  Bench b({{{"a", 3}}, R"(<RateController hz="1"><a/></RateController>)"});
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(b.tick(), running);
+    EXPECT_EQ(b.of("a()"), Statuses{running});
+  }
+  EXPECT_EQ(b.tick(), success);
+  EXPECT_THROW(Bench({kSync, R"(<RateController hz="0"><a/></RateController>)"}), InputError);
+}
+
+TEST(NodeKindDistanceController, ADistanceIsTheTimeTheSimulatedRobotTakesToDriveIt) {
+  // 0.05 m at 0.25 m/s: 0.2 s, 2 ticks; 0.1 m: 4 ticks.
+  Bench near(
+      {{{"a"}, {"z", 50}},
+       R"(<PipelineSequence><DistanceController distance="0.05"><a/></DistanceController><z/></PipelineSequence>)"});
+  EXPECT_EQ(ticks_of_a(near, 7), (std::vector<int>{1, 3, 5, 7}));
+  Bench far(
+      {{{"a"}, {"z", 50}},
+       R"(<PipelineSequence><DistanceController distance="0.1"><a/></DistanceController><z/></PipelineSequence>)"});
+  EXPECT_EQ(ticks_of_a(far, 9), (std::vector<int>{1, 5, 9}));
+}
+
+TEST(NodeKindSpeedController, FirstPeriodFromMaxRateThenFromTheSimulatedSpeed) {
+  // max_rate 5 Hz: 2 ticks first; then 0.25 m/s of 0..0.5 m/s gives 2.5 + 2.5 * 0.5 = 3.75 Hz,
+  // 0.267 s, 3 ticks, counted from the tick at which the period passed.
+  Bench b(
+      {{{"a"}, {"z", 50}},
+       R"(<PipelineSequence><SpeedController min_rate="2.5" max_rate="5"><a/></SpeedController><z/></PipelineSequence>)"});
+  EXPECT_EQ(ticks_of_a(b, 9), (std::vector<int>{1, 3, 6, 9}));
+  EXPECT_THROW(Bench({kSync, R"(<SpeedController min_rate="0"><a/></SpeedController>)"}),
+               InputError);
+}
+
+TEST(NodeKindGoalUpdatedController, TicksTheChildAgainOnlyWhenTheGoalEntryChanges) {
+  Bench b({{{"a"}, {"b"}, {"z", 50}},
+           R"(<PipelineSequence>
+      <GoalUpdatedController><a/></GoalUpdatedController>
+      <GoalUpdater input_goal="kitchen" output_goal="{goal}"><b/></GoalUpdater>
+      <z/></PipelineSequence>)",
+           {},
+           "",
+           R"({"goal": "hall"})"});
+  EXPECT_EQ(b.tick(), running);
+  EXPECT_EQ(b.of("a()"), Statuses{success});
+  EXPECT_EQ(b.of("b()"), Statuses{success});  // writes goal = kitchen
+  EXPECT_EQ(b.tick(), running);
+  EXPECT_EQ(b.of("a()"), Statuses{success});  // the goal changed
+  EXPECT_EQ(b.tick(), running);
+  EXPECT_EQ(b.of("a()"), Statuses{});  // unchanged: RUNNING without the child
+  EXPECT_EQ(b.of("GoalUpdatedController"), Statuses{running});
+}
+
+TEST(NodeKindSingleTrigger, TicksTheChildUntilItCompletesThenFails) {
+  Bench b({{{"a", 1}, {"z", 50}},
+           R"(<PipelineSequence><SingleTrigger><a/></SingleTrigger><z/></PipelineSequence>)"});
+  EXPECT_EQ(b.tick(), running);
+  EXPECT_EQ(b.of("a()"), Statuses{running});
+  EXPECT_EQ(b.tick(), running);
+  EXPECT_EQ(b.of("SingleTrigger"), Statuses{success});
+  EXPECT_EQ(b.tick(), failure);  // triggered once: FAILURE, the pipeline fails and halts it
+  EXPECT_EQ(b.of("a()"), Statuses{});
+  EXPECT_EQ(b.of("SingleTrigger"), Statuses{failure});
+  EXPECT_EQ(b.tick(), running);  // halted to IDLE: it may trigger again
+  EXPECT_EQ(b.of("a()"), Statuses{running});
+}
+
+TEST(NodeKindPathExpiringTimer, FailsOnTheFirstTickThenSucceedsOncePerPeriod) {
+  Bench b(
+      {kSync,
+       R"(<Repeat num_cycles="-1"><ForceSuccess><PathExpiringTimer seconds="0.2"/></ForceSuccess></Repeat>)"});
+  EXPECT_EQ(b.tick_exactly_once(), running);
+  EXPECT_EQ(b.of("PathExpiringTimer"), Statuses{failure});
+  EXPECT_EQ(b.tick_exactly_once(), running);
+  EXPECT_EQ(b.of("PathExpiringTimer"), Statuses{failure});
+  EXPECT_EQ(b.tick_exactly_once(), running);
+  EXPECT_EQ(b.of("PathExpiringTimer"), Statuses{success});
+  EXPECT_EQ(b.tick_exactly_once(), running);
+  EXPECT_EQ(b.of("PathExpiringTimer"), Statuses{failure});
+}
+
+TEST(NodeKindPathLongerOnApproach, SucceedsWithoutTickingItsChild) {
+  Bench b({kSync, R"(<PathLongerOnApproach path="{path}"><a/></PathLongerOnApproach>)"});
+  EXPECT_EQ(b.tick(), success);
+  EXPECT_EQ(b.of("a()"), Statuses{});
+}
+
+}  // namespace nav2
+
 }  // namespace
 }  // namespace btcheck::sim

@@ -124,10 +124,10 @@ TEST_F(VerifyExternal, AllBtGenBotOutputsLintWithPinnedCountsPerRule) {
     counts[rule] = {n, trees_per_rule[rule].size()};
   // rule -> (findings, trees with it)
   const std::map<std::string, std::pair<int, std::size_t>> expected{
-      {"BT001", {34, 16}}, {"BT002", {125, 50}},  {"BT003", {18, 7}}, {"BT004", {10, 10}},
-      {"BT005", {84, 26}}, {"BT006", {13, 6}},    {"BT009", {2, 2}},  {"BT010", {2, 2}},
-      {"BT012", {4, 3}},   {"BT014", {114, 38}},  {"BT015", {20, 8}}, {"BT018", {82, 26}},
-      {"BT020", {8, 7}},   {"BT021", {590, 590}}, {"BT023", {2, 2}},
+      {"BT001", {34, 16}}, {"BT002", {125, 50}}, {"BT003", {18, 7}},    {"BT004", {10, 10}},
+      {"BT005", {84, 26}}, {"BT006", {13, 6}},   {"BT009", {2, 2}},     {"BT010", {2, 2}},
+      {"BT012", {4, 3}},   {"BT014", {114, 38}}, {"BT015", {20, 8}},    {"BT018", {82, 26}},
+      {"BT019", {1, 1}},   {"BT020", {8, 7}},    {"BT021", {590, 590}}, {"BT023", {2, 2}},
   };
   EXPECT_EQ(counts, expected);
   EXPECT_EQ(with_errors.size(), 99u);

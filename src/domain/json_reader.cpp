@@ -186,6 +186,31 @@ class DomainReader {
     return out;
   }
 
+  // `ports`: free string or number ports (not task objects), each named once and never
+  // like a parameter.
+  std::vector<FreePort> free_ports(const Walker::Object& owner,
+                                   const std::vector<Parameter>& parameters) const {
+    std::vector<FreePort> out;
+    for (const auto& node : w_.optional_array(owner, "ports")) {
+      const auto obj = w_.object(node, "a port", {"name", "direction", "description"});
+      FreePort p;
+      p.name = w_.name(obj, "a port");
+      p.where = w_.at(*obj.get("name"));
+      p.direction = w_.optional_string(obj, "direction", "input");
+      p.description = w_.optional_string(obj, "description");
+      if (p.direction != "input" && p.direction != "output" && p.direction != "inout")
+        w_.fail(*obj.get("direction"),
+                "a port's `direction` is `input`, `output` or `inout`, got `" + p.direction + "`");
+      for (const auto& q : parameters)
+        if (q.name == p.name)
+          w_.fail(*obj.get("name"), "port `" + p.name + "` is also a parameter");
+      for (const auto& q : out)
+        if (q.name == p.name) w_.fail(*obj.get("name"), "port `" + p.name + "` is declared twice");
+      out.push_back(std::move(p));
+    }
+    return out;
+  }
+
   Formula formula(const Walker::Object& obj, std::string_view key) const {
     const auto node = obj.get(key);
     if (!node) return Formula::truth();
@@ -222,12 +247,14 @@ class DomainReader {
   }
 
   Condition condition(const Node& node) const {
-    const auto obj = w_.object(node, "a condition", {"name", "description", "params", "formula"});
+    const auto obj =
+        w_.object(node, "a condition", {"name", "description", "params", "ports", "formula"});
     Condition c;
     c.name = w_.name(obj, "a condition");
     c.where = w_.at(*obj.get("name"));
     c.description = w_.optional_string(obj, "description");
     c.params = params(obj);
+    c.ports = free_ports(obj, c.params);
     // No default: a condition that tests nothing would make every check pass vacuously.
     w_.require(obj, "formula", "a condition");
     c.formula = formula(obj, "formula");
@@ -235,25 +262,28 @@ class DomainReader {
   }
 
   FailureOutcome failure_outcome(const Node& node) const {
-    const auto obj = w_.object(node, "a failure outcome", {"name", "description", "effect"});
+    const auto obj =
+        w_.object(node, "a failure outcome", {"name", "description", "effect", "when"});
     FailureOutcome f;
     f.name = w_.name(obj, "a failure outcome");
     f.where = w_.at(*obj.get("name"));
     f.description = w_.optional_string(obj, "description");
     f.effects = effects(obj);
+    f.when = formula(obj, "when");
     return f;
   }
 
   Action action(const Node& node) const {
     const auto obj =
         w_.object(node, "an action",
-                  {"name", "description", "params", "precondition", "effect", "duration",
+                  {"name", "description", "params", "ports", "precondition", "effect", "duration",
                    "failure_outcomes", "recovery", "decomposition", "primitive"});
     Action a;
     a.name = w_.name(obj, "an action");
     a.where = w_.at(*obj.get("name"));
     a.description = w_.optional_string(obj, "description");
     a.params = params(obj);
+    a.ports = free_ports(obj, a.params);
     a.precondition = formula(obj, "precondition");
     a.effects = effects(obj);
     a.duration_ticks = w_.optional_count(obj, "duration", 0);

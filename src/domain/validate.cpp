@@ -570,6 +570,7 @@ void DomainValidator::domain() {
       name(o.name, "failure outcome", at(o.where, a.where));
       unique(outcomes, o.name, "failure outcome", at(o.where, a.where));
       effects(o.effects, scope, at(o.where, a.where));
+      formula(o.when, scope, at(o.where, a.where));
     }
   }
 

@@ -387,6 +387,7 @@ class Compiler {
   int32_t compile_api_call(const tree::Node& node, int32_t parent, NodeInfo info, Scope& scope) {
     const Domain& domain = problem_.domain();
     const std::vector<domain::Parameter>* params = nullptr;
+    const std::vector<domain::FreePort>* free_ports = nullptr;
     bool is_action = false, is_predicate = false;
     int api = -1;
     for (std::size_t i = 0; i < domain.actions.size() && api < 0; ++i)
@@ -394,11 +395,13 @@ class Compiler {
         api = static_cast<int>(i);
         is_action = true;
         params = &domain.actions[i].params;
+        free_ports = &domain.actions[i].ports;
       }
     for (std::size_t i = 0; i < domain.conditions.size() && api < 0; ++i)
       if (domain.conditions[i].name == node.type) {
         api = static_cast<int>(i);
         params = &domain.conditions[i].params;
+        free_ports = &domain.conditions[i].ports;
       }
     if (api < 0 && domain.predicates_are_conditions)
       for (std::size_t i = 0; i < domain.predicates.size() && api < 0; ++i)
@@ -430,8 +433,16 @@ class Compiler {
     std::vector<std::string> param_names;
     for (const auto& p : *params)
       param_names.push_back(p.name);
+    // Free ports (strings, numbers, the ids a node writes) take any value and change nothing.
+    const auto is_free = [&](const std::string& name) {
+      return free_ports && std::any_of(free_ports->begin(), free_ports->end(),
+                                       [&](const domain::FreePort& p) { return p.name == name; });
+    };
+    if (free_ports)
+      for (const auto& p : *free_ports)
+        param_names.push_back(p.name);
     for (const auto& port : node.ports) {
-      if (ignored_port(port.name)) continue;
+      if (ignored_port(port.name) || is_free(port.name)) continue;
       if (std::find(param_names.begin(), param_names.end(), port.name) == param_names.end())
         throw InputError(
             port.where.known() ? port.where : node.where,

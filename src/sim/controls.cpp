@@ -488,10 +488,7 @@ NodeKind control(std::string name, std::string description) {
 // The four functions of a simulated control, each of its own type.
 void set_behaviour(NodeKind& kind, void (*configure)(ConfigureContext&), Step (*tick)(NodeContext&),
                    Step (*resume)(NodeContext&, Status), void (*halt)(NodeContext&)) {
-  kind.configure = configure;
-  kind.tick = tick;
-  kind.resume = resume;
-  kind.halt = halt;
+  kind.set_behaviour(configure, tick, resume, halt);
 }
 
 template <int32_t Flags>

@@ -120,11 +120,36 @@ Step action_tick(NodeContext& ctx) {
   for (const auto& outcome : action.failure_outcomes)
     if (!engine.effects_decidable(outcome.effects, &unknown)) return split_on(ctx, unknown);
   int32_t choice = 0;
-  if (!action.failure_outcomes.empty()) {
+  // Outcomes whose `when` is false now leave the environment nothing to choose (a choice
+  // between identical successes would only multiply the runs).
+  bool choosable = false;
+  for (const auto& outcome : action.failure_outcomes)
+    if (outcome.when < 0 || engine.evaluate(outcome.when, &unknown) != Truth::false_) {
+      choosable = true;
+      break;
+    }
+  if (choosable) {
     choice = engine.take_pending_choice();
     if (choice < 0) {
       mem[1] = g + 1;  // so that reports can name the action the environment decides for
       return Step::choose(1 + static_cast<int32_t>(action.failure_outcomes.size()));
+    }
+  }
+  // An outcome whose `when` does not hold is not the environment's to choose: the action
+  // succeeds, as with choice 0.
+  if (choice > 0) {
+    const FormulaId when = action.failure_outcomes[choice - 1].when;
+    if (when >= 0) {
+      switch (engine.evaluate(when, &unknown)) {
+        case Truth::unknown:
+          engine.set_pending_choice(choice);  // taken again after the split
+          return split_on(ctx, unknown);
+        case Truth::false_:
+          choice = 0;
+          break;
+        case Truth::true_:
+          break;
+      }
     }
   }
   mem[0] = 0;

@@ -376,7 +376,9 @@ int GroundProblem::ground_action(int action, const std::vector<int>& args) {
   ground.effects = ground_effects(decl.effects, binding);
   ground.duration_ticks = decl.duration_ticks;
   for (const auto& outcome : decl.failure_outcomes)
-    ground.failure_outcomes.push_back({outcome.name, ground_effects(outcome.effects, binding)});
+    ground.failure_outcomes.push_back(
+        {outcome.name, ground_effects(outcome.effects, binding),
+         outcome.when.is_truth() ? FormulaId{-1} : ground_formula(outcome.when, binding)});
   actions_.push_back(std::move(ground));
   return action_index_[key] = static_cast<int>(actions_.size() - 1);
 }

@@ -27,6 +27,16 @@ struct Parameter {
   SourceLocation where;
 };
 
+// A port of a condition or action that is not a task object: a free string or number (Nav2's
+// `planner_id`, `error_code_id`), read or written by the real node. The simulator accepts it
+// on the tree's node whatever its value, and it does not change the world (docs/nav2.md).
+struct FreePort {
+  std::string name;
+  std::string direction;  // "input", "output" or "inout"
+  std::string description;
+  SourceLocation where;
+};
+
 struct ObjectDecl {
   std::string name;
   std::string type;  // "object" when untyped
@@ -128,6 +138,9 @@ struct FailureOutcome {
   std::string description;
   std::vector<Effect> effects;
   SourceLocation where;
+  // The environment can choose the outcome only when this holds as the action finishes
+  // (truth: always): a fault that arrived while the action ran (docs/domain-format.md).
+  Formula when = Formula::truth();
 };
 
 struct Condition {
@@ -139,6 +152,7 @@ struct Condition {
   // False for a name known only from a library without semantics (a BeSimulator task,
   // docs/besim-import.md): its `formula` is then meaningless, and the simulator refuses it.
   bool annotated = true;
+  std::vector<FreePort> ports = {};  // ports that are not task objects
 };
 
 // A call of an action inside another action's recovery or decomposition, e.g.
@@ -168,6 +182,7 @@ struct Action {
   std::vector<ActionCall> decomposition;
   // Run only inside a recovery or decomposition: the planner does not use it.
   bool primitive = false;
+  std::vector<FreePort> ports = {};  // ports that are not task objects
 };
 
 // Something the environment may do between two ticks when its guard holds, at most

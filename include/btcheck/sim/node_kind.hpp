@@ -144,6 +144,15 @@ struct NodeKind {
   // ("`pick(cup)` fails with outcome `slip`"), for counterexample traces.
   std::string (*describe_choice)(NodeContext&, int32_t option) = nullptr;
 
+  // Sets the four functions of a simulated kind at once.
+  void set_behaviour(void (*configure_fn)(ConfigureContext&), Step (*tick_fn)(NodeContext&),
+                     Step (*resume_fn)(NodeContext&, Status), void (*halt_fn)(NodeContext&)) {
+    configure = configure_fn;
+    tick = tick_fn;
+    resume = resume_fn;
+    halt = halt_fn;
+  }
+
   bool simulated() const { return tick != nullptr; }
   bool in_format(bool v3_file) const { return v3_file ? formats.v3 : formats.v4; }
   const PortSpec* find_port(std::string_view port) const;
@@ -181,6 +190,8 @@ void register_decorator_nodes(NodeKindRegistry& registry);
 void register_leaf_nodes(NodeKindRegistry& registry);
 // The TAMP paper's task-level node, ReplanTasks (tamp_nodes.cpp; docs/generate.md).
 void register_tamp_nodes(NodeKindRegistry& registry);
+// Nav2's control and decorator nodes and its PathExpiringTimer (nav2_nodes.cpp; docs/nav2.md).
+void register_nav2_nodes(NodeKindRegistry& registry);
 
 // The manifest as the markdown table of docs/bt-semantics.md (and `btcheck api --nodes`):
 // one row per public kind, in declaration order.

@@ -48,6 +48,7 @@ struct GroundEffect {
 struct GroundOutcome {
   std::string name;
   std::vector<GroundEffect> effects;
+  FormulaId when = -1;  // -1: always possible
 };
 
 // An action applied to concrete objects, e.g. pick(cup, table).
