@@ -1551,6 +1551,63 @@ TEST(NodeKindReplanTasks, FailsAtOnceAndChangesNothing) {
 }
 
 // ---------------------------------------------------------------------------------------------
+// Switch2 ... Switch6 (§2.10)
+
+TEST(NodeKindSwitch, TicksTheChildOfTheFirstMatchingCaseElseTheLast) {
+  const std::string tree =
+      R"(<Switch3 variable="{mode}" case_1="walk" case_2="3" case_3="run"><a/><b/><c/><goto to="hall"/></Switch3>)";
+  Bench walk({kSync, tree, {}, "", R"({"mode": "walk"})"});
+  EXPECT_EQ(walk.tick(), success);
+  EXPECT_EQ(walk.of("a()"), Statuses{success});
+  EXPECT_EQ(walk.of("b()"), Statuses{});
+  // "3.0" equals case "3" as a number; "03" as an integer.
+  Bench three({kSync, tree, {}, "", R"({"mode": "3.0"})"});
+  EXPECT_EQ(three.tick(), success);
+  EXPECT_EQ(three.of("b()"), Statuses{success});
+  Bench other({kSync, tree, {}, "", R"({"mode": "fly"})"});
+  EXPECT_EQ(other.tick(), success);
+  EXPECT_EQ(other.of("a()"), Statuses{});
+  EXPECT_TRUE(other.holds("(robot-at hall)"));
+  // No value at all: the default child.
+  Bench unset({kSync, tree});
+  EXPECT_EQ(unset.tick(), success);
+  EXPECT_TRUE(unset.holds("(robot-at hall)"));
+}
+
+TEST(NodeKindSwitch, ARunningChildKeepsItRunningAndItNeedsNPlusOneChildren) {
+  Bench b(
+      {{{"a", 3}, {"b", 1}},
+       R"(<Sequence><Switch2 variable="{mode}" case_1="one" case_2="two"><a/><b/><AlwaysFailure/></Switch2></Sequence>)",
+       {},
+       "",
+       R"({"mode": "one"})"});
+  EXPECT_EQ(b.tick(), running);
+  EXPECT_EQ(b.of("a()"), Statuses{running});
+  EXPECT_EQ(b.stored("Switch2"), running);
+  EXPECT_THROW(Bench({kSync, R"(<Switch2 variable="x" case_1="x"><a/><b/></Switch2>)"}),
+               InputError);  // needs 3 children
+}
+
+TEST(NodeKindSwitch, AChangedVariableHaltsTheRunningChild) {
+  // The first child sets mode from next (one), then next to two: mode is two from tick 2.
+  Bench b(
+      {{{"a", 3}, {"b", 1}},
+       R"(<ReactiveSequence><Sequence><SetBlackboard output_key="mode" value="{next}"/><SetBlackboard output_key="next" value="two"/></Sequence><Switch2 variable="{mode}" case_1="one" case_2="two"><a/><b/><AlwaysFailure/></Switch2></ReactiveSequence>)",
+       {},
+       "",
+       R"({"next": "one"})"});
+  EXPECT_EQ(b.tick(), running);
+  EXPECT_EQ(b.of("a()"), Statuses{running});
+  EXPECT_EQ(b.tick(), running);  // mode is "two" now: a is halted, b starts
+  EXPECT_EQ(b.of("a()"), Statuses{});
+  EXPECT_EQ(b.stored("a()"), idle);
+  EXPECT_EQ(b.of("b()"), Statuses{running});
+  EXPECT_EQ(b.tick(), success);
+  EXPECT_EQ(b.of("b()"), Statuses{success});
+  EXPECT_FALSE(b.holds("(done-a)"));
+}
+
+// ---------------------------------------------------------------------------------------------
 // Nav2's controls and decorators (§8; src/sim/nav2_nodes.cpp). `(flag)` and its events are not
 // used: every world here is deterministic.
 namespace nav2 {

@@ -3,6 +3,9 @@
 // machine: tick() starts, resume() continues after the child it asked for returns; loop
 // variables live in slots so the engine can stop between children.
 #include <algorithm>
+#include <cfloat>
+#include <charconv>
+#include <cmath>
 
 #include <fmt/format.h>
 
@@ -474,6 +477,85 @@ void configure_try_catch(ConfigureContext& ctx) {
   ctx.declare_slots(3);
 }
 
+// ---- Switch2 ... Switch6 ----
+// Params: [variable slot, variable literal, then per case: slot, literal] (slot -1: a
+// literal, whose value id or -1 follows). Slots: [0] the running child + 1 (0: none), [1] the
+// child selected by this tick.
+void configure_switch(ConfigureContext& ctx) {
+  std::vector<int32_t> params;
+  const auto add = [&](const std::string& port) {
+    const std::string* text = ctx.port(port);
+    const std::string key = text ? ConfigureContext::blackboard_key(*text) : std::string();
+    params.push_back(key.empty() ? -1 : ctx.blackboard_slot(key));
+    params.push_back(text && key.empty() ? ctx.value_id(*text) : -1);
+  };
+  add("variable");
+  for (int i = 1; i < ctx.child_count(); ++i)
+    add(fmt::format("case_{}", i));
+  ctx.set_params(std::move(params));
+  ctx.declare_slots(2);
+}
+
+// BT.CPP's comparison: the same string, or both integers and equal, or both numbers within
+// float epsilon (scripting enum names are not simulated).
+bool switch_equal(const std::string& a, const std::string& b) {
+  if (a == b) return true;
+  const auto integer = [](const std::string& t, long long* out) {
+    auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), *out);
+    return ec == std::errc() && ptr == t.data() + t.size() && !t.empty();
+  };
+  long long x = 0, y = 0;
+  if (integer(a, &x) && integer(b, &y)) return x == y;
+  const auto number = [](const std::string& t, double* out) {
+    auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), *out);
+    return ec == std::errc() && ptr == t.data() + t.size() && !t.empty();
+  };
+  double u = 0, v = 0;
+  return number(a, &u) && number(b, &v) && std::fabs(u - v) <= FLT_EPSILON;
+}
+
+int32_t switch_value(NodeContext& ctx, int32_t param) {
+  const int32_t slot = ctx.params()[param];
+  return slot >= 0 ? ctx.engine().blackboard()[slot] : ctx.params()[param + 1];
+}
+
+Step switch_tick(NodeContext& ctx) {
+  int32_t* m = ctx.slots();
+  const int32_t cases = ctx.child_count() - 1;
+  int32_t match = cases;
+  const int32_t variable = switch_value(ctx, 0);
+  if (variable >= 0) {
+    const auto& values = ctx.engine().tree().values;
+    for (int32_t i = 0; i < cases; ++i) {
+      const int32_t value = switch_value(ctx, 2 + 2 * i);
+      if (value >= 0 && switch_equal(values[variable], values[value])) {
+        match = i;
+        break;
+      }
+    }
+  }
+  if (m[0] != 0 && m[0] - 1 != match) ctx.halt_child(m[0] - 1);
+  m[1] = match;
+  return Step::tick_child(match);
+}
+
+Step switch_resume(NodeContext& ctx, Status child) {
+  int32_t* m = ctx.slots();
+  if (child == Status::running) {
+    m[0] = m[1] + 1;
+    return finish(Status::running);
+  }
+  if (child != Status::skipped) ctx.halt_children();
+  m[0] = 0;
+  return finish(child);
+}
+
+void switch_halt(NodeContext& ctx) {
+  ctx.slots()[0] = 0;
+  ctx.slots()[1] = 0;
+  ctx.halt_children();
+}
+
 NodeKind control(std::string name, std::string description) {
   NodeKind kind;
   kind.name = std::move(name);
@@ -521,8 +603,8 @@ PortSpec threshold_port(std::string name, std::string default_value, std::string
           .description = std::move(description)};
 }
 
-// Kinds of BT.CPP 4.10 that the verifier checks but the simulator does not run.
-void register_unsimulated_controls(NodeKindRegistry& registry) {
+// Switch2 ... Switch6.
+void register_switch_nodes(NodeKindRegistry& registry) {
   // Switch2..Switch6: `variable`, case_1..case_N, exactly N+1 children (the last the default).
   for (int cases = 2; cases <= 6; ++cases) {
     NodeKind switch_node = control(
@@ -543,6 +625,8 @@ void register_unsimulated_controls(NodeKindRegistry& registry) {
                                    .required = false,
                                    .default_value = "",
                                    .description = fmt::format("the value of child {}", i)});
+    switch_node.traits.marks_running_on_tick = false;
+    set_behaviour(switch_node, configure_switch, switch_tick, switch_resume, switch_halt);
     registry.add(switch_node);
   }
 }
@@ -612,7 +696,7 @@ void register_control_nodes(NodeKindRegistry& registry) {
   set_behaviour(try_catch, configure_try_catch, try_catch_tick, try_catch_resume, try_catch_halt);
   registry.add(try_catch);
 
-  register_unsimulated_controls(registry);
+  register_switch_nodes(registry);
 }
 
 }  // namespace btcheck::sim
