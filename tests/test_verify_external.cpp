@@ -136,6 +136,7 @@ TEST_F(VerifyExternal, AllBtGenBotOutputsLintWithPinnedCountsPerRule) {
       {"BT014", {114, 38}},
       {"BT015", {20, 8}},
       {"BT018", {82, 26}},
+      {"BT019", {1, 1}},  // RecoveryNode is a known kind now: two RUNNING children
       {"BT020", {8, 7}},
       {"BT021", {590, 590}},
       {"BT023", {2, 2}},

@@ -396,7 +396,9 @@ int GroundProblem::ground_action(int action, const std::vector<int>& args) {
   ground.effects = ground_effects(decl.effects, binding);
   ground.duration_ticks = decl.duration_ticks;
   for (const auto& outcome : decl.failure_outcomes)
-    ground.failure_outcomes.push_back({outcome.name, ground_effects(outcome.effects, binding)});
+    ground.failure_outcomes.push_back(
+        {outcome.name, ground_effects(outcome.effects, binding),
+         outcome.when.is_truth() ? FormulaId{-1} : ground_formula(outcome.when, binding)});
   ground.unconditional =
       std::all_of(ground.effects.begin(), ground.effects.end(),
                   [](const GroundEffect& e) { return e.condition == kNoFormula; });

@@ -435,6 +435,14 @@ class NodeChecks {
     std::vector<std::string> names;
     for (const auto& p : params)
       names.push_back(p.name);
+    // Free ports (domain-format.md: strings and numbers that are no task objects) are accepted
+    // as written, like the simulator does.
+    const std::vector<domain::FreePort>* free = r.action      ? &r.action->ports
+                                                : r.condition ? &r.condition->ports
+                                                              : nullptr;
+    if (free != nullptr)
+      for (const domain::FreePort& p : *free)
+        names.push_back(p.name);
     for (const tree::Port& port : node.ports) {
       if (is_reserved_attribute(port.name)) continue;
       if (std::find(names.begin(), names.end(), port.name) == names.end())

@@ -59,6 +59,7 @@ std::vector<WordEdit> word_edits(const std::vector<GroundEffect>& effects);
 struct GroundOutcome {
   std::string name;
   std::vector<GroundEffect> effects;
+  FormulaId when = -1;  // -1: always possible
 };
 
 // An action applied to concrete objects, e.g. pick(cup, table).
