@@ -182,25 +182,29 @@ TEST(CliCheck, EveryCodeFixtureGivesOneJsonDocument) {
   const std::string domain = "fixtures/codebt/api/house.domain.json";
   const std::string task = "fixtures/codebt/api/house.task.json";
   int checked_files = 0;
-  for (const char* folder :
-       {"fixtures/codebt/responses", "fixtures/codebt/rules", "fixtures/codebt/selection"}) {
-    for (const auto& entry :
-         std::filesystem::directory_iterator(std::string(BTCHECK_SOURCE_DIR) + "/" + folder)) {
-      const std::string name = std::string(folder) + "/" + entry.path().filename().string();
-      const std::string ext = entry.path().extension().string();
-      if (ext != ".py" && ext != ".json") continue;
-      const CliRun run = run_cli({"check", name, "--domain", domain, "--task", task});
-      SCOPED_TRACE(name);
-      if (run.exit_code == 2) continue;  // a fixture naming APIs of another domain
-      const nlohmann::json out = nlohmann::json::parse(run.out);
-      EXPECT_TRUE(out["stage"].is_string());
-      EXPECT_TRUE(out["feedback"].is_string());
-      EXPECT_EQ(out["verdict"] == "lint_error", run.exit_code == 3);
-      EXPECT_EQ(out["verdict"] == "selected", out["stage"] == "selection" && run.exit_code == 0);
-      ++checked_files;
-    }
+  // Every answer under fixtures/codebt: code, responses, selections (its domain, task, session
+  // and API fixture files are not answers).
+  const std::filesystem::path root = std::filesystem::path(BTCHECK_SOURCE_DIR) / "fixtures/codebt";
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(root)) {
+    const std::string file = entry.path().filename().string();
+    const std::string ext = entry.path().extension().string();
+    if (!entry.is_regular_file() || (ext != ".py" && ext != ".json")) continue;
+    if (file.find("domain") != std::string::npos || file.find("task") != std::string::npos ||
+        file.find("session") != std::string::npos || file == "only_go_to.json")
+      continue;
+    const std::string name =
+        "fixtures/codebt/" + std::filesystem::relative(entry.path(), root).generic_string();
+    const CliRun run = run_cli({"check", name, "--domain", domain, "--task", task});
+    SCOPED_TRACE(name);
+    if (run.exit_code == 2) continue;  // a fixture naming APIs of another domain
+    const nlohmann::json out = nlohmann::json::parse(run.out);
+    EXPECT_TRUE(out["stage"].is_string());
+    EXPECT_TRUE(out["feedback"].is_string());
+    EXPECT_EQ(out["verdict"] == "lint_error", run.exit_code == 3);
+    EXPECT_EQ(out["verdict"] == "selected", out["stage"] == "selection" && run.exit_code == 0);
+    ++checked_files;
   }
-  EXPECT_GT(checked_files, 20);
+  EXPECT_GT(checked_files, 40);
 }
 
 }  // namespace

@@ -164,6 +164,12 @@ TEST(LoopCli, ScriptedGeneratorProcessAndLog) {
   int records = 0;
   while (std::getline(lines, line)) {
     const nlohmann::json record = nlohmann::json::parse(line);
+    if (record.contains("summary")) {  // the last line: the outcome
+      EXPECT_EQ(records, 6);
+      EXPECT_EQ(record["summary"]["rounds_to_pass"], 6);
+      EXPECT_EQ(record["summary"]["passed"], true);
+      continue;
+    }
     EXPECT_EQ(record["round"], ++records);
     EXPECT_FALSE(record.contains("seconds"));
     EXPECT_TRUE(record["prompt"].is_string());

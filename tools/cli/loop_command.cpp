@@ -44,6 +44,8 @@ int run_loop_command(const LoopArgs& args) {
     std::string log;
     for (const check::LoopRound& round : result.rounds)
       log += check::loop_round_json(round, !args.no_time).dump() + "\n";
+    // The last record is the outcome, rounds-to-pass included.
+    log += nlohmann::ordered_json{{"summary", check::loop_summary_json(result)}}.dump() + "\n";
     write_result(args.log, log, inputs, "--log");
   }
   std::cout << (args.format == "json" ? check::loop_summary_json(result).dump(2) + "\n"
