@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <set>
 
@@ -93,21 +94,23 @@ class ShapeWalk {
 // --- repeated structure, in the document as written -----------------------------------------
 
 // Subtrees of at least kRepeatSize nodes that occur more than once as written (not through a
-// SubTree), counted once per structure and not again for their own parts.
+// SubTree), counted once per structure and not again for their own parts. A structure is keyed
+// by a hash of its type, ports and children's keys: a text key would grow with the square of a
+// deep tree's size.
 class Repeats {
  public:
   int count(const tree::TreeDocument& document) {
     for (const tree::BehaviorTree& t : document.trees)
       form(t.root);
     std::vector<const Form*> by_size;
-    for (const auto& [text, f] : forms_)
+    for (const auto& [key, f] : forms_)
       by_size.push_back(&f);
     std::sort(by_size.begin(), by_size.end(), [](const Form* a, const Form* b) {
-      return a->size != b->size ? a->size > b->size : a->text < b->text;
+      return a->size != b->size ? a->size > b->size : a->key < b->key;
     });
     int repeated = 0;
     for (const Form* f : by_size) {
-      if (f->occurrences < 2 || f->size < kRepeatSize || covered_.count(f->text)) continue;
+      if (f->occurrences < 2 || f->size < kRepeatSize || covered_.count(f->key)) continue;
       ++repeated;
       cover(*f);
     }
@@ -118,40 +121,50 @@ class Repeats {
 
  private:
   struct Form {
-    std::string text;
+    uint64_t key = 0;
     int size = 0;
     int occurrences = 0;
-    std::vector<std::string> children;
+    std::vector<uint64_t> children;
   };
+
+  static uint64_t mix(uint64_t h, uint64_t v) {
+    return (h ^ (v + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2))) * 0xff51afd7ed558ccdULL;
+  }
+  static uint64_t text_hash(std::string_view text) {
+    uint64_t h = 1469598103934665603ULL;  // FNV-1a: the same on every run and machine
+    for (const char c : text)
+      h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ULL;
+    return h;
+  }
 
   const Form& form(const tree::Node& node) {
     ++nodes_;
     Form f;
     f.size = 1;
-    f.text = node.type + "#" + node.subtree_id;
+    uint64_t key = mix(text_hash(node.type), text_hash(node.subtree_id));
     for (const tree::Port& p : node.ports)
-      f.text += fmt::format(" {}={}", p.name, p.value);
-    f.text += "(";
+      key = mix(mix(key, text_hash(p.name)), text_hash(p.value));
     for (const tree::Node& child : node.children) {
       const Form& c = form(child);
       f.size += c.size;
-      f.text += c.text + ",";
-      f.children.push_back(c.text);
+      key = mix(key, c.key);
+      f.children.push_back(c.key);
     }
-    f.text += ")";
-    Form& stored = forms_.try_emplace(f.text, f).first->second;
+    f.key = mix(key, node.children.size());
+    const uint64_t stored_key = f.key;
+    Form& stored = forms_.try_emplace(stored_key, std::move(f)).first->second;
     ++stored.occurrences;
     return stored;
   }
 
   void cover(const Form& f) {
-    for (const std::string& child : f.children)
+    for (const uint64_t child : f.children)
       if (covered_.insert(child).second) cover(forms_.at(child));
   }
 
   static constexpr int kRepeatSize = 4;
-  std::map<std::string, Form> forms_;
-  std::set<std::string> covered_;
+  std::map<uint64_t, Form> forms_;
+  std::set<uint64_t> covered_;
   int nodes_ = 0;
 };
 
