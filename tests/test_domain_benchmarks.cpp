@@ -1,7 +1,8 @@
 // Every row of the domain benchmarks (domains/*/benchmark.json: household, tamp, nav2) scores its
 // expected verdict, counts and reason, through the score library exactly as `btcheck score`
 // runs it. One test per row. A benchmark file that does not exist (yet) is one skipped test
-// saying so; rows that read ../shared (none of the shipped ones) are skipped, counted, without it.
+// saying so; rows that read ../shared (the nav2 rows read its navigator trees) are skipped,
+// counted, without it.
 #include <gtest/gtest.h>
 
 #include <algorithm>

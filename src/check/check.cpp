@@ -289,15 +289,17 @@ Stage stage_of(const CheckResult& result) {
   return stage;
 }
 
+std::string verdict_of(const CheckResult& result) {
+  if (result.simulated()) return std::string(to_string(result.simulation->result.verdict));
+  return result.selection_answer && !result.has_errors() ? "selected" : "lint_error";
+}
+
 nlohmann::ordered_json check_json(const CheckResult& result,
                                   const report::SimulationReportOptions& options) {
   nlohmann::ordered_json out;
   out["answer"] = options.tree_file;
   out["stage"] = to_string(stage_of(result));
-  out["verdict"] = result.simulated() ? std::string(to_string(result.simulation->result.verdict))
-                                      : std::string(result.selection_answer && !result.has_errors()
-                                                        ? "selected"
-                                                        : "lint_error");
+  out["verdict"] = verdict_of(result);
   out["findings"] = report::diagnostics_json(result.findings);
   out["simulation"] =
       result.simulated()

@@ -163,10 +163,7 @@ class Loop {
 
   void record(LoopRound& round, const CheckResult& result, const std::string& name) {
     round.stage = std::string(to_string(stage_of(result)));
-    round.verdict =
-        result.simulated()
-            ? std::string(to_string(result.simulation->result.verdict))
-            : (result.selection_answer && !result.has_errors() ? "selected" : "lint_error");
+    round.verdict = verdict_of(result);
     round.findings = result.findings;
     report::SimulationReportOptions report;
     report.tree_file = name;

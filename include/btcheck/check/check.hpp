@@ -95,6 +95,9 @@ CheckResult run_check(const domain::DomainAndTask& task, const Scenario& scenari
 enum class Stage { format, syntax, rules, simulate, selection };
 std::string_view to_string(Stage stage);
 Stage stage_of(const CheckResult& result);
+// The verdict `btcheck check` reports: the simulated one, else `selected` for a clean selection
+// answer, else `lint_error`.
+std::string verdict_of(const CheckResult& result);
 
 enum class OutputFormat { text, json, feedback };
 
