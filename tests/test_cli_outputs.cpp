@@ -169,7 +169,7 @@ TEST(CliCommands, AnUnknownCommandIsNamedWithADidYouMean) {
   EXPECT_EQ(run.err,
             "btcheck: error: unknown command `simulat`; did you mean `simulate`?\n"
             "  help: the commands are simulate, api, lint, convert, score, check, plan, generate, "
-            "loop; see btcheck --help\n");
+            "loop, init; see btcheck --help\n");
   const CliRun other = run_cli({"frobnicate"});
   EXPECT_EQ(other.exit_code, 2);
   EXPECT_EQ(other.err.rfind("btcheck: error: unknown command `frobnicate`\n", 0), 0u) << other.err;

@@ -190,8 +190,8 @@ TEST(CliSimulate, BadJsonDomainFile) {
                      "fixtures/sim/errors/bad_domain.json:4:3: error: unknown key `acions` in a "
                      "domain file; did you mean `actions`?\n"
                      "  help: allowed keys: domain, description, types, constants, predicates, "
-                     "conditions, actions, events, queries, predicates_are_conditions, "
-                     "annotates\n");
+                     "conditions, actions, events, queries, nodes, "
+                     "predicates_are_conditions, annotates\n");
 }
 
 TEST(CliSimulate, BadPddlDomainFile) {

@@ -29,10 +29,12 @@ const std::string kDir = std::string(BTCHECK_SOURCE_DIR) + "/fixtures/verify/";
 //                                      fixtures/verify), one at a severity other than the rule's
 //                                      default BT009@1=warning
 //   <!-- options: domain task max-depth=3 -->   rooms.pddl, rooms_task.pddl, --max-depth
+//   <!-- options: domain=lib/drafts.domain.json -->   another domain (relative to fixtures/verify)
 struct FixtureExpectation {
   bool stated = false;                // the file has an expect line
   std::vector<std::string> findings;  // sorted
   bool domain = false;
+  std::string domain_file = "rooms.pddl";
   bool task = false;
   std::optional<int> max_depth;
 };
@@ -62,6 +64,10 @@ FixtureExpectation expectation_of(const std::string& text) {
     }
     for (const std::string& word : words) {
       if (word == "domain") out.domain = true;
+      if (word.starts_with("domain=")) {
+        out.domain = true;
+        out.domain_file = word.substr(7);
+      }
       if (word == "task") out.task = true;
       if (word.starts_with("max-depth=")) out.max_depth = std::stoi(word.substr(10));
     }
@@ -80,7 +86,7 @@ struct Against {
 std::unique_ptr<Against> options_for(const FixtureExpectation& expectation) {
   auto a = std::make_unique<Against>();
   if (expectation.domain) {
-    a->domain = btcheck::domain::load_domain(kDir + "rooms.pddl");
+    a->domain = btcheck::domain::load_domain(kDir + expectation.domain_file);
     a->options.domain = &a->domain;
   }
   if (expectation.task) {

@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
   commands.push_back(add_plan_command(app));
   commands.push_back(add_generate_command(app));
   commands.push_back(add_loop_command(app));
+  commands.push_back(add_init_command(app));
 
   // CLI11 says only "A subcommand is required" for a misspelt command; name it.
   if (argc > 1 && argv[1][0] != '-') {

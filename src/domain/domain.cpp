@@ -38,6 +38,20 @@ const Query* Domain::find_query(const std::string& name) const {
   return nullptr;
 }
 
+const CustomNode* Domain::find_node(std::string_view name) const {
+  for (const auto& n : nodes) {
+    if (n.name == name) return &n;
+  }
+  return nullptr;
+}
+
+const NodePort* CustomNode::find_port(std::string_view port_name) const {
+  for (const auto& p : ports) {
+    if (p.name == port_name) return &p;
+  }
+  return nullptr;
+}
+
 const TypeDecl* Domain::find_type(const std::string& name) const {
   for (const auto& t : types) {
     if (t.name == name) return &t;

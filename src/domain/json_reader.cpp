@@ -113,10 +113,10 @@ class DomainReader {
   explicit DomainReader(const Walker& w) : w_(w) {}
 
   JsonDomainFile read() const {
-    const auto root =
-        w_.object(w_.root(), "a domain file",
-                  {"domain", "description", "types", "constants", "predicates", "conditions",
-                   "actions", "events", "queries", "predicates_are_conditions", "annotates"});
+    const auto root = w_.object(
+        w_.root(), "a domain file",
+        {"domain", "description", "types", "constants", "predicates", "conditions", "actions",
+         "events", "queries", "nodes", "predicates_are_conditions", "annotates"});
     Domain d;
     // An annotation file (docs/besim-import.md) may take its name from the task it annotates.
     const auto annotates = root.get("annotates");
@@ -142,6 +142,8 @@ class DomainReader {
       d.events.push_back(event(n));
     for (const auto& n : w_.optional_array(root, "queries"))
       d.queries.push_back(query(n));
+    for (const auto& n : w_.optional_array(root, "nodes"))
+      d.nodes.push_back(custom_node(n));
     d.predicates_are_conditions = w_.optional_bool(root, "predicates_are_conditions", false);
     d.source_file = w_.file();
     JsonDomainFile file{std::move(d), std::nullopt, {}};
@@ -247,8 +249,8 @@ class DomainReader {
   }
 
   Condition condition(const Node& node) const {
-    const auto obj =
-        w_.object(node, "a condition", {"name", "description", "params", "ports", "formula"});
+    const auto obj = w_.object(node, "a condition",
+                               {"name", "description", "params", "ports", "formula", "draft"});
     Condition c;
     c.name = w_.name(obj, "a condition");
     c.where = w_.at(*obj.get("name"));
@@ -258,6 +260,7 @@ class DomainReader {
     // No default: a condition that tests nothing would make every check pass vacuously.
     w_.require(obj, "formula", "a condition");
     c.formula = formula(obj, "formula");
+    c.draft = w_.optional_bool(obj, "draft", false);
     return c;
   }
 
@@ -277,7 +280,7 @@ class DomainReader {
     const auto obj =
         w_.object(node, "an action",
                   {"name", "description", "params", "ports", "precondition", "effect", "duration",
-                   "failure_outcomes", "recovery", "decomposition", "primitive"});
+                   "failure_outcomes", "recovery", "decomposition", "primitive", "draft"});
     Action a;
     a.name = w_.name(obj, "an action");
     a.where = w_.at(*obj.get("name"));
@@ -305,7 +308,74 @@ class DomainReader {
     for (const auto& n : w_.optional_array(obj, "decomposition"))
       a.decomposition.push_back(call(n));
     a.primitive = w_.optional_bool(obj, "primitive", false);
+    a.draft = w_.optional_bool(obj, "draft", false);
     return a;
+  }
+
+  // A string, or a number or boolean as its text: what a node port's XML value would be.
+  std::string port_text(const Node& node) const {
+    const Json& value = *node.value;
+    if (value.is_boolean()) return value.get<bool>() ? "true" : "false";
+    if (value.is_number()) return w_.number_text(node);
+    if (!value.is_string())
+      w_.fail(node, "`" + node.label + "` must be a string, number or boolean, got " +
+                        std::string(type_name(value)));
+    return value.get<std::string>();
+  }
+
+  // `nodes`: the application's control and decorator nodes (domain.hpp CustomNode).
+  CustomNode custom_node(const Node& node) const {
+    const auto obj = w_.object(node, "a node", {"name", "description", "ports", "as", "draft"});
+    CustomNode n;
+    n.name = w_.name(obj, "a node");
+    n.where = w_.at(*obj.get("name"));
+    n.description = w_.optional_string(obj, "description");
+    n.draft = w_.optional_bool(obj, "draft", false);
+    for (const auto& p : w_.optional_array(obj, "ports")) {
+      const auto port = w_.object(p, "a node's port", {"name", "default", "description"});
+      NodePort out;
+      out.name = w_.name(port, "a node's port");
+      out.where = w_.at(*port.get("name"));
+      if (const auto d = port.get("default")) {
+        out.default_value = port_text(*d);
+        out.has_default = true;
+      }
+      out.description = w_.optional_string(port, "description");
+      if (n.find_port(out.name))
+        w_.fail(*port.get("name"), "port `" + out.name + "` is declared twice");
+      n.ports.push_back(std::move(out));
+    }
+    const Node as = w_.require(obj, "as", "a node");
+    if (as.value->is_array()) {
+      for (const auto& stage : w_.array(as))
+        n.stages.push_back(node_stage(stage));
+      if (n.stages.empty()) w_.fail(as, "`as` needs at least one kind, such as \"Sequence\"");
+    } else {
+      n.stages.push_back(node_stage(as));
+    }
+    return n;
+  }
+
+  // "Sequence", or {"kind": "RetryUntilSuccessful", "ports": {"num_attempts": "$tries"}}.
+  NodeStage node_stage(const Node& node) const {
+    NodeStage stage;
+    stage.where = w_.at(node);
+    if (node.value->is_string()) {
+      stage.kind = node.value->get<std::string>();
+    } else {
+      const auto obj = w_.object(node, "a stage of `as`", {"kind", "ports"});
+      stage.kind = w_.string(w_.require(obj, "kind", "a stage of `as`"));
+      if (const auto ports = obj.get("ports")) {
+        if (!ports->value->is_object())
+          w_.fail(*ports, "`ports` must be an object of port names and values, got " +
+                              std::string(type_name(*ports->value)));
+        w_.for_each_child(*ports, [&](const Node& entry) {
+          stage.ports.emplace_back(entry.label, port_text(entry));
+        });
+      }
+    }
+    if (stage.kind.empty()) w_.fail(node, "a stage of `as` must name a node kind");
+    return stage;
   }
 
   // "(detect_pose ?drink)": an action's name, then its arguments, `?`-variables or constants.

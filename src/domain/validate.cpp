@@ -146,6 +146,8 @@ class DomainValidator {
                        const SourceLocation& owner_where) const;
   void parameters(const std::vector<Parameter>& params, const std::string& owner,
                   const SourceLocation& owner_where);
+  void custom_nodes(const std::unordered_map<std::string, SourceLocation>& conditions,
+                    const std::unordered_map<std::string, SourceLocation>& actions) const;
   void queries(const std::unordered_map<std::string, SourceLocation>& conditions,
                const std::unordered_map<std::string, SourceLocation>& actions,
                const std::unordered_map<std::string, SourceLocation>& predicates) const;
@@ -623,6 +625,36 @@ void DomainValidator::domain() {
   }
 
   queries(conditions, actions, predicates);
+  custom_nodes(conditions, actions);
+}
+
+// The application's control and decorator nodes: names distinct from the API's, and every
+// `$port` a declared port. Their kinds are checked by the simulator against its manifest.
+void DomainValidator::custom_nodes(
+    const std::unordered_map<std::string, SourceLocation>& conditions,
+    const std::unordered_map<std::string, SourceLocation>& actions) const {
+  std::unordered_map<std::string, SourceLocation> seen;
+  for (const auto& n : d_.nodes) {
+    name(n.name, "node", n.where);
+    unique(seen, n.name, "node", n.where);
+    if (conditions.count(n.name) != 0 || actions.count(n.name) != 0)
+      fail(n.where, quoted(n.name) + " is both a node and an API call of the domain; a tree's `<" +
+                        n.name + ">` could mean either");
+    std::vector<std::string> declared;
+    for (const auto& p : n.ports)
+      declared.push_back(p.name);
+    for (const auto& stage : n.stages) {
+      for (const auto& [port, value] : stage.ports) {
+        if (value.size() < 2 || value[0] != '$') continue;
+        const std::string used = value.substr(1);
+        if (n.find_port(used) == nullptr)
+          fail(at(stage.where, n.where),
+               "`" + value + "` in `" + stage.kind + "`'s port `" + port + "` names no port of `" +
+                   n.name + "`" + did_you_mean(used, declared),
+               "declare it in the node's `ports`, or write a literal value");
+      }
+    }
+  }
 }
 
 // A call in the recovery or decomposition of `caller`: an action of the domain other than the

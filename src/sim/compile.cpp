@@ -1,7 +1,9 @@
 #include <algorithm>
 #include <charconv>
+#include <deque>
 #include <functional>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <unordered_map>
 
@@ -218,6 +220,8 @@ class Compiler {
     out_.max_depth = std::max(out_.max_depth, depth);
     if (node.type == "SubTree" || node.category == tree::CategoryTag::subtree)
       return compile_subtree(node, parent, path, tree_id, scope, depth);
+    if (const domain::CustomNode* custom = problem_.domain().find_node(node.type))
+      return compile_node(expand_custom_node(node, *custom), parent, path, tree_id, scope, depth);
 
     NodeInfo info;
     info.type = node.type;
@@ -241,6 +245,53 @@ class Compiler {
       return index;
     }
     return compile_api_call(node, parent, std::move(info), scope);
+  }
+
+  // The built-in kinds a domain's node stands for (domain::CustomNode), as nodes of their own:
+  // the first stage in the node's place, each next one its only child, the last with the
+  // node's children. Every stage keeps the node's location and is labelled by its name; the
+  // node's pre/post attributes (`_skipIf`, ...) go to the first stage.
+  const tree::Node& expand_custom_node(const tree::Node& node, const domain::CustomNode& custom) {
+    for (const auto& port : node.ports) {
+      if (port.name.starts_with('_') || custom.find_port(port.name)) continue;
+      std::vector<std::string> names;
+      for (const auto& p : custom.ports)
+        names.push_back(p.name);
+      throw InputError(port.where.known() ? port.where : node.where,
+                       fmt::format("`{}` has no port `{}`{}", custom.name, port.name,
+                                   did_you_mean(port.name, names)),
+                       fmt::format("`{}` is declared at {}", custom.name, to_string(custom.where)));
+    }
+    const auto value_of = [&](const std::string& value) -> std::optional<std::string> {
+      if (value.size() < 2 || value[0] != '$') return value;
+      const std::string own = value.substr(1);
+      if (const tree::Port* p = node.find_port(own)) return p->value;
+      if (const domain::NodePort* p = custom.find_port(own); p && p->has_default)
+        return p->default_value;
+      return std::nullopt;  // the stage's own default applies
+    };
+    tree::Node inner;
+    for (std::size_t i = custom.stages.size(); i-- > 0;) {
+      const domain::NodeStage& stage = custom.stages[i];
+      tree::Node stage_node;
+      stage_node.tag = stage_node.type = stage.kind;
+      const std::string& shown = node.name.empty() ? custom.name : node.name;
+      stage_node.name = i == 0 ? shown : fmt::format("{} ({})", shown, stage.kind);
+      stage_node.where = node.where;
+      stage_node.code_where = node.code_where;
+      for (const auto& [port, value] : stage.ports)
+        if (auto v = value_of(value)) stage_node.ports.push_back({port, *v, node.where});
+      if (i + 1 == custom.stages.size())
+        stage_node.children = node.children;
+      else
+        stage_node.children.push_back(std::move(inner));
+      if (i == 0)
+        for (const auto& port : node.ports)
+          if (port.name.starts_with('_')) stage_node.ports.push_back(port);
+      inner = std::move(stage_node);
+    }
+    expanded_.push_back(std::move(inner));
+    return expanded_.back();
   }
 
   void check_child_count(const tree::Node& node, const NodeKind& kind) {
@@ -611,6 +662,7 @@ class Compiler {
   std::vector<Scope*> scopes_;
   std::vector<std::unique_ptr<Scope>> owned_scopes_;
   std::vector<std::string> tree_stack_;
+  std::deque<tree::Node> expanded_;  // custom nodes' stages (stable addresses)
   std::unordered_map<std::string, int32_t> value_index_;
   int subtree_instances_ = 0;
 };
@@ -653,9 +705,56 @@ void check_api_names_against_node_kinds(const domain::Domain& domain,
       check(p.name, "predicate", p.where);
 }
 
+void check_custom_nodes(const domain::Domain& domain, const NodeKindRegistry& registry) {
+  for (const auto& custom : domain.nodes) {
+    if (const NodeKind* builtin = registry.find(custom.name))
+      throw InputError(custom.where,
+                       fmt::format("node `{}` is a built-in {} node; a domain declares only the "
+                                   "application's own nodes",
+                                   custom.name, to_string(builtin->category)),
+                       "remove the declaration, or give the node another name");
+    for (std::size_t i = 0; i < custom.stages.size(); ++i) {
+      const domain::NodeStage& stage = custom.stages[i];
+      const SourceLocation& where = stage.where.known() ? stage.where : custom.where;
+      const NodeKind* kind = registry.find_simulated(stage.kind);
+      if (kind == nullptr || stage.kind.starts_with('@') ||
+          kind->category == NodeCategory::subtree) {
+        std::vector<std::string> names;
+        for (const auto& k : registry.kinds())
+          if (k->simulated() && !is_leaf(k->category) && k->category != NodeCategory::subtree)
+            names.push_back(k->name);
+        throw InputError(where,
+                         fmt::format("`{}` in node `{}` is not a control or decorator the "
+                                     "simulator implements{}",
+                                     stage.kind, custom.name, did_you_mean(stage.kind, names)),
+                         "`btcheck api --nodes` lists them");
+      }
+      const bool last = i + 1 == custom.stages.size();
+      if (is_leaf(kind->category) || (!last && kind->category != NodeCategory::decorator))
+        throw InputError(
+            where,
+            fmt::format("`{}` in node `{}` is a {}: {}", stage.kind, custom.name,
+                        to_string(kind->category),
+                        last ? "a node's last kind must be a control or decorator, which takes "
+                               "the node's children"
+                             : "every kind but the last must be a decorator, which takes the "
+                               "next one as its child"));
+      for (const auto& [port, value] : stage.ports) {
+        if (kind->find_port(port)) continue;
+        std::vector<std::string> names;
+        for (const auto& p : kind->ports)
+          names.push_back(p.name);
+        throw InputError(where, fmt::format("`{}` has no port `{}` (in node `{}`){}", stage.kind,
+                                            port, custom.name, did_you_mean(port, names)));
+      }
+    }
+  }
+}
+
 CompiledTree compile_tree(const tree::TreeDocument& document, GroundProblem& problem,
                           const NodeKindRegistry& registry, const CompileOptions& options) {
   check_api_names_against_node_kinds(problem.domain(), registry);
+  check_custom_nodes(problem.domain(), registry);
   Compiler compiler(document, problem, registry, options);
   return compiler.run();
 }

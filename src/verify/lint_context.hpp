@@ -52,6 +52,7 @@ class TreeLintContext {
   const VerifyOptions& options_;
   std::vector<Diagnostic>& findings_;
   std::map<std::string, const tree::NodeModel*, std::less<>> models_;
+  std::vector<tree::NodeModel> domain_models_;  // the domain's own nodes (domain::CustomNode)
   std::vector<std::string> known_types_;
 };
 

@@ -203,6 +203,7 @@ class NodeChecks {
     }
     check_category(node, r);
     check_children(node, r);
+    check_draft(node, r);
     if (r.builtin)
       check_builtin_ports(node, *r.builtin);
     else if (is_leaf_api)
@@ -402,6 +403,27 @@ class NodeChecks {
                            ticked(node.subtree_id), ticked(port.name), to_string(model->where)),
                fmt::format("add {}=\"{{{}}}\" (or a value), or _autoremap=\"true\"", port.name,
                            port.name));
+  }
+
+  // BT042: the node's domain entry is a skeleton `btcheck init` wrote (`"draft": true`).
+  void check_draft(const Node& node, const ResolvedNode& r) {
+    const domain::Domain* d = c_.options().domain;
+    if (d == nullptr || r.builtin) return;
+    const domain::CustomNode* custom = d->find_node(node.type);
+    const bool draft = (r.action && r.action->draft) || (r.condition && r.condition->draft) ||
+                       (custom && custom->draft);
+    if (!draft) return;
+    const SourceLocation& entry = r.action      ? r.action->where
+                                  : r.condition ? r.condition->where
+                                                : custom->where;
+    const char* missing = r.action      ? "its precondition, effect and failure outcomes"
+                          : r.condition ? "the formula it tests"
+                                        : "the built-in kinds it behaves as";
+    c_.add(rules::draft_annotation, node.where,
+           fmt::format("{} is a draft in the domain ({}): {} are not filled in yet, so the "
+                       "simulation says nothing about what the real node does",
+                       ticked(node.type), to_string(entry), missing),
+           "fill them in, then remove `\"draft\": true` from the entry");
   }
 
   void check_model_ports(const Node& node, const tree::NodeModel& model) {

@@ -393,4 +393,17 @@ inline constexpr Rule literal_into_untyped_entry{
     .severity = Severity::warning,
     .docs = kRulesPage};
 
+inline constexpr Rule draft_annotation{
+    .code = "BT042",
+    .name = "Draft annotation",
+    .summary =
+        "The node's entry in the domain is a skeleton that `btcheck init` wrote (`\"draft\": "
+        "true`): its effect, formula or behaviour is a placeholder, so what the simulator says "
+        "about the node is not yet about the real one.",
+    .fix =
+        "Fill in the entry (precondition, effect and failure outcomes; a condition's "
+        "formula; a node's `as`), then remove its `draft` key.",
+    .severity = Severity::warning,
+    .docs = kRulesPage};
+
 }  // namespace btcheck::verify::rules

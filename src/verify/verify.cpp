@@ -13,12 +13,44 @@
 #include "verify/lint_context.hpp"
 
 namespace btcheck::verify {
+
+std::vector<tree::NodeModel> models_of_custom_nodes(const domain::Domain& domain) {
+  std::vector<tree::NodeModel> out;
+  for (const domain::CustomNode& custom : domain.nodes) {
+    if (custom.stages.empty()) continue;
+    const sim::NodeKind* last = sim::builtin_node_kinds().find(custom.stages.back().kind);
+    tree::NodeModel model;
+    model.id = custom.name;
+    model.where = custom.where;
+    const bool control = last && last->category == sim::NodeCategory::control;
+    model.category = control ? "Control" : "Decorator";
+    if (control) {
+      model.min_children = last->min_children;
+      model.max_children = last->max_children;
+    }
+    for (const domain::NodePort& port : custom.ports) {
+      tree::PortModel p;
+      p.name = port.name;
+      p.direction = "input";
+      p.default_value = port.default_value;
+      p.has_default = port.has_default;
+      p.description = port.description;
+      model.ports.push_back(std::move(p));
+    }
+    out.push_back(std::move(model));
+  }
+  return out;
+}
+
 namespace detail {
 
 TreeLintContext::TreeLintContext(const tree::TreeDocument& document, const VerifyOptions& options,
                                  std::vector<Diagnostic>& findings)
     : document_(document), options_(options), findings_(findings) {
-  // The file's own models win over --model ones of the same ID.
+  // The file's own models win over --model ones of the same ID, and those over the domain's.
+  if (options.domain) domain_models_ = models_of_custom_nodes(*options.domain);
+  for (const tree::NodeModel& model : domain_models_)
+    models_[model.id] = &model;
   for (const tree::NodeModel& model : options.models)
     models_[model.id] = &model;
   for (const tree::NodeModel& model : document.models)

@@ -29,5 +29,6 @@ Command add_check_command(CLI::App& app);
 Command add_plan_command(CLI::App& app);
 Command add_generate_command(CLI::App& app);
 Command add_loop_command(CLI::App& app);
+Command add_init_command(CLI::App& app);
 
 }  // namespace btcheck::cli

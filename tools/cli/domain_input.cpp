@@ -1,6 +1,10 @@
 #include "cli/domain_input.hpp"
 #include "btcheck/domain/load.hpp"
 
+#include <fmt/format.h>
+#include <string>
+#include <vector>
+
 namespace btcheck::cli {
 
 void add_domain_options(CLI::App& command, domain::DomainOptions& options) {
@@ -20,6 +24,26 @@ void print_domain_warnings(const domain::Domain& domain, std::ostream& out) {
         << "\n";
     if (!notice.help.empty()) out << "  help: " << notice.help << "\n";
   }
+  // Entries `btcheck init` wrote and nobody has filled in yet (lint --domain: BT042).
+  std::vector<std::string> drafts;
+  for (const auto& c : domain.conditions)
+    if (c.draft) drafts.push_back(c.name);
+  for (const auto& a : domain.actions)
+    if (a.draft) drafts.push_back(a.name);
+  for (const auto& n : domain.nodes)
+    if (n.draft) drafts.push_back(n.name);
+  if (drafts.empty()) return;
+  constexpr std::size_t kShown = 5;
+  const std::size_t n = drafts.size();
+  if (n > kShown) {
+    drafts.resize(kShown);
+    drafts.push_back(fmt::format("and {} more", n - kShown));
+  }
+  out << fmt::format(
+      "{}: note: {} {} that `btcheck init` wrote ({}): what btcheck says "
+      "about {} is not yet about the real node{}\n",
+      domain.source_file, n, n == 1 ? "entry is a draft" : "entries are drafts",
+      fmt::join(drafts, ", "), n == 1 ? "it" : "them", n == 1 ? "" : "s");
 }
 
 }  // namespace btcheck::cli

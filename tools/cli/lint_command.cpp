@@ -229,6 +229,7 @@ LintContext load_context(const LintArgs& args) {
   }
   if (context.domain) {
     sim::check_api_names_against_node_kinds(*context.domain, sim::NodeKindRegistry::builtin());
+    sim::check_custom_nodes(*context.domain, sim::builtin_node_kinds());
     context.tree_options.domain = &*context.domain;
   }
   for (const std::string& model : args.models) {

@@ -153,6 +153,9 @@ struct Condition {
   // docs/besim-import.md): its `formula` is then meaningless, and the simulator refuses it.
   bool annotated = true;
   std::vector<FreePort> ports = {};  // ports that are not task objects
+  // A skeleton entry `btcheck init` wrote (JSON `"draft": true`): it simulates, but says
+  // nothing yet about the real node; `api` lists it and `lint --domain` warns (BT041).
+  bool draft = false;
 };
 
 // A call of an action inside another action's recovery or decomposition, e.g.
@@ -183,6 +186,36 @@ struct Action {
   // Run only inside a recovery or decomposition: the planner does not use it.
   bool primitive = false;
   std::vector<FreePort> ports = {};  // ports that are not task objects
+  bool draft = false;                // see Condition::draft
+};
+
+// A control or decorator node of the application that a domain declares (JSON `nodes`): it
+// behaves as a chain of built-in kinds, outermost first, each a decorator except the last,
+// which is a control or decorator and takes the node's children. A chain of one is an alias
+// (`PipelineSequence` under another name). Each stage's port values are literals, or `$port`
+// for the declared node's own port as the tree writes it (docs/domain-format.md "node"). The
+// simulator checks the kinds against its manifest, since this module does not know it.
+struct NodeStage {
+  std::string kind;
+  std::vector<std::pair<std::string, std::string>> ports;  // the kind's port, its value
+  SourceLocation where;
+};
+struct NodePort {
+  std::string name;
+  std::string default_value;
+  bool has_default = false;
+  std::string description;
+  SourceLocation where;
+};
+struct CustomNode {
+  std::string name;
+  std::string description;
+  std::vector<NodePort> ports;
+  std::vector<NodeStage> stages;
+  SourceLocation where;
+  bool draft = false;  // see Condition::draft
+
+  const NodePort* find_port(std::string_view port_name) const;
 };
 
 // Something the environment may do between two ticks when its guard holds, at most
@@ -221,6 +254,7 @@ struct Domain {
   std::vector<Action> actions;
   std::vector<ExogenousEvent> events;
   std::vector<Query> queries;
+  std::vector<CustomNode> nodes;
   std::string source_file;
   std::vector<std::string> also_read;  // other files it was built from (an annotated BeSim task)
   // PDDL: every predicate is also usable as a condition testing that atom (the binding rule).
@@ -235,6 +269,7 @@ struct Domain {
   const Condition* find_condition(const std::string& name) const;
   const Action* find_action(const std::string& name) const;
   const Query* find_query(const std::string& name) const;
+  const CustomNode* find_node(std::string_view name) const;
   const TypeDecl* find_type(const std::string& name) const;
   // True when `type` is `ancestor` or derives from it ("object" is everyone's ancestor).
   bool is_subtype(const std::string& type, const std::string& ancestor) const;

@@ -108,6 +108,12 @@ CompiledTree compile_tree(const tree::TreeDocument& document, GroundProblem& pro
 void check_api_names_against_node_kinds(const domain::Domain& domain,
                                         const NodeKindRegistry& registry);
 
+// Throws InputError at the declaration when a control or decorator node that `domain`
+// declares (domain::CustomNode) is named like a built-in kind, or its stages name kinds the
+// simulator does not implement, put a control or leaf where a decorator must be, or set ports
+// the kinds do not have. compile_tree checks it; lint calls it for domains alone.
+void check_custom_nodes(const domain::Domain& domain, const NodeKindRegistry& registry);
+
 // What a node kind's configure() sees while its node is compiled.
 class ConfigureContext {
  public:

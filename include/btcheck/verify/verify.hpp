@@ -62,6 +62,10 @@ struct NodeModelFile {
   std::vector<std::string> blackboard;
 };
 NodeModelFile load_node_model_file(const std::string& path);
+
+// The control and decorator nodes a domain declares (domain::CustomNode), as node models: the
+// category and child counts of the kind that takes their children, and their own ports.
+std::vector<tree::NodeModel> models_of_custom_nodes(const domain::Domain& domain);
 std::vector<tree::NodeModel> load_node_models(const std::string& path);
 
 }  // namespace btcheck::verify
