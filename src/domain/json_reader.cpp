@@ -194,7 +194,7 @@ class DomainReader {
                                    const std::vector<Parameter>& parameters) const {
     std::vector<FreePort> out;
     for (const auto& node : w_.optional_array(owner, "ports")) {
-      const auto obj = w_.object(node, "a port", {"name", "direction", "description"});
+      const auto obj = w_.object(node, "a port", {"name", "direction", "description", "writes"});
       FreePort p;
       p.name = w_.name(obj, "a port");
       p.where = w_.at(*obj.get("name"));
@@ -203,6 +203,26 @@ class DomainReader {
       if (p.direction != "input" && p.direction != "output" && p.direction != "inout")
         w_.fail(*obj.get("direction"),
                 "a port's `direction` is `input`, `output` or `inout`, got `" + p.direction + "`");
+      if (const auto writes = obj.get("writes")) {
+        p.writes_at = w_.at(*writes);
+        if (p.direction == "input")
+          w_.fail(*writes,
+                  "port `" + p.name + "` is an input; only an `output` or `inout` port " +
+                      "writes values",
+                  "add \"direction\": \"output\"");
+        if (writes->value->is_array()) {
+          for (const auto& value : w_.array(*writes))
+            p.writes.push_back(port_text(value));
+          if (p.writes.empty())
+            w_.fail(*writes, "`writes` needs at least one value (leave it out to write nothing)");
+        } else {
+          p.writes.push_back(port_text(*writes));
+        }
+        for (std::size_t i = 1; i < p.writes.size(); ++i)
+          for (std::size_t j = 0; j < i; ++j)
+            if (p.writes[i] == p.writes[j])
+              w_.fail(*writes, "`writes` lists `" + p.writes[i] + "` twice");
+      }
       for (const auto& q : parameters)
         if (q.name == p.name)
           w_.fail(*obj.get("name"), "port `" + p.name + "` is also a parameter");

@@ -606,12 +606,45 @@ class Compiler {
       out_.dynamic_calls.push_back(std::move(call));
     }
     if (!node.code_text.empty()) info.label = node.code_text;  // as the code wrote the call
+    if (is_action) bound.output_writes = output_writes_of(node, *free_ports, scope);
     const int32_t index = new_node(kind, parent, std::move(info));
     // The leaf's parameters and memory are the kind's to lay out (leaves.cpp).
     Configurator ctx(*this, node, *kind, index, scope, bound);
     kind->configure(ctx);
     finish_children(index, {});
     return index;
+  }
+
+  // The output ports of an action that declare `writes` and that the tree gives a `{key}` (a
+  // literal there is BT038's business, and writes nothing in BehaviorTree.CPP either).
+  static constexpr std::size_t kMaxWriteCombinations = 4096;
+  int32_t output_writes_of(const tree::Node& node, const std::vector<domain::FreePort>& ports,
+                           Scope& scope) {
+    std::vector<OutputWrite> writes;
+    for (const domain::FreePort& port : ports) {
+      if (port.writes.empty()) continue;
+      const tree::Port* written = node.find_port(port.name);
+      if (!written) continue;
+      const std::string key = ConfigureContext::blackboard_key(written->value);
+      if (key.empty()) continue;
+      OutputWrite write;
+      write.slot = slot_in(scope, key);
+      for (const std::string& value : port.writes)
+        write.values.push_back(intern_value(value));
+      writes.push_back(std::move(write));
+    }
+    if (writes.empty()) return -1;
+    std::size_t combinations = 1;
+    for (const OutputWrite& w : writes) {
+      combinations *= w.values.size();
+      if (combinations > kMaxWriteCombinations)
+        throw InputError(node.where,
+                         fmt::format("`{}` writes more than {} combinations of values into its "
+                                     "output ports; the environment would choose among all",
+                                     node.type, kMaxWriteCombinations));
+    }
+    out_.output_writes.push_back(std::move(writes));
+    return static_cast<int32_t>(out_.output_writes.size() - 1);
   }
 
   // An API known only by name and description (a BeSimulator task's node) has nothing to

@@ -80,9 +80,39 @@ Step condition_tick(NodeContext& ctx) {
   return Step::finish(Status::failure);
 }
 
+// The output writes of an action node (params[4], CompiledTree::output_writes), or null.
+const std::vector<OutputWrite>* writes_of(NodeContext& ctx) {
+  const int32_t index = ctx.params()[4];
+  return index < 0 ? nullptr : &ctx.engine().tree().output_writes[index];
+}
+
+// How many ways the environment can fill the action's output ports: the product of the ports'
+// value counts (1 when it writes nothing or one value each).
+int32_t write_combinations(const std::vector<OutputWrite>* writes) {
+  int32_t n = 1;
+  if (writes)
+    for (const OutputWrite& w : *writes)
+      n *= static_cast<int32_t>(w.values.size());
+  return n;
+}
+
+// Writes combination `combination` (mixed radix over the ports, first port fastest).
+void apply_writes(NodeContext& ctx, const std::vector<OutputWrite>* writes, int32_t combination) {
+  if (!writes) return;
+  int32_t* bb = ctx.engine().blackboard();
+  for (const OutputWrite& w : *writes) {
+    const auto n = static_cast<int32_t>(w.values.size());
+    bb[w.slot] = w.values[combination % n];
+    combination /= n;
+  }
+}
+
 // Action memory: slot 0 counts down the remaining duration (a timer); slot 1 is the ground
 // action started (+1), fixed when it started even if the blackboard changes meanwhile, and
 // also set while the environment chooses its outcome.
+//
+// The environment's options when the action finishes: 0 .. W-1 succeed, writing the W
+// combinations of output values; W + k - 1 is failure outcome k (k >= 1).
 Step action_tick(NodeContext& ctx) {
   Engine& engine = ctx.engine();
   int32_t* mem = ctx.slots();
@@ -124,21 +154,28 @@ Step action_tick(NodeContext& ctx) {
   if (!engine.effects_decidable(action.effects, &unknown)) return split_on(ctx, unknown);
   for (const auto& outcome : action.failure_outcomes)
     if (!engine.effects_decidable(outcome.effects, &unknown)) return split_on(ctx, unknown);
-  int32_t choice = 0;
+  const std::vector<OutputWrite>* writes = writes_of(ctx);
+  const int32_t successes = write_combinations(writes);
+  int32_t choice = 0;   // 0: success; k >= 1: failure outcome k
+  int32_t written = 0;  // the combination of output values a success writes
   // Outcomes whose `when` is false now leave the environment nothing to choose (a choice
   // between identical successes would only multiply the runs).
-  bool choosable = false;
+  bool choosable = successes > 1;
   for (const auto& outcome : action.failure_outcomes)
     if (outcome.when < 0 || engine.evaluate(outcome.when, &unknown) != Truth::false_) {
       choosable = true;
       break;
     }
   if (choosable) {
-    choice = engine.take_pending_choice();
-    if (choice < 0) {
+    const int32_t option = engine.take_pending_choice();
+    if (option < 0) {
       mem[1] = g + 1;  // so that reports can name the action the environment decides for
-      return Step::choose(1 + static_cast<int32_t>(action.failure_outcomes.size()));
+      return Step::choose(successes + static_cast<int32_t>(action.failure_outcomes.size()));
     }
+    if (option < successes)
+      written = option;
+    else
+      choice = option - successes + 1;
   }
   // An outcome whose `when` does not hold is not the environment's to choose: the action
   // succeeds, as with choice 0.
@@ -147,7 +184,7 @@ Step action_tick(NodeContext& ctx) {
     if (when >= 0) {
       switch (engine.evaluate(when, &unknown)) {
         case Truth::unknown:
-          engine.set_pending_choice(choice);  // taken again after the split
+          engine.set_pending_choice(successes + choice - 1);  // taken again after the split
           return split_on(ctx, unknown);
         case Truth::false_:
           choice = 0;
@@ -164,6 +201,7 @@ Step action_tick(NodeContext& ctx) {
       engine.apply_edits(action.edits);
     else
       engine.apply_effects(ctx.node(), action.effects);
+    apply_writes(ctx, writes, written);
     return Step::finish(Status::success);
   }
   const GroundOutcome& outcome = action.failure_outcomes[choice - 1];
@@ -178,19 +216,32 @@ Step action_tick(NodeContext& ctx) {
 
 // The outcome the environment chooses for an action at a Step::choose (slot 1 names it).
 std::string describe_action_outcome(NodeContext& ctx, int32_t option) {
-  const std::string& label = ctx.engine().tree().info[ctx.node()].label;
+  const CompiledTree& tree = ctx.engine().tree();
+  const std::string& label = tree.info[ctx.node()].label;
   const GroundAction& action = ctx.engine().problem().actions()[ctx.slots()[1] - 1];
-  if (option == 0) return fmt::format("`{}` succeeds", label);
-  return fmt::format("`{}` fails with outcome `{}`", label,
-                     action.failure_outcomes[option - 1].name);
+  const std::vector<OutputWrite>* writes = writes_of(ctx);
+  const int32_t successes = write_combinations(writes);
+  if (option >= successes)
+    return fmt::format("`{}` fails with outcome `{}`", label,
+                       action.failure_outcomes[option - successes].name);
+  if (!writes) return fmt::format("`{}` succeeds", label);
+  std::vector<std::string> values;
+  for (const OutputWrite& w : *writes) {
+    const auto n = static_cast<int32_t>(w.values.size());
+    const std::string& name = tree.blackboard_names[w.slot];
+    values.push_back(fmt::format("`{}` = `{}`", name.substr(name.find(':') + 1),
+                                 tree.values[w.values[option % n]]));
+    option /= n;
+  }
+  return fmt::format("`{}` succeeds, writing {}", label, fmt::join(values, ", "));
 }
 
 // Domain leaves get the call the compiler bound them to (see the parameters above).
 void configure_action(ConfigureContext& ctx) {
   const ConfigureContext::BoundCall call = ctx.bound_call();
-  ctx.set_params({call.ground, call.dynamic_call, -1, 0});
+  ctx.set_params({call.ground, call.dynamic_call, -1, 0, call.output_writes});
   ctx.declare_slots(2, {0});  // slot 0 counts down the duration
-  if (call.ground < 0) return;
+  if (call.ground < 0 || call.output_writes >= 0) return;
   // An action bound statically that takes no time, cannot fail by the environment's choice and
   // has no conditional effect is, for action_tick, its precondition's test and its effects.
   const GroundAction& action = ctx.problem().actions()[call.ground];

@@ -35,6 +35,12 @@ struct FreePort {
   std::string direction;  // "input", "output" or "inout"
   std::string description;
   SourceLocation where;
+  // An output port's values (JSON `writes`): what the action writes into the `{key}` the tree
+  // gives the port when it succeeds. One value is written as is; with several, the
+  // environment chooses (a detector that may find the cup or the mug). Literals: a value that
+  // names a task object is that object for the calls that read the entry. Empty: not written.
+  std::vector<std::string> writes;
+  SourceLocation writes_at;
 };
 
 struct ObjectDecl {

@@ -73,6 +73,13 @@ struct DynamicCall {
   std::map<std::vector<int>, int> ground;  // object ids -> ground action / condition
 };
 
+// What an action writes into the blackboard when it succeeds (domain::FreePort::writes): per
+// written port, the entry's slot and the value ids the environment chooses among.
+struct OutputWrite {
+  int32_t slot = -1;
+  std::vector<int32_t> values;
+};
+
 struct CompiledTree {
   std::vector<CompiledNode> nodes;
   std::vector<int32_t> child_nodes;
@@ -90,6 +97,7 @@ struct CompiledTree {
   std::vector<std::string> values;
   std::vector<int32_t> value_object;
   std::vector<DynamicCall> dynamic_calls;
+  std::vector<std::vector<OutputWrite>> output_writes;  // per action node that writes
 
   int tick_period_ms = 100;
   const GroundProblem* problem = nullptr;
@@ -131,6 +139,7 @@ class ConfigureContext {
   struct BoundCall {
     int32_t ground = -1;
     int32_t dynamic_call = -1;
+    int32_t output_writes = -1;  // index into CompiledTree::output_writes, or -1
   };
   virtual BoundCall bound_call() const = 0;
   // Blackboard slot of `key` in this node's scope (created on first use).
