@@ -67,6 +67,11 @@ set(BTCHECK_THIRD_PARTY_verify fmt::fmt Boost::headers tinyxml2::tinyxml2)
 set(BTCHECK_THIRD_PARTY_codebt fmt::fmt nlohmann_json::nlohmann_json)
 set(BTCHECK_PRIVATE_THIRD_PARTY_codebt btcheck_python_headers)
 set(BTCHECK_THIRD_PARTY_report fmt::fmt nlohmann_json::nlohmann_json tinyxml2::tinyxml2)
+# Graphviz (Debian's libgraphviz-dev) draws the pictures, in report only (docs/pictures.md):
+# no engine module links it.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GRAPHVIZ REQUIRED IMPORTED_TARGET libgvc libcgraph)
+set(BTCHECK_PRIVATE_THIRD_PARTY_report PkgConfig::GRAPHVIZ)
 set(BTCHECK_THIRD_PARTY_check nlohmann_json::nlohmann_json)
 set(BTCHECK_THIRD_PARTY_score fmt::fmt nlohmann_json::nlohmann_json Threads::Threads)
 
@@ -164,6 +169,15 @@ if(BTCHECK_BUILD_TESTS)
   endforeach()
   set_tests_properties(layering_upward_include PROPERTIES
                        PASS_REGULAR_EXPRESSION "btcheck/sim/simulate.hpp: No such file or directory")
+  # The pictures in a real browser (tests/browser/check_pages.py, docs/pictures.md): headless
+  # Chromium loads `score --html` and `simulate --svg` over the DevTools protocol and fails on
+  # any console error or failed request. Without chromium the script exits 77 and ctest lists
+  # the test as skipped, never as passed.
+  find_program(BTCHECK_PYTHON3 python3 REQUIRED)
+  add_test(NAME browser_pictures
+           COMMAND ${BTCHECK_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/tests/browser/check_pages.py
+                   $<TARGET_FILE:btcheck> ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(browser_pictures PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60)
 endif()
 
 if(BTCHECK_BUILD_BENCH)

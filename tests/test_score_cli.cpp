@@ -531,7 +531,15 @@ TEST(CliScore, OutputsThatAreInputsAreRefused) {
   EXPECT_EQ(run.err, scratch.path("./out.jsonl") + ": error: --summary-out `" +
                          scratch.path("./out.jsonl") + "` is the same file as `" + out +
                          "`, which --output writes: one would overwrite the other\n"
-                         "  help: give the summary and the records different files\n");
+                         "  help: give each output its own file\n");
+  EXPECT_FALSE(fs::exists(out));
+  // Nor is the HTML report (docs/pictures.md).
+  run = run_cli({"score", dataset, "-o", out, "--html", scratch.path("./out.jsonl")});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_EQ(run.err, scratch.path("./out.jsonl") + ": error: --html `" +
+                         scratch.path("./out.jsonl") + "` is the same file as `" + out +
+                         "`, which --output writes: one would overwrite the other\n"
+                         "  help: give each output its own file\n");
   EXPECT_FALSE(fs::exists(out));
 }
 

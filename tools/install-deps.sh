@@ -1,12 +1,14 @@
 #!/usr/bin/env bash
 # Installs btcheck's build and test dependencies from Debian's packages (Debian 12). clang and
 # libclang-rt-14-dev (libFuzzer and the sanitizer runtimes; only recommended by clang) build the
-# fuzz targets (tools/fuzz-smoke.sh).
+# fuzz targets (tools/fuzz-smoke.sh). libgraphviz-dev draws the pictures (libgvc, in-process),
+# graphviz is `dot` for DOT files, chromium runs the browser test (docs/pictures.md).
 set -euo pipefail
 packages=(build-essential cmake clang-format git nlohmann-json3-dev libtinyxml2-dev libcli11-dev libfmt-dev libcpptoml-dev
           libboost-graph-dev googletest libgtest-dev libbenchmark-dev librapidcheck-dev
           libpython3.11-dev
-          clang libclang-rt-14-dev)
+          clang libclang-rt-14-dev
+          graphviz libgraphviz-dev chromium)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -17,6 +17,7 @@
 #include "btcheck/codebt/lint.hpp"
 #include "btcheck/diagnostics/answer_format.hpp"
 #include "btcheck/domain/load.hpp"
+#include "btcheck/report/tree_picture.hpp"
 #include "btcheck/score/score.hpp"
 
 namespace btcheck::score {
@@ -287,6 +288,11 @@ void score_readable(const Row& row, const ScoreOptions& options, TaskCache& cach
   result.initial_states = simulated.initial_states;
   for (const sim::Counterexample& cx : simulated.counterexamples)
     result.reasons.push_back(cx.reason);
+  if (options.pictures) {
+    report::PictureOptions picture;
+    picture.title = row.id;
+    result.picture_dot = report::simulation_dot(checked.simulation->compiled, simulated, picture);
+  }
 }
 
 }  // namespace

@@ -9,8 +9,17 @@
 #include <fmt/format.h>
 
 #include "btcheck/score/score.hpp"
+#include "score/summary_tables.hpp"
 
 namespace btcheck::score {
+
+using summary_tables::accuracy_text;
+using summary_tables::confusion_table;
+using summary_tables::group_table;
+using summary_tables::headline;
+using summary_tables::percent;
+using summary_tables::Table;
+
 namespace {
 
 using Json = nlohmann::ordered_json;
@@ -50,20 +59,6 @@ std::optional<RowVerdict> expected_verdict(const Json& record) {
   if (verdict == expected->end() || !verdict->is_string()) return std::nullopt;
   return row_verdict_from_string(verdict->get<std::string>());
 }
-
-std::string percent(uint64_t part, uint64_t whole) {
-  return whole == 0 ? std::string("-")
-                    : fmt::format("{:.1f}%",
-                                  100.0 * static_cast<double>(part) / static_cast<double>(whole));
-}
-
-// A table of text cells: the first `label_columns` columns are labels (left-aligned), the
-// others numbers (right-aligned).
-struct Table {
-  std::vector<std::string> header;
-  std::vector<std::vector<std::string>> rows;
-  std::size_t label_columns = 1;
-};
 
 std::string render_aligned(const Table& table, std::string_view indent) {
   std::vector<std::size_t> widths(table.header.size(), 0);
@@ -133,6 +128,56 @@ std::vector<std::string> count_cells(const VerdictCounts& counts) {
   return cells;
 }
 
+Json counts_json(const VerdictCounts& counts) {
+  Json by_verdict = Json::object();
+  for (RowVerdict v : all_row_verdicts())
+    by_verdict[std::string(to_string(v))] = counts.by_verdict[index_of(v)];
+  const std::optional<double> quality = counts.mean_quality();
+  return Json{{"rows", counts.rows},
+              {"counts", by_verdict},
+              {"pass_rate", counts.pass_rate()},
+              {"mean_quality", quality ? Json(*quality) : Json(nullptr)}};
+}
+
+// The meta fields the rows have, for a group-by field none has; a few, not thousands.
+std::string meta_fields_help(const std::vector<std::string>& fields) {
+  if (fields.empty()) return "the rows have no `meta`";
+  constexpr std::size_t kShown = 12;
+  std::string help = "the rows' meta fields: ";
+  for (std::size_t i = 0; i < std::min(fields.size(), kShown); ++i)
+    help += (i == 0 ? "" : ", ") + fields[i];
+  if (fields.size() > kShown) help += fmt::format(" and {} more", fields.size() - kShown);
+  return help;
+}
+
+// A record's quality total, when it has one.
+std::optional<double> quality_of(const Json& record) {
+  const auto quality = record.find("quality");
+  if (quality == record.end() || !quality->is_object()) return std::nullopt;
+  const auto total = quality->find("total");
+  if (total == quality->end() || !total->is_number()) return std::nullopt;
+  return total->get<double>();
+}
+
+void add(VerdictCounts& counts, RowVerdict verdict, std::optional<double> quality) {
+  ++counts.rows;
+  ++counts.by_verdict[index_of(verdict)];
+  if (quality) {
+    ++counts.scored;
+    counts.quality_sum += *quality;
+  }
+}
+
+}  // namespace
+
+namespace summary_tables {
+
+std::string percent(uint64_t part, uint64_t whole) {
+  return whole == 0 ? std::string("-")
+                    : fmt::format("{:.1f}%",
+                                  100.0 * static_cast<double>(part) / static_cast<double>(whole));
+}
+
 Table group_table(const Summary& summary) {
   Table table;
   table.header = summary.group_by.empty() ? std::vector<std::string>{"group"} : summary.group_by;
@@ -195,47 +240,7 @@ std::string headline(const Summary& summary) {
       summary.total.by_verdict[index_of(RowVerdict::good)]);
 }
 
-Json counts_json(const VerdictCounts& counts) {
-  Json by_verdict = Json::object();
-  for (RowVerdict v : all_row_verdicts())
-    by_verdict[std::string(to_string(v))] = counts.by_verdict[index_of(v)];
-  const std::optional<double> quality = counts.mean_quality();
-  return Json{{"rows", counts.rows},
-              {"counts", by_verdict},
-              {"pass_rate", counts.pass_rate()},
-              {"mean_quality", quality ? Json(*quality) : Json(nullptr)}};
-}
-
-// The meta fields the rows have, for a group-by field none has; a few, not thousands.
-std::string meta_fields_help(const std::vector<std::string>& fields) {
-  if (fields.empty()) return "the rows have no `meta`";
-  constexpr std::size_t kShown = 12;
-  std::string help = "the rows' meta fields: ";
-  for (std::size_t i = 0; i < std::min(fields.size(), kShown); ++i)
-    help += (i == 0 ? "" : ", ") + fields[i];
-  if (fields.size() > kShown) help += fmt::format(" and {} more", fields.size() - kShown);
-  return help;
-}
-
-// A record's quality total, when it has one.
-std::optional<double> quality_of(const Json& record) {
-  const auto quality = record.find("quality");
-  if (quality == record.end() || !quality->is_object()) return std::nullopt;
-  const auto total = quality->find("total");
-  if (total == quality->end() || !total->is_number()) return std::nullopt;
-  return total->get<double>();
-}
-
-void add(VerdictCounts& counts, RowVerdict verdict, std::optional<double> quality) {
-  ++counts.rows;
-  ++counts.by_verdict[index_of(verdict)];
-  if (quality) {
-    ++counts.scored;
-    counts.quality_sum += *quality;
-  }
-}
-
-}  // namespace
+}  // namespace summary_tables
 
 std::optional<double> VerdictCounts::mean_quality() const {
   if (scored == 0) return std::nullopt;

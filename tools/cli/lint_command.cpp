@@ -25,6 +25,7 @@
 #include "btcheck/domain/load.hpp"
 #include "btcheck/report/diagnostics_report.hpp"
 #include "btcheck/report/findings_formats.hpp"
+#include "btcheck/report/tree_picture.hpp"
 #include "btcheck/sim/compiled_tree.hpp"
 #include "btcheck/tree/tree.hpp"
 #include "btcheck/verify/verify.hpp"
@@ -54,6 +55,8 @@ struct LintArgs {
   bool no_config = false;
   bool fix = false;
   std::string output;
+  std::string svg;  // --svg FILE: the tree with the findings marked on it
+  std::string dot;  // --dot FILE: the same as DOT text
   int max_depth = 32;
   std::vector<std::string> include_roots;
   std::string profile;  // "tamp": also the TP rules
@@ -417,6 +420,50 @@ bool verdict_fails(const std::vector<Diagnostic>& findings) {
   });
 }
 
+// --svg / --dot: needs exactly one tree file (checked before linting).
+void check_picture_options(const LintArgs& args, const std::vector<std::string>& files) {
+  for (const auto& [option, path] : {std::pair{"--dot", &args.dot}, {"--svg", &args.svg}}) {
+    if (path->empty()) continue;
+    if (*path == "-")
+      throw InputError({option, 0, 0}, std::string(option) + " writes a file, not standard output",
+                       std::string("give ") + option + " FILE");
+    if (files.size() != 1 || extension_of(files.front()) != ".xml")
+      throw InputError({option, 0, 0},
+                       std::string(option) + " draws one tree file (.xml); " +
+                           std::to_string(files.size()) + " file(s) given",
+                       "lint the file to draw alone; Code-BT code is drawn by `btcheck simulate "
+                       "--svg`");
+  }
+}
+
+// The tree file drawn with its findings (docs/pictures.md). A file that cannot be read as a tree
+// at all has no picture; its findings (BT001) say why.
+void write_lint_pictures(const LintArgs& args, const std::string& file, const LintRun& run,
+                         const RunInputs& inputs) {
+  if (args.dot.empty() && args.svg.empty()) return;
+  tree::ReadOptions read;
+  read.lenient = true;
+  read.include_roots = args.include_roots;
+  std::optional<tree::TreeDocument> document;
+  try {
+    document = tree::load_tree_file(file, read);
+  } catch (const InputError& error) {
+    std::cerr << "btcheck: note: no picture written: " << to_string(error.where()) << ": "
+              << error.message() << "\n";
+    return;
+  }
+  std::vector<Diagnostic> drawn;
+  for (const Diagnostic& d : run.findings)
+    if (d.begin.file.empty() || std::find(document->files.begin(), document->files.end(),
+                                          d.begin.file) != document->files.end())
+      drawn.push_back(d);
+  report::PictureOptions picture;
+  picture.title = file;
+  const std::string dot = report::findings_dot(*document, drawn, picture);
+  if (!args.dot.empty()) write_result(args.dot, dot, inputs, "--dot");
+  if (!args.svg.empty()) write_result(args.svg, report::dot_to_svg(dot), inputs, "--svg");
+}
+
 int run_lint(const LintArgs& given) {
   const LintArgs args = with_config(given);
   if (args.fail_on_verdict && args.task.empty())
@@ -447,6 +494,7 @@ int run_lint(const LintArgs& given) {
     throw InputError({args.files.front(), 0, 0},
                      "nothing to lint: every file given holds only node models",
                      "give the tree files too; model files are used as --model");
+  check_picture_options(args, files);
   const LintContext context = load_context(effective);
   LintRun run = lint_files(effective, context, files);
   // --fix: as ruff, again on the fixed files until nothing is left to fix (a fix may uncover
@@ -464,6 +512,7 @@ int run_lint(const LintArgs& given) {
     inputs.add(file);
   if (context.domain) inputs.add(*context.domain);
   if (context.task) inputs.add(*context.task);
+  write_lint_pictures(args, files.front(), run, inputs);
   write_result(args.output, rendered(args, files, run.findings, run.sources), inputs);
   const bool fails = report::exit_code_for(run.findings, severity_named(args.fail_on)) != 0 ||
                      (args.fail_on_verdict && verdict_fails(run.findings));
@@ -513,6 +562,10 @@ Command add_lint_command(CLI::App& app) {
                    "with [tool.btcheck] at or above the first file)");
   lint->add_flag("--no-config", args->no_config, "read no configuration file");
   lint->add_option("--output,-o", args->output, "write the report to this file, not stdout");
+  lint->add_option("--svg", args->svg,
+                   "draw the tree file as SVG into FILE with its findings marked on the nodes "
+                   "(docs/pictures.md)");
+  lint->add_option("--dot", args->dot, "write that picture as Graphviz DOT to FILE");
   add_include_root_option(*lint, args->include_roots);
   lint->add_option("--profile", args->profile,
                    "also check a structure: tamp, the TAMP paper's (rules TP001-TP005)")

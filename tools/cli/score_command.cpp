@@ -15,7 +15,9 @@
 
 #include "btcheck/diagnostics/diagnostics.hpp"
 #include "btcheck/diagnostics/files.hpp"
+#include "btcheck/report/tree_picture.hpp"
 #include "btcheck/score/score.hpp"
+#include "btcheck/version.hpp"
 #include "cli/cli.hpp"
 
 namespace btcheck::cli {
@@ -30,6 +32,7 @@ struct ScoreArgs {
   int jobs = 0;
   std::string summary = "text";
   std::string summary_out;
+  std::string html;  // --html FILE: the self-contained report (docs/pictures.md)
   std::vector<std::string> group_by;
   bool no_time = false;
   bool quiet = false;
@@ -39,6 +42,10 @@ struct ScoreArgs {
   uint64_t max_states = uint64_t{1} << 32;
   std::size_t memo_mb = 256;
 };
+
+// Rows drawn in the --html report, in dataset order; later rows are listed without a picture
+// (the page stays a few tens of MB at most).
+constexpr std::size_t kMaxHtmlPictures = 1000;
 
 // A one-line bar on a terminal's stderr, redrawn at most ten times a second.
 class ProgressBar {
@@ -82,6 +89,9 @@ void check_option_combinations(const ScoreArgs& args) {
   if (args.resume && (args.output.empty() || args.output == "-"))
     throw InputError({"--resume", 0, 0}, "--resume needs the output file: give -o FILE",
                      "the records already in FILE are kept and their rows skipped");
+  if (args.html == "-")
+    throw InputError({"--html", 0, 0}, "--html writes a file, not standard output",
+                     "give --html FILE");
   if (args.output == "-" && args.summary != "none" && args.summary_out.empty())
     throw InputError({"--output", 0, 0},
                      "the records (-o -) and the summary would both go to stdout",
@@ -95,6 +105,7 @@ score::ScoreOptions score_options(const ScoreArgs& args) {
   options.memo_bytes = args.memo_mb << 20;
   options.lint_trees = !args.no_lint;
   options.single_initial_state = args.single_initial_state;
+  options.pictures = !args.html.empty();
   return options;
 }
 
@@ -112,21 +123,33 @@ bool same_output(const std::string& a, const std::string& b) {
   return !ec_a && !ec_b && path_a == path_b;
 }
 
-// No output may replace an input (the dataset, a file a row reads) or the other output.
+// Refuses `path` (the file of `option`) when it is one of `others`, which `other_option` writes.
+void refuse_same_output(const std::string& path, std::string_view option,
+                        const std::vector<std::string>& others, std::string_view other_option) {
+  for (const std::string& file : others)
+    if (same_output(path, file))
+      throw InputError({path, 0, 0},
+                       fmt::format("{} `{}` is the same file as `{}`, which {} writes: one would "
+                                   "overwrite the other",
+                                   option, path, file, other_option),
+                       "give each output its own file");
+}
+
+// No output may replace an input (the dataset, a file a row reads) or another output.
 // `inputs` is sorted.
 void refuse_overwrites(const ScoreArgs& args, const score::RecordOutput& records,
                        const std::vector<std::string>& inputs) {
   for (const std::string& file : records.written_files())
     refuse_output_over_input(file, inputs, "--output");
-  if (args.summary_out.empty() || args.summary == "none") return;
+  const bool summary_file = !args.summary_out.empty() && args.summary != "none";
+  if (!args.html.empty()) {
+    refuse_output_over_input(args.html, inputs, "--html");
+    refuse_same_output(args.html, "--html", records.written_files(), "--output");
+    if (summary_file) refuse_same_output(args.html, "--html", {args.summary_out}, "--summary-out");
+  }
+  if (!summary_file) return;
   refuse_output_over_input(args.summary_out, inputs, "--summary-out");
-  for (const std::string& file : records.written_files())
-    if (same_output(args.summary_out, file))
-      throw InputError({args.summary_out, 0, 0},
-                       fmt::format("--summary-out `{}` is the same file as `{}`, which --output "
-                                   "writes: one would overwrite the other",
-                                   args.summary_out, file),
-                       "give the summary and the records different files");
+  refuse_same_output(args.summary_out, "--summary-out", records.written_files(), "--output");
 }
 
 // "`a`, `b` and 3 more": the ids a note names, a few of them.
@@ -227,10 +250,20 @@ int run_score(const ScoreArgs& args) {
                        : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   ProgressBar bar(!args.quiet && ::isatty(STDERR_FILENO) == 1);
   std::size_t emitted = 0;
+  std::vector<std::string> pictures(args.html.empty() ? 0 : dataset.rows.size());
+  std::size_t drawn = 0;
   score::score_rows(
       scorer, todo, jobs,
       [&](const score::RowResult& result) {
         const std::size_t row = todo_index[emitted++];
+        if (!result.picture_dot.empty() && drawn < kMaxHtmlPictures) {
+          try {
+            pictures[row] = report::dot_to_svg(result.picture_dot);
+            ++drawn;
+          } catch (const InputError&) {
+            // A tree too large to draw: its row is listed without a picture.
+          }
+        }
         records[row] = score::record_json(result, !args.no_time);
         lines[row] = records[row]->dump();
         output.append(lines[row]);
@@ -244,6 +277,12 @@ int run_score(const ScoreArgs& args) {
     in_order.push_back(std::move(*record));
   const score::Summary summary = score::summarize(in_order, args.group_by);
   write_summary(args, summary, inputs);
+  if (!args.html.empty())
+    write_output_file(
+        args.html,
+        score::render_summary_html(summary, in_order, pictures,
+                                   {.dataset = args.dataset, .version = std::string(kVersion)}),
+        inputs, "--html");
   return score::summary_exit_code(summary) == 0 ? kExitGood : kExitNotGood;
 }
 
@@ -264,6 +303,9 @@ Command add_score_command(CLI::App& app) {
   score->add_option("--summary", args->summary, "summary format")
       ->check(CLI::IsMember({"text", "csv", "json", "markdown", "none"}));
   score->add_option("--summary-out", args->summary_out, "write the summary to FILE, not stdout");
+  score->add_option("--html", args->html,
+                    "write one self-contained HTML report to FILE: the summary, charts and each "
+                    "row's tree picture (docs/pictures.md)");
   score
       ->add_option("--group-by", args->group_by,
                    "group the summary by fields: meta.NAME, expected, source, domain, task")

@@ -2,12 +2,15 @@
 #include <iostream>
 #include <memory>
 
+#include <fmt/format.h>
+
 #include "btcheck/check/check.hpp"
 #include "btcheck/diagnostics/answer_format.hpp"
 #include "btcheck/diagnostics/diagnostics.hpp"
 #include "btcheck/domain/domain.hpp"
 #include "btcheck/domain/load.hpp"
 #include "btcheck/report/simulation_report.hpp"
+#include "btcheck/report/tree_picture.hpp"
 #include "btcheck/sim/simulate.hpp"
 #include "btcheck/tree/tree.hpp"
 #include "cli/cli.hpp"
@@ -36,6 +39,8 @@ struct SimulateArgs {
   bool stats = false;
   bool no_coverage = false;
   bool no_hints = false;
+  std::string dot;  // --dot FILE: the picture's DOT text
+  std::string svg;  // --svg FILE: the picture drawn
   std::vector<std::string> include_roots;
   CodeInputArgs code;
   domain::DomainOptions domain_options;
@@ -47,7 +52,30 @@ check::OutputFormat output_format(const std::string& name) {
   return check::OutputFormat::text;
 }
 
+// --dot and --svg: the simulated tree coloured by coverage, the first counterexample's path
+// highlighted (docs/pictures.md). Written before the report, so that a refused picture (a
+// tree too large to draw) is an error before anything is printed.
+void write_pictures(const SimulateArgs& args, const domain::DomainAndTask& loaded,
+                    const check::CheckResult& result) {
+  report::PictureOptions picture;
+  picture.title = args.tree;
+  const std::string dot =
+      report::simulation_dot(result.simulation->compiled, result.simulation->result, picture);
+  RunInputs inputs;
+  inputs.add(args.tree);
+  inputs.add(loaded.domain);
+  inputs.add(loaded.task);
+  for (const auto& [file, text] : result.sources)
+    inputs.add(file);
+  if (!args.dot.empty()) write_result(args.dot, dot, inputs, "--dot");
+  if (!args.svg.empty()) write_result(args.svg, report::dot_to_svg(dot), inputs, "--svg");
+}
+
 int run_simulate(const SimulateArgs& args) {
+  for (const auto& [option, path] : {std::pair{"--dot", &args.dot}, {"--svg", &args.svg}})
+    if (*path == "-")
+      throw InputError({option, 0, 0}, fmt::format("{} writes a file, not standard output", option),
+                       fmt::format("give {} FILE", option));
   const domain::DomainAndTask loaded =
       domain::load_domain_and_task(args.domain, args.task, args.domain_options);
   print_domain_warnings(loaded.domain, std::cerr);
@@ -89,8 +117,12 @@ int run_simulate(const SimulateArgs& args) {
   report_options.coverage = !args.no_coverage;
   report_options.tree_file = args.tree;
   const check::OutputFormat format = output_format(args.format);
+  if (result.simulated() && (!args.dot.empty() || !args.svg.empty()))
+    write_pictures(args, loaded, result);
   std::cout << check::render(result, format, report_options);
   if (!result.simulated()) {
+    if (!args.dot.empty() || !args.svg.empty())
+      std::cerr << "btcheck: note: no picture written: the code was not simulated\n";
     // Code that breaks the rules is not simulated.
     if (format == check::OutputFormat::text)
       std::cerr << "btcheck: error: not simulated: the code has errors (see above)\n";
@@ -143,6 +175,10 @@ Command add_simulate_command(CLI::App& app) {
                      "no repair hints (the planner's steps that make a failed action's "
                      "precondition hold; docs/repair-hints.md)");
 
+  simulate->add_option("--dot", args->dot,
+                       "write the tree as Graphviz DOT to FILE, coloured by coverage with the "
+                       "counterexample's path highlighted (docs/pictures.md)");
+  simulate->add_option("--svg", args->svg, "draw that picture as SVG into FILE");
   add_include_root_option(*simulate, args->include_roots);
   add_domain_options(*simulate, args->domain_options);
   add_code_input_options(*simulate, args->code);

@@ -117,6 +117,8 @@ struct ScoreOptions {
   // The paper's conditions (DomainOptions::single_initial_state); rows' `vary` and `oneof` are
   // left out too.
   bool single_initial_state = false;
+  // Each simulated row's tree picture as DOT text (RowResult::picture_dot), for the HTML report.
+  bool pictures = false;
 };
 
 struct RowResult {
@@ -137,6 +139,9 @@ struct RowResult {
   nlohmann::ordered_json meta = nlohmann::ordered_json::object();
   std::string input_hash;  // the row's (DatasetRow::input_hash)
   double time_ms = 0;
+  // With ScoreOptions::pictures, a simulated row's tree (report::simulation_dot); else empty.
+  // Not part of the record.
+  std::string picture_dot;
 };
 
 // Sets every row's input_hash, the key --resume matches earlier records by (with the id): a
@@ -282,6 +287,21 @@ std::string render_summary_text(const Summary& summary);
 std::string render_summary_csv(const Summary& summary);
 std::string render_summary_json(const Summary& summary);
 std::string render_summary_markdown(const Summary& summary);
+
+// One self-contained HTML page (docs/pictures.md): the headline, the summary table, the pass
+// rate per group as an inline SVG bar chart, the confusion matrix as an inline SVG heat map, the
+// mismatches, one table row per record (verdict, expected, reason) linked to its tree picture,
+// and the pictures. `records` are as record_json writes them, in dataset order; `pictures[i]`
+// is record i's SVG (report::dot_to_svg of RowResult::picture_dot) or empty (no picture).
+// No script, style sheet, font or image is fetched from anywhere.
+struct HtmlReportOptions {
+  std::string dataset;  // the dataset file, as given
+  std::string version;  // btcheck's, for the page's footer
+};
+std::string render_summary_html(const Summary& summary,
+                                const std::vector<nlohmann::ordered_json>& records,
+                                const std::vector<std::string>& pictures,
+                                const HtmlReportOptions& options);
 
 // 0 when every record with an expectation matched it (or none had one), else 1.
 int summary_exit_code(const Summary& summary);
