@@ -326,3 +326,27 @@ TEST(Pictures, CliWritesSvgFiles) {
   EXPECT_NE(two.err.find("--svg draws one tree file (.xml); 2 file(s) given"), std::string::npos)
       << two.err;
 }
+
+// Graphviz orders subgraphs by their names' IDs; by default an ID is the address of the name's
+// interned copy, so clusters, and the layout, moved with the heap. The same DOT must give the
+// same bytes whatever was drawn before.
+TEST(Pictures, SameDotSameSvgWhateverWasDrawnBefore) {
+  const auto clusters = [](int count, const std::string& prefix) {
+    std::string dot = "digraph g {\n  ordering=out;\n  root;\n";
+    for (int i = 0; i < count; ++i)
+      dot += "  subgraph cluster_" + prefix + std::to_string(i) + " {\n    label=\"" + prefix +
+             std::to_string(i) + "\";\n    " + prefix + "a" + std::to_string(i) + ";\n    " +
+             prefix + "b" + std::to_string(i) + ";\n  }\n  root -> " + prefix + "a" +
+             std::to_string(i) + ";\n  " + prefix + "a" + std::to_string(i) + " -> " + prefix +
+             "b" + std::to_string(i) + ";\n";
+    return dot + "}\n";
+  };
+  const std::string dot = clusters(12, "x");
+  const std::string first = report::dot_to_svg(dot);
+  for (int round = 0; round < 6; ++round)
+    report::dot_to_svg(clusters(5 + 7 * round, std::string(1 + round * 9, 'p')));
+  EXPECT_EQ(report::dot_to_svg(dot), first);
+  // The clusters come in the order the text names them.
+  EXPECT_LT(first.find("<title>cluster_x0</title>"), first.find("<title>cluster_x1</title>"));
+  EXPECT_LT(first.find("<title>cluster_x10</title>"), first.find("<title>cluster_x11</title>"));
+}

@@ -1,6 +1,7 @@
 #include "btcheck/report/tree_picture.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <map>
 #include <mutex>
 #include <set>
@@ -478,6 +479,56 @@ std::string findings_dot(const tree::TreeDocument& document,
 
 namespace {
 
+// Graphviz's default ID discipline makes a name's ID the address of its interned copy, and
+// orders subgraphs by ID: the clusters' order, and so the layout, would then depend on the heap.
+// This discipline numbers names in the order they first appear instead (even IDs; anonymous
+// objects, edges among them, get odd ones in creation order), so that the same DOT text always
+// gives the same picture.
+struct NameIds {
+  std::map<std::string, IDTYPE, std::less<>> ids;
+  std::vector<std::string> names;  // name of ID 2 * (index + 1)
+  IDTYPE next_anonymous = 1;
+};
+
+void* open_name_ids(Agraph_t*, Agdisc_t*) {
+  return new NameIds;
+}
+
+long map_name_id(void* state, int, char* name, IDTYPE* id, int create) {
+  auto& ids = *static_cast<NameIds*>(state);
+  if (!name) {
+    *id = ids.next_anonymous;
+    ids.next_anonymous += 2;
+    return 1;
+  }
+  if (const auto found = ids.ids.find(std::string_view(name)); found != ids.ids.end()) {
+    *id = found->second;
+    return 1;
+  }
+  if (!create) return 0;
+  ids.names.emplace_back(name);
+  *id = static_cast<IDTYPE>(2 * ids.names.size());
+  ids.ids.emplace(name, *id);
+  return 1;
+}
+
+long alloc_name_id(void*, int, IDTYPE) {
+  return 0;
+}
+void free_name_id(void*, int, IDTYPE) {}
+char* print_name_id(void* state, int, IDTYPE id) {
+  auto& ids = *static_cast<NameIds*>(state);
+  if (id % 2 != 0 || id == 0 || id / 2 > ids.names.size()) return nullptr;
+  return ids.names[id / 2 - 1].data();
+}
+void close_name_ids(void* state) {
+  delete static_cast<NameIds*>(state);
+}
+void register_name_id(void*, int, void*) {}
+
+Agiddisc_t name_id_discipline = {open_name_ids, map_name_id,    alloc_name_id,   free_name_id,
+                                 print_name_id, close_name_ids, register_name_id};
+
 std::mutex graphviz_mutex;
 std::string* graphviz_messages = nullptr;  // under graphviz_mutex
 
@@ -504,7 +555,12 @@ std::string dot_to_svg(const std::string& dot) {
       text.pop_back();
     throw InputError({"<picture>", 0, 0}, what + (text.empty() ? std::string() : ": " + text));
   };
-  Agraph_t* graph = agmemread(dot.c_str());
+  Agdisc_t discipline = {&AgMemDisc, &name_id_discipline, &AgIoDisc};
+  Agraph_t* graph = nullptr;
+  if (FILE* text = fmemopen(const_cast<char*>(dot.data()), dot.size(), "r")) {
+    graph = agread(text, &discipline);
+    std::fclose(text);
+  }
   if (!graph) fail("Graphviz could not read the picture's DOT text");
   const int nodes = agnnodes(graph);
   if (nodes < 0 || static_cast<std::size_t>(nodes) > kMaxPictureNodes) {
