@@ -173,6 +173,7 @@ if(BTCHECK_BUILD_TESTS)
   # Chromium loads `score --html` and `simulate --svg` over the DevTools protocol and fails on
   # any console error or failed request. Without chromium the script exits 77 and ctest lists
   # the test as skipped, never as passed.
+  find_program(BTCHECK_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)  # Debian's, first
   find_program(BTCHECK_PYTHON3 python3 REQUIRED)
   add_test(NAME browser_pictures
            COMMAND ${BTCHECK_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/tests/browser/check_pages.py
