@@ -350,3 +350,37 @@ TEST(Pictures, SameDotSameSvgWhateverWasDrawnBefore) {
   EXPECT_LT(first.find("<title>cluster_x0</title>"), first.find("<title>cluster_x1</title>"));
   EXPECT_LT(first.find("<title>cluster_x10</title>"), first.find("<title>cluster_x11</title>"));
 }
+
+// Past 250 SubTree instances (or, in lint, trees) a picture has no clusters: Graphviz would
+// take minutes to lay them out. The SubTree nodes (the trees' roots) still name their trees.
+TEST(Pictures, ManySubTreesAreDrawnWithoutClusters) {
+  const auto subtrees = [](std::size_t count) {
+    std::string xml =
+        "<root BTCPP_format=\"4\" main_tree_to_execute=\"Main\">\n"
+        "  <BehaviorTree ID=\"Main\">\n    <Sequence>\n";
+    for (std::size_t i = 0; i < count; ++i)
+      xml += "      <SubTree ID=\"Pass\"/>\n";
+    return xml +
+           "    </Sequence>\n  </BehaviorTree>\n"
+           "  <BehaviorTree ID=\"Pass\">\n    <AlwaysSuccess/>\n  </BehaviorTree>\n</root>\n";
+  };
+  for (const std::size_t count : {report::kMaxPictureClusters, report::kMaxPictureClusters + 1}) {
+    const check::CheckResult r =
+        simulate_door(check::Candidate::tree_text(subtrees(count), "many.xml"));
+    ASSERT_TRUE(r.simulated());
+    const std::string dot = report::simulation_dot(r.simulation->compiled, r.simulation->result);
+    EXPECT_EQ(dot.find("subgraph cluster_") != std::string::npos,
+              count <= report::kMaxPictureClusters)
+        << count;
+    EXPECT_NE(dot.find("  n1 [label=\"SubTree Pass\""), std::string::npos);
+  }
+  std::string many_trees = "<root BTCPP_format=\"4\" main_tree_to_execute=\"T0\">\n";
+  for (std::size_t i = 0; i <= report::kMaxPictureClusters; ++i)
+    many_trees += "  <BehaviorTree ID=\"T" + std::to_string(i) +
+                  "\">\n    <AlwaysSuccess/>\n  </BehaviorTree>\n";
+  many_trees += "</root>\n";
+  const std::string dot =
+      report::findings_dot(tree::parse_tree_string(many_trees, "trees.xml"), {});
+  EXPECT_EQ(dot.find("subgraph cluster_"), std::string::npos);
+  EXPECT_NE(dot.find("t250_0 [label=\"BehaviorTree T250\\nAlwaysSuccess\""), std::string::npos);
+}

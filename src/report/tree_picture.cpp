@@ -244,6 +244,12 @@ std::string simulation_dot(const sim::CompiledTree& tree, const sim::SimulationR
   for (std::size_t i = 0; i < n; ++i)
     parent[i] = tree.nodes[i].parent;
   const std::vector<int32_t> end = subtree_ends(parent);
+  // Past kMaxPictureClusters SubTree instances, no clusters (Graphviz's layout of many takes
+  // minutes); the SubTree nodes still name their trees.
+  std::size_t instances = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    instances += tree.info[i].type == "SubTree" ? 1 : 0;
+  const bool clusters = instances <= kMaxPictureClusters;
   std::vector<int32_t> open;  // the ends of the clusters open
   for (std::size_t i = 0; i < n; ++i) {
     while (!open.empty() && static_cast<int32_t>(i) >= open.back()) {
@@ -296,7 +302,7 @@ std::string simulation_dot(const sim::CompiledTree& tree, const sim::SimulationR
     if (static_cast<int32_t>(i) == failing) tooltip += "\n" + shorten_text(reason, 2000);
     attributes += ", tooltip=\"" + dot_quote(tooltip) + "\"";
     out += indent_of(open.size()) + fmt::format("n{} [{}];\n", i, attributes);
-    if (info.type == "SubTree" && end[i] > static_cast<int32_t>(i) + 1) {
+    if (clusters && info.type == "SubTree" && end[i] > static_cast<int32_t>(i) + 1) {
       const std::string& id = tree.info[i + 1].tree_id;
       out += indent_of(open.size()) +
              fmt::format(
@@ -432,14 +438,20 @@ std::string findings_dot(const tree::TreeDocument& document,
   if (elsewhere.size() > 10) label += fmt::format("\n... and {} more", elsewhere.size() - 10);
   std::string out;
   write_header(out, label);
+  // Past kMaxPictureClusters trees, no clusters (Graphviz's layout of many takes minutes):
+  // each tree's root names its tree instead.
+  const bool clusters = trees.size() <= kMaxPictureClusters;
   for (std::size_t t = 0; t < trees.size(); ++t) {
-    out += fmt::format(
-        "  subgraph cluster_t{} {{\n    label=\"{}\"; style=\"rounded\"; color=\"#888888\"; "
-        "fontsize=10;\n",
-        t, dot_quote(shorten_text(trees[t]->id, 60)));
+    if (clusters)
+      out += fmt::format(
+          "  subgraph cluster_t{} {{\n    label=\"{}\"; style=\"rounded\"; color=\"#888888\"; "
+          "fontsize=10;\n",
+          t, dot_quote(shorten_text(trees[t]->id, 60)));
     for (const Drawn& d : drawn) {
       if (d.tree != t) continue;
       std::string text = node_text(*d.node);
+      if (!clusters && d.parent.empty())
+        text = "BehaviorTree " + shorten_text(trees[t]->id, 40) + "\n" + text;
       std::string attributes;
       const auto found = marked.find(d.id);
       if (found != marked.end()) {
@@ -465,7 +477,7 @@ std::string findings_dot(const tree::TreeDocument& document,
       if (d.node->category == tree::CategoryTag::condition) attributes += ", shape=ellipse";
       out += fmt::format("    {} [label=\"{}\"{}];\n", d.id, dot_quote(text), attributes);
     }
-    out += "  }\n";
+    if (clusters) out += "  }\n";
   }
   for (const Drawn& d : drawn) {
     if (!d.parent.empty()) out += fmt::format("  {} -> {};\n", d.parent, d.id);

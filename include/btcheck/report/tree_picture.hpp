@@ -38,6 +38,9 @@ std::string findings_dot(const tree::TreeDocument& document,
 // Trees over this many nodes are refused by dot_to_svg (a layout would take minutes); their
 // DOT text can still be written.
 inline constexpr std::size_t kMaxPictureNodes = 3000;
+// Pictures with more SubTree instances (simulate) or trees (lint) than this are drawn without
+// clusters: Graphviz lays out 250 clusters in 0.2 s, 700 in 11 s, 990 in 33 s of CPU.
+inline constexpr std::size_t kMaxPictureClusters = 250;
 
 // Lays `dot` out with Graphviz's dot layout and renders it as SVG (libgvc, in-process; calls
 // are serialised, since Graphviz is not thread-safe). Throws InputError when Graphviz refuses
