@@ -2,6 +2,8 @@
 // counterexample's path, the failing node's reason), lint findings on the tree, the score
 // report's HTML, and hostile names escaped in DOT, SVG and HTML.
 #include <gtest/gtest.h>
+#include <rapidcheck.h>
+#include <rapidcheck/gtest.h>
 #include <tinyxml2.h>
 
 #include <filesystem>
@@ -383,4 +385,33 @@ TEST(Pictures, ManySubTreesAreDrawnWithoutClusters) {
       report::findings_dot(tree::parse_tree_string(many_trees, "trees.xml"), {});
   EXPECT_EQ(dot.find("subgraph cluster_"), std::string::npos);
   EXPECT_NE(dot.find("t250_0 [label=\"BehaviorTree T250\\nAlwaysSuccess\""), std::string::npos);
+}
+
+// Whatever bytes a tree's IDs, types, names and findings hold, Graphviz reads the DOT and the
+// SVG is well-formed XML.
+RC_GTEST_PROP(PicturesProperty, AnyNamesDrawAsWellFormedSvg,
+              (const std::string& name, const std::string& type, const std::string& rule)) {
+  tree::TreeDocument document;
+  tree::BehaviorTree t;
+  t.id = name;
+  t.root.type = type;
+  t.root.name = name;
+  t.root.where = {"x.xml", 3, 5};
+  tree::Node child;
+  child.type = name + type;
+  child.subtree_id = type;
+  child.where = {"x.xml", 4, 7};
+  t.root.children.push_back(child);
+  document.trees.push_back(t);
+  document.main_tree = name;
+  btcheck::Diagnostic finding;
+  finding.rule_id = rule;
+  finding.message = name + "\n" + type;
+  finding.begin = {"x.xml", 4, 9};
+  btcheck::Diagnostic elsewhere = finding;
+  elsewhere.begin = {"x.xml", 1, 1};
+  const std::string dot =
+      report::findings_dot(document, {finding, elsewhere}, {.title = type + name});
+  const std::string svg = report::dot_to_svg(dot);
+  RC_ASSERT(well_formed_xml(svg));
 }

@@ -243,7 +243,7 @@ std::string render_summary_html(const Summary& summary, const std::vector<Json>&
       out += "<li><code>" + xml_escape(m.id) + "</code>: " + xml_escape(m.detail) + "</li>\n";
     out += "</ul>\n";
   }
-  out += fmt::format("<h2>Rows ({})</h2>\n", records.size());
+  out += fmt::format("<h2 id=\"rows\">Rows ({})</h2>\n", records.size());
   out +=
       "<table "
       "class=\"rows\">\n<tr><th>#</th><th>id</th><th>verdict</th><th>expected</th><th>match</th>"
@@ -278,7 +278,8 @@ std::string render_summary_html(const Summary& summary, const std::vector<Json>&
                        xml_escape(text_of(records[i], "id")), verdict ? badge(*verdict) : "");
     if (const std::string reason = reason_of(records[i]); !reason.empty())
       out += "<p class=\"reason\">" + xml_escape(reason) + "</p>\n";
-    out += "<div class=\"picture\">\n" + inline_svg(pictures[i], i + 1) + "</div>\n</section>\n";
+    out += "<div class=\"picture\">\n" + inline_svg(pictures[i], i + 1) +
+           "</div>\n<p><a href=\"#rows\">back to the rows</a></p>\n</section>\n";
   }
   out += "<footer>btcheck " + xml_escape(options.version) +
          " · one self-contained page: no scripts, no external resources</footer>\n";
