@@ -415,3 +415,38 @@ RC_GTEST_PROP(PicturesProperty, AnyNamesDrawAsWellFormedSvg,
   const std::string svg = report::dot_to_svg(dot);
   RC_ASSERT(well_formed_xml(svg));
 }
+
+// The charts say the summary's numbers: a bar per group with its pass rate, a heat-map cell per
+// (expected, actual) pair with its count, and the tables the text summary has.
+TEST(Pictures, HtmlChartsCarryTheNumbers) {
+  const auto record = [](const char* id, const char* verdict, const char* expected,
+                         const char* kind) {
+    return nlohmann::ordered_json{{"id", id},
+                                  {"verdict", verdict},
+                                  {"reasons", nlohmann::ordered_json::array()},
+                                  {"expected", {{"verdict", expected}}},
+                                  {"match", std::string(verdict) == expected},
+                                  {"meta", {{"kind", kind}}}};
+  };
+  const std::vector<nlohmann::ordered_json> records{
+      record("r1", "good", "good", "a"), record("r2", "bad_logic", "good", "a"),
+      record("r3", "unreachable", "unreachable", "b")};
+  const score::Summary summary = score::summarize(records, {"meta.kind"});
+  const std::string html =
+      score::render_summary_html(summary, records, {}, {.dataset = "d.jsonl", .version = "1"});
+  EXPECT_NE(html.find("<p id=\"headline\">3 rows · pass rate 33.3% (1 good)</p>"),
+            std::string::npos);
+  EXPECT_NE(html.find(">50.0% (1/2)</text>"), std::string::npos);  // group a
+  EXPECT_NE(html.find(">0.0% (0/1)</text>"), std::string::npos);   // group b
+  EXPECT_NE(html.find(">33.3% (1/3)</text>"), std::string::npos);  // all
+  EXPECT_NE(html.find("<title>expected good, actual bad_logic: 1 of 2</title>"), std::string::npos);
+  EXPECT_NE(html.find("<title>expected unreachable, actual unreachable: 1 of 1</title>"),
+            std::string::npos);
+  EXPECT_NE(html.find("<tr><td>a</td><td class=\"n\">2</td><td class=\"n\">1</td><td "
+                      "class=\"n\">1</td>"),
+            std::string::npos);
+  EXPECT_NE(html.find("verdict accuracy 2/3 (66.7%)"), std::string::npos);
+  EXPECT_NE(html.find("<li><code>r2</code>"), std::string::npos) << html;
+  // Without pictures, no row links to one.
+  EXPECT_EQ(html.find("href=\"#row-"), std::string::npos);
+}

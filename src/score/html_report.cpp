@@ -76,11 +76,14 @@ std::string group_name(const Summary& summary, const SummaryGroup& group) {
   return summary.group_by.empty() ? "all" : name;
 }
 
+// Groups drawn in the bar chart; the table lists them all.
+constexpr std::size_t kMaxBars = 200;
+
 // One stacked bar per group (the share of each verdict), its pass rate written beside it.
 std::string bar_chart(const Summary& summary) {
   std::vector<std::pair<std::string, const VerdictCounts*>> bars;
   for (const SummaryGroup& group : summary.groups)
-    bars.emplace_back(group_name(summary, group), &group.counts);
+    if (bars.size() < kMaxBars) bars.emplace_back(group_name(summary, group), &group.counts);
   bars.emplace_back("all", &summary.total);
   constexpr int kLabel = 260, kBar = 480, kRow = 24, kTop = 30;
   const int height = kTop + static_cast<int>(bars.size()) * kRow + 10;
@@ -103,7 +106,7 @@ std::string bar_chart(const Summary& summary) {
     const int y = kTop + static_cast<int>(i) * kRow;
     out += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"end\"{}>{}</text>\n", kLabel - 8,
                        y + 15, name == "all" && i + 1 == bars.size() ? " font-weight=\"bold\"" : "",
-                       xml_escape(name.size() > 40 ? name.substr(0, 40) + "..." : name));
+                       xml_escape(report::shorten_text(name, 40)));
     double offset = 0;
     for (RowVerdict v : all_row_verdicts()) {
       const uint64_t n = counts->by_verdict[static_cast<std::size_t>(v)];
@@ -229,6 +232,9 @@ std::string render_summary_html(const Summary& summary, const std::vector<Json>&
   out += "<p id=\"headline\">" + xml_escape(summary_tables::headline(summary)) + "</p>\n";
   out += "<h2>Summary</h2>\n" + table_html(summary_tables::group_table(summary), true);
   out += "<h2>Pass rate per group</h2>\n" + bar_chart(summary);
+  if (summary.groups.size() > kMaxBars)
+    out += fmt::format("<p>The first {} of {} groups are drawn; the table lists them all.</p>\n",
+                       kMaxBars, summary.groups.size());
   out += "<h2>Expected against actual verdict</h2>\n";
   if (summary.with_expected == 0) {
     out += "<p>No row has an expected verdict.</p>\n";
