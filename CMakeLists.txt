@@ -71,7 +71,8 @@ set(BTCHECK_THIRD_PARTY_report fmt::fmt nlohmann_json::nlohmann_json tinyxml2::t
 # no engine module links it.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GRAPHVIZ REQUIRED IMPORTED_TARGET libgvc libcgraph)
-set(BTCHECK_PRIVATE_THIRD_PARTY_report PkgConfig::GRAPHVIZ)
+pkg_get_variable(BTCHECK_GRAPHVIZ_LIBDIR libgvc libdir)
+set(BTCHECK_PRIVATE_THIRD_PARTY_report PkgConfig::GRAPHVIZ ${CMAKE_DL_LIBS})
 set(BTCHECK_THIRD_PARTY_check nlohmann_json::nlohmann_json)
 set(BTCHECK_THIRD_PARTY_score fmt::fmt nlohmann_json::nlohmann_json Threads::Threads)
 
@@ -112,6 +113,9 @@ endfunction()
 foreach(module IN LISTS BTCHECK_MODULES)
   btcheck_add_module(${module})
 endforeach()
+# The two Graphviz plugins the pictures use are opened from here (src/report/tree_picture.cpp).
+target_compile_definitions(btcheck_report PRIVATE
+  BTCHECK_GRAPHVIZ_PLUGIN_DIR="${BTCHECK_GRAPHVIZ_LIBDIR}/graphviz")
 
 # What the CLI, the tests and the benchmarks link: every module, and all public headers.
 add_library(btcheck_lib INTERFACE)

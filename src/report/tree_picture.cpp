@@ -1,5 +1,7 @@
 #include "btcheck/report/tree_picture.hpp"
 
+#include <dlfcn.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <map>
@@ -541,6 +543,36 @@ void register_name_id(void*, int, void*) {}
 Agiddisc_t name_id_discipline = {open_name_ids, map_name_id,    alloc_name_id,   free_name_id,
                                  print_name_id, close_name_ids, register_name_id};
 
+// Graphviz's context with two plugins, the `dot` layout and the core renderers (SVG among
+// them), and nothing else. gvContext() would load every installed plugin, and with the pango
+// plugin, text is measured with the machine's fonts (through fontconfig, which also leaves
+// allocations behind at exit); without it Graphviz estimates text widths from its own tables,
+// so a picture is the same on every machine with this Graphviz. The plugins are opened from
+// Graphviz's plugin folder (BTCHECK_GRAPHVIZ_PLUGIN_DIR, from pkg-config).
+GVC_t* graphviz_context() {
+  static GVC_t* const context = [] {
+    static lt_symlist_t builtins[3] = {};
+    const std::pair<const char*, const char*> plugins[] = {
+        {"libgvplugin_dot_layout.so.6", "gvplugin_dot_layout_LTX_library"},
+        {"libgvplugin_core.so.6", "gvplugin_core_LTX_library"}};
+    for (std::size_t i = 0; i < 2; ++i) {
+      const std::string path = std::string(BTCHECK_GRAPHVIZ_PLUGIN_DIR) + "/" + plugins[i].first;
+      void* library = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+      void* symbol = library ? dlsym(library, plugins[i].second) : nullptr;
+      if (!symbol) {
+        const char* why = dlerror();
+        throw InputError({"<picture>", 0, 0},
+                         fmt::format("cannot load Graphviz's plugin `{}`: {}", path,
+                                     why ? why : "no such symbol"),
+                         "install Debian's libgvc6 (libgraphviz-dev)");
+      }
+      builtins[i] = {plugins[i].second, symbol};
+    }
+    return gvContextPlugins(builtins, 0);
+  }();
+  return context;
+}
+
 std::mutex graphviz_mutex;
 std::string* graphviz_messages = nullptr;  // under graphviz_mutex
 
@@ -553,7 +585,7 @@ int collect_graphviz_message(char* message) {
 
 std::string dot_to_svg(const std::string& dot) {
   const std::lock_guard<std::mutex> lock(graphviz_mutex);
-  static GVC_t* const context = gvContext();
+  GVC_t* const context = graphviz_context();
   std::string messages;
   graphviz_messages = &messages;
   agseterr(AGERR);
