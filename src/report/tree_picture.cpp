@@ -377,10 +377,10 @@ std::string findings_dot(const tree::TreeDocument& document,
                          const std::vector<Diagnostic>& findings, const PictureOptions& options) {
   // The trees in drawing order: the main tree, then the others as the document lists them.
   std::vector<const tree::BehaviorTree*> trees;
-  if (const tree::BehaviorTree* main = document.find_tree(document.main_tree))
-    trees.push_back(main);
+  const tree::BehaviorTree* main = document.find_tree(document.main_tree);
+  if (main) trees.push_back(main);
   for (const tree::BehaviorTree& t : document.trees)
-    if (std::find(trees.begin(), trees.end(), &t) == trees.end()) trees.push_back(&t);
+    if (&t != main) trees.push_back(&t);
 
   // Every node in pre-order, with its DOT id and parent.
   struct Drawn {
@@ -418,12 +418,16 @@ std::string findings_dot(const tree::TreeDocument& document,
   std::vector<const Diagnostic*> elsewhere;
   const std::vector<Diagnostic> sorted = sorted_findings(findings);
   for (const Diagnostic& d : sorted) {
+    // The last anchor at or before the finding, in its file (anchors are sorted).
     const Anchor* best = nullptr;
-    if (d.begin.known())
-      for (const Anchor& a : anchors)
-        if (a.file == d.begin.file &&
-            std::tie(a.line, a.column) <= std::tie(d.begin.line, d.begin.column))
-          best = &a;
+    if (d.begin.known()) {
+      const auto after = std::upper_bound(
+          anchors.begin(), anchors.end(), d.begin, [](const SourceLocation& at, const Anchor& a) {
+            return std::tie(at.file, at.line, at.column) < std::tie(a.file, a.line, a.column);
+          });
+      if (after != anchors.begin() && std::prev(after)->file == d.begin.file)
+        best = &*std::prev(after);
+    }
     if (best && !best->node.empty())
       marked[best->node].push_back(&d);
     else

@@ -288,7 +288,8 @@ void score_readable(const Row& row, const ScoreOptions& options, TaskCache& cach
   result.initial_states = simulated.initial_states;
   for (const sim::Counterexample& cx : simulated.counterexamples)
     result.reasons.push_back(cx.reason);
-  if (options.pictures) {
+  // A tree too large to draw gets no picture (its DOT text would only be refused).
+  if (options.pictures && checked.simulation->compiled.nodes.size() <= report::kMaxPictureNodes) {
     report::PictureOptions picture;
     picture.title = row.id;
     result.picture_dot = report::simulation_dot(checked.simulation->compiled, simulated, picture);
