@@ -201,8 +201,9 @@ TEST(Pictures, FindingsOutsideNodesAreListed) {
                      "warning[BT999]: on the root\""),
             std::string::npos)
       << dot;
-  EXPECT_NE(dot.find("t0_0 [label=\"AlwaysSuccess\\nBT998\", fillcolor=\"#cfe3ff\""),
-            std::string::npos)
+  EXPECT_NE(
+      dot.find("t0_0 [label=\"AlwaysSuccess\\nBT998\", fillcolor=\"#cfe3ff\", color=\"#2060c0\""),
+      std::string::npos)
       << dot;
 }
 

@@ -367,6 +367,18 @@ const char* severity_colour(Severity severity) {
   return kNoteColour;
 }
 
+const char* severity_border(Severity severity) {
+  switch (severity) {
+    case Severity::error:
+      return kFailingColour;
+    case Severity::warning:
+      return "#b07800";
+    case Severity::note:
+      return "#2060c0";
+  }
+  return kFailingColour;
+}
+
 std::string finding_line(const Diagnostic& d) {
   return fmt::format("{}[{}]: {}", to_string(d.severity), d.rule_id, d.message);
 }
@@ -475,7 +487,7 @@ std::string findings_dot(const tree::TreeDocument& document,
           ids += (ids.empty() ? "" : " ") + rule;
         text += "\n" + wrapped(ids, 30, 3);
         attributes = fmt::format(", fillcolor=\"{}\", color=\"{}\", penwidth=2, tooltip=\"{}\"",
-                                 severity_colour(worst), kFailingColour,
+                                 severity_colour(worst), severity_border(worst),
                                  dot_quote(shorten_text(tooltip, 2000)));
       } else {
         attributes = ", tooltip=\"" + dot_quote(to_string(d.node->where)) + "\"";
