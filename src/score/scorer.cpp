@@ -17,6 +17,7 @@
 #include "btcheck/codebt/lint.hpp"
 #include "btcheck/diagnostics/answer_format.hpp"
 #include "btcheck/domain/load.hpp"
+#include "btcheck/report/tree_picture.hpp"
 #include "btcheck/score/score.hpp"
 
 namespace btcheck::score {
@@ -287,6 +288,12 @@ void score_readable(const Row& row, const ScoreOptions& options, TaskCache& cach
   result.initial_states = simulated.initial_states;
   for (const sim::Counterexample& cx : simulated.counterexamples)
     result.reasons.push_back(cx.reason);
+  // A tree too large to draw gets no picture (its DOT text would only be refused).
+  if (options.pictures && checked.simulation->compiled.nodes.size() <= report::kMaxPictureNodes) {
+    report::PictureOptions picture;
+    picture.title = row.id;
+    result.picture_dot = report::simulation_dot(checked.simulation->compiled, simulated, picture);
+  }
 }
 
 }  // namespace
