@@ -97,17 +97,17 @@ TEST(CliScore, MixedDatasetExitsOneWithEveryFormat) {
   run = run_cli({"score", kDataset, "--group-by", "meta.model,meta.method", "--summary", "csv"});
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_EQ(run.out,
-            "table,key,rows,good,bad_logic,unreachable,stuck,lint_error,error,rate\n"
-            "group,meta.model=(none);meta.method=(none),2,0,0,0,0,0,2,0.0000\n"
-            "group,meta.model=alpha;meta.method=code,1,1,0,0,0,0,0,1.0000\n"
-            "group,meta.model=alpha;meta.method=xml,4,1,1,0,1,0,1,0.2500\n"
-            "group,meta.model=beta;meta.method=code,2,0,1,0,0,1,0,0.0000\n"
-            "group,meta.model=beta;meta.method=xml,2,0,2,0,0,0,0,0.0000\n"
-            "group,all,11,2,4,0,1,1,3,0.1818\n"
-            "expected,good,3,2,1,0,0,0,0,0.6667\n"
-            "expected,bad_logic,4,0,3,0,0,0,1,0.7500\n"
-            "expected,lint_error,1,0,0,0,0,1,0,1.0000\n"
-            "expected,all,8,2,4,0,0,1,1,0.7500\n");
+            "table,key,rows,good,bad_logic,unreachable,stuck,lint_error,error,rate,quality\n"
+            "group,meta.model=(none);meta.method=(none),2,0,0,0,0,0,2,0.0000,\n"
+            "group,meta.model=alpha;meta.method=code,1,1,0,0,0,0,0,1.0000,100.0\n"
+            "group,meta.model=alpha;meta.method=xml,4,1,1,0,1,0,1,0.2500,84.4\n"
+            "group,meta.model=beta;meta.method=code,2,0,1,0,0,1,0,0.0000,60.0\n"
+            "group,meta.model=beta;meta.method=xml,2,0,2,0,0,0,0,0.0000,70.0\n"
+            "group,all,11,2,4,0,1,1,3,0.1818,79.0\n"
+            "expected,good,3,2,1,0,0,0,0,0.6667,\n"
+            "expected,bad_logic,4,0,3,0,0,0,1,0.7500,\n"
+            "expected,lint_error,1,0,0,0,0,1,0,1.0000,\n"
+            "expected,all,8,2,4,0,0,1,1,0.7500,\n");
 
   run = run_cli({"score", kDataset, "--group-by", "expected", "--summary", "markdown"});
   EXPECT_EQ(run.exit_code, 1);

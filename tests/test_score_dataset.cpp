@@ -439,15 +439,15 @@ TEST(ScoreSummary, CsvQuotesAndHasOneTable) {
   auto records = sample_records();
   records[0]["meta"]["model"] = "m,1 \"x\"";
   EXPECT_EQ(score::render_summary_csv(score::summarize(records, {"meta.model"})),
-            "table,key,rows,good,bad_logic,unreachable,stuck,lint_error,error,rate\n"
-            "group,meta.model=(none),1,0,0,0,1,0,0,0.0000\n"
-            "group,\"meta.model=m,1 \"\"x\"\"\",1,1,0,0,0,0,0,1.0000\n"
-            "group,meta.model=m1,1,0,1,0,0,0,0,0.0000\n"
-            "group,meta.model=m2,1,1,0,0,0,0,0,1.0000\n"
-            "group,all,4,2,1,0,1,0,0,0.5000\n"
-            "expected,good,2,1,1,0,0,0,0,0.5000\n"
-            "expected,stuck,1,0,0,0,1,0,0,1.0000\n"
-            "expected,all,3,1,1,0,1,0,0,0.6667\n");
+            "table,key,rows,good,bad_logic,unreachable,stuck,lint_error,error,rate,quality\n"
+            "group,meta.model=(none),1,0,0,0,1,0,0,0.0000,\n"
+            "group,\"meta.model=m,1 \"\"x\"\"\",1,1,0,0,0,0,0,1.0000,\n"
+            "group,meta.model=m1,1,0,1,0,0,0,0,0.0000,\n"
+            "group,meta.model=m2,1,1,0,0,0,0,0,1.0000,\n"
+            "group,all,4,2,1,0,1,0,0,0.5000,\n"
+            "expected,good,2,1,1,0,0,0,0,0.5000,\n"
+            "expected,stuck,1,0,0,0,1,0,0,1.0000,\n"
+            "expected,all,3,1,1,0,1,0,0,0.6667,\n");
 }
 
 TEST(ScoreSummary, CheckGroupByNamesTheField) {

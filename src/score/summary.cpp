@@ -365,14 +365,16 @@ std::string render_summary_csv(const Summary& summary) {
   for (RowVerdict v : all_row_verdicts())
     header.emplace_back(to_string(v));
   header.emplace_back("rate");
+  header.emplace_back("quality");
   std::vector<std::vector<std::string>> rows;
   const auto add_row = [&](std::string table, std::string key, uint64_t n,
                            const std::array<uint64_t, kRowVerdictCount>& by_verdict,
-                           std::string rate) {
+                           std::string rate, std::optional<double> quality = std::nullopt) {
     std::vector<std::string> row{std::move(table), std::move(key), std::to_string(n)};
     for (uint64_t count : by_verdict)
       row.push_back(std::to_string(count));
     row.push_back(std::move(rate));
+    row.push_back(quality ? fmt::format("{:.1f}", *quality) : std::string());
     rows.push_back(std::move(row));
   };
   const auto rate = [](uint64_t part, uint64_t whole) {
@@ -385,10 +387,12 @@ std::string render_summary_csv(const Summary& summary) {
     for (std::size_t i = 0; i < group.key.size(); ++i)
       key += fmt::format("{}{}={}", i == 0 ? "" : ";", summary.group_by[i], group.key[i]);
     add_row("group", key, group.counts.rows, group.counts.by_verdict,
-            rate(group.counts.by_verdict[index_of(RowVerdict::good)], group.counts.rows));
+            rate(group.counts.by_verdict[index_of(RowVerdict::good)], group.counts.rows),
+            group.counts.mean_quality());
   }
   add_row("group", "all", summary.total.rows, summary.total.by_verdict,
-          rate(summary.total.by_verdict[index_of(RowVerdict::good)], summary.total.rows));
+          rate(summary.total.by_verdict[index_of(RowVerdict::good)], summary.total.rows),
+          summary.total.mean_quality());
   if (summary.with_expected > 0) {
     std::array<uint64_t, kRowVerdictCount> column_totals{};
     for (RowVerdict expected : all_row_verdicts()) {
