@@ -1017,8 +1017,7 @@ TEST(NodeKindForceFailure, TurnsACompletedChildIntoFailure) {
 // Repeat (§3.4)
 
 // The compiler's messages for what BT.CPP accepts but the simulator does not run: a blackboard
-// count, and scripting attributes on a leaf (worded as on a control, not as an unknown
-// parameter of the API).
+// count; scripting attributes on a leaf or a control are simulated (§8).
 TEST(NodeKindRepeat, ABlackboardCountAndScriptingOnALeafAreExplained) {
   auto message = [](const std::string& tree) {
     try {
@@ -1033,12 +1032,8 @@ TEST(NodeKindRepeat, ABlackboardCountAndScriptingOnALeafAreExplained) {
             "BehaviorTree.CPP reads it when the node starts, but the simulator fixes `num_cycles` "
             "when it compiles the tree and cannot take it from the blackboard; write the number, "
             "e.g. num_cycles=\"3\"");
-  EXPECT_EQ(message(R"(<Sequence><a _successIf="x"/></Sequence>)"),
-            "tree.xml:1:89: `a`: the scripting attribute `_successIf` is not supported by the "
-            "simulator");
-  EXPECT_EQ(message(R"(<Sequence _successIf="x"><a/></Sequence>)"),
-            "tree.xml:1:86: `Sequence`: the scripting attribute `_successIf` is not supported by "
-            "the simulator");
+  EXPECT_EQ(message(R"(<Sequence><a _successIf="x"/></Sequence>)"), "compiled");
+  EXPECT_EQ(message(R"(<Sequence _successIf="x"><a/></Sequence>)"), "compiled");
   EXPECT_EQ(message(R"(<Sequence><a to="x"/></Sequence>)"),
             "tree.xml:1:89: `a` has no parameter `to` (it takes none)");
 }
@@ -1360,6 +1355,238 @@ TEST(NodeKindSleep, AHaltedSleepStartsAgain) {
   EXPECT_EQ(b.tick(), running);
   EXPECT_EQ(b.tick(), running);
   EXPECT_EQ(b.tick(), success);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Scripting (§8): Script, ScriptCondition, the pre/post-condition attributes (§1.1-1.3) and
+// Precondition
+
+// The message of the InputError compiling `tree` throws, or "compiled".
+std::string compile_message(const std::string& tree) {
+  try {
+    Bench b({kSync, tree});
+  } catch (const InputError& e) {
+    return to_string(e.where()) + ": " + e.message();
+  }
+  return "compiled";
+}
+
+// What the first tick of `tree` throws when the tree aborts (bad_logic), with its reason.
+std::string abort_message(const std::string& tree) {
+  Bench b({kSync, tree});
+  b.runner().explain_reasons = true;
+  try {
+    b.tick();
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "no abort";
+}
+
+TEST(NodeKindScript, AssignsTypedValuesThatAScriptConditionReads) {
+  Bench b({kSync, R"(<Sequence>
+      <Script code="n := 0"/>
+      <Repeat num_cycles="3"><Script code="n += 1"/></Repeat>
+      <ScriptCondition code="n == 3"/>
+    </Sequence>)"});
+  EXPECT_EQ(b.tick(), success);
+  EXPECT_EQ(b.of("Script", 1), (Statuses{success, success, success}));
+  EXPECT_EQ(b.of("ScriptCondition"), Statuses{success});
+  EXPECT_EQ(b.runner().entry("Main:n"), "long 3");
+}
+
+TEST(NodeKindScript, AStringAssignedByAScriptIsAnActionsObject) {
+  // `target` exists before the script runs: goto's port names it, so `=` is enough.
+  Bench b({kSync, R"(<Sequence>
+      <Script code="target = 'kit' .. 'chen'"/>
+      <goto to="{target}"/>
+    </Sequence>)"});
+  EXPECT_EQ(b.tick(), success);
+  EXPECT_TRUE(b.holds("(robot-at kitchen)"));
+}
+
+TEST(NodeKindScriptCondition, FalseIsFailureAndARunTimeErrorIsBadLogicWithTheReason) {
+  Bench b({kSync, R"(<Fallback><ScriptCondition code="1 > 2"/><a/></Fallback>)"});
+  EXPECT_EQ(b.tick(), success);
+  EXPECT_EQ(b.of("ScriptCondition"), Statuses{failure});
+  EXPECT_EQ(b.of("a()"), Statuses{success});
+
+  EXPECT_EQ(abort_message(R"(<Sequence><Script code="x = 1"/></Sequence>)"),
+            "the tree aborted (BehaviorTree.CPP would throw): the script `x = 1` throws: The "
+            "blackboard entry [x] doesn't exist, yet.\nIf you want to create a new one, use "
+            "the operator [:=] instead of [=]");
+  EXPECT_EQ(abort_message(R"(<ScriptCondition code="2"/>)"),
+            "the tree aborted (BehaviorTree.CPP would throw): the script `2` gives 2, which "
+            "is no boolean: Implicit casting of 2 to bool is not allowed");
+  EXPECT_EQ(abort_message(R"(<a _skipIf="y"/>)"),
+            "the tree aborted (BehaviorTree.CPP would throw): _skipIf `y` throws: Variable not "
+            "found: y");
+}
+
+TEST(NodeKindScript, TaskNumbersAreNumbersAndTaskStringsAreStrings) {
+  Bench b({kSync,
+           R"(<Sequence><Script code="count += 1; label += '!'"/>
+                <ScriptCondition code="count == 4 &amp;&amp; label == 'go!'"/></Sequence>)",
+           {},
+           "",
+           R"({"count": 3, "label": "go"})"});
+  EXPECT_EQ(b.tick(), success);
+  EXPECT_EQ(b.runner().entry("Main:count"), "long 4");
+  EXPECT_EQ(b.runner().entry("Main:label"), "std::string 'go!'");
+}
+
+TEST(NodeKindScript, SyntaxErrorsAreLoadErrorsAtTheAttribute) {
+  EXPECT_EQ(compile_message(R"(<Script code="x :="/>)"),
+            "tree.xml:1:84: port `code` of `Script`: the script `x :=` does not parse: Expected "
+            "operand at position 4 (got '')");
+  EXPECT_EQ(compile_message(R"(<Sequence><a _skipIf="1 +"/></Sequence>)"),
+            "tree.xml:1:89: `_skipIf` of `a`: the script `1 +` does not parse: Expected operand "
+            "at position 3 (got '')");
+  EXPECT_EQ(compile_message(R"(<Precondition if=""><a/></Precondition>)"),
+            "tree.xml:1:90: port `if` of `Precondition`: the script `` does not parse: Empty "
+            "Script");
+  // Item 7 of issue 12: a pre/post attribute on a leaf is the attribute, not a parameter; a
+  // misspelt one is named as such.
+  EXPECT_EQ(compile_message(R"(<Sequence><a _successIf="true"/></Sequence>)"), "compiled");
+  EXPECT_EQ(compile_message(R"(<Sequence><a _sucessIf="true"/></Sequence>)"),
+            "tree.xml:1:89: `a`: `_sucessIf` is not an attribute of BehaviorTree.CPP (its "
+            "pre/post-condition attributes are _failureIf, _successIf, _skipIf, _while, "
+            "_onSuccess, _onFailure, _onHalted, _post)");
+}
+
+TEST(NodeKindPreConditions, FailureIfThenSuccessIfThenSkipIfAndTheNodeIsNotTicked) {
+  Bench both({kSync, R"(<Sequence><Script code="x := 1"/>
+      <a _failureIf="x == 1" _successIf="x == 1"/></Sequence>)"});
+  EXPECT_EQ(both.tick(), failure);  // _failureIf is checked first
+  EXPECT_EQ(both.of("@scripted"), Statuses{failure});
+  EXPECT_EQ(both.of("a()"), Statuses{});
+  EXPECT_FALSE(both.holds("(done-a)"));
+
+  Bench success_if({kSync, R"(<Sequence><Script code="x := 1"/>
+      <a _successIf="x == 1" _skipIf="true"/><b/></Sequence>)"});
+  EXPECT_EQ(success_if.tick(), success);
+  EXPECT_EQ(success_if.of("a()"), Statuses{});
+  EXPECT_FALSE(success_if.holds("(done-a)"));
+  EXPECT_TRUE(success_if.holds("(done-b)"));
+
+  Bench skip({kSync, R"(<Sequence><a _skipIf="true"/><b _while="false"/></Sequence>)"});
+  EXPECT_EQ(skip.tick(), skipped);  // every child skipped
+  EXPECT_EQ(skip.of("@scripted", 0), Statuses{skipped});
+  EXPECT_EQ(skip.of("@scripted", 1), Statuses{skipped});
+  EXPECT_FALSE(skip.holds("(done-a)"));
+  EXPECT_FALSE(skip.holds("(done-b)"));
+
+  Bench pass({kSync, R"(<Sequence><a _failureIf="false" _while="true"/></Sequence>)"});
+  EXPECT_EQ(pass.tick(), success);
+  EXPECT_EQ(pass.of("a()"), Statuses{success});
+}
+
+// While the node is RUNNING only `_while` is checked; false halts it (running `_onHalted`) and
+// returns SKIPPED.
+TEST(NodeKindPreConditions, OnlyWhileIsCheckedWhileRunning) {
+  Bench b({{{"a"}, {"b", 3}},
+           R"(<Sequence><Script code="k := 0; h := 0"/>
+      <ReactiveSequence>
+        <Script code="k += 1"/>
+        <b _skipIf="k &gt;= 2" _while="k &lt; 3" _onHalted="h := 7"/>
+      </ReactiveSequence></Sequence>)"});
+  EXPECT_EQ(b.tick(), running);  // k = 1: b starts
+  EXPECT_EQ(b.of("b()"), Statuses{running});
+  EXPECT_EQ(b.tick(), running);  // k = 2: `_skipIf` is not checked while b runs
+  EXPECT_EQ(b.of("b()"), Statuses{running});
+  EXPECT_EQ(b.tick(), success);  // k = 3: `_while` is false: halted, SKIPPED
+  EXPECT_EQ(b.of("b()"), Statuses{});
+  EXPECT_EQ(b.of("@scripted"), Statuses{skipped});
+  EXPECT_EQ(b.of("ReactiveSequence"), Statuses{success});
+  EXPECT_FALSE(b.holds("(done-b)"));
+  EXPECT_EQ(b.runner().entry("Main:h"), "long 7");
+}
+
+TEST(NodeKindPostConditions, OnSuccessOrOnFailureThenPost) {
+  Bench ok({kSync, R"(<Sequence><Script code="r := 0"/>
+      <a _onSuccess="r = 1" _onFailure="r = 2" _post="r += 10"/></Sequence>)"});
+  EXPECT_EQ(ok.tick(), success);
+  EXPECT_EQ(ok.runner().entry("Main:r"), "long 11");
+
+  Bench failed({{{"a", 0, "(flag)"}}, R"(<Sequence><Script code="r := 0"/>
+      <Fallback><a _onSuccess="r = 1" _onFailure="r = 2" _post="r *= 5"/><AlwaysSuccess/></Fallback>
+      </Sequence>)"});
+  EXPECT_EQ(failed.tick(), success);
+  EXPECT_EQ(failed.of("a()"), Statuses{failure});
+  EXPECT_EQ(failed.runner().entry("Main:r"), "long 10");
+
+  // A status given by a pre-condition runs the post-conditions too (executeTick, §1.1).
+  Bench pre({kSync, R"(<Sequence><Script code="r := 0"/>
+      <a _successIf="true" _onSuccess="r = 3" _post="r += 1"/></Sequence>)"});
+  EXPECT_EQ(pre.tick(), success);
+  EXPECT_EQ(pre.of("a()"), Statuses{});
+  EXPECT_EQ(pre.runner().entry("Main:r"), "long 4");
+
+  // Neither runs while the node is RUNNING.
+  Bench running_node({{{"b", 1}}, R"(<Sequence><Script code="r := 0"/>
+      <b _onSuccess="r += 1" _post="r += 10"/></Sequence>)"});
+  EXPECT_EQ(running_node.tick(), running);
+  EXPECT_EQ(running_node.runner().entry("Main:r"), "long 0");
+  EXPECT_EQ(running_node.tick(), success);
+  EXPECT_EQ(running_node.runner().entry("Main:r"), "long 11");
+}
+
+TEST(NodeKindPostConditions, OnHaltedRunsWhenTheParentHaltsTheRunningNode) {
+  Bench b({{{"b", 2}}, R"(<Sequence><Script code="h := 0"/>
+      <ReactiveFallback><flag/><b _onHalted="h := 7" _post="h := 9"/></ReactiveFallback>
+      </Sequence>)"});
+  EXPECT_EQ(b.tick(), running);
+  EXPECT_EQ(b.runner().entry("Main:h"), "long 0");
+  b.runner().fire_event("set_flag()");
+  EXPECT_EQ(b.tick(), success);
+  EXPECT_EQ(b.of("(flag)"), Statuses{success});
+  EXPECT_EQ(b.runner().entry("Main:h"), "long 7");  // halted: `_post` does not run
+}
+
+TEST(NodeKindPrecondition, ChecksIfOnlyUntilTheChildStarts) {
+  Bench b({{{"b", 2}}, R"(<Sequence><Script code="go := 1"/>
+      <ReactiveSequence>
+        <Script code="go -= 1"/>
+        <Precondition if="go &gt;= 0"><b/></Precondition>
+      </ReactiveSequence></Sequence>)"});
+  EXPECT_EQ(b.tick(), running);  // go = 0: b starts
+  EXPECT_EQ(b.tick(), running);  // go = -1: not evaluated again while b runs
+  EXPECT_EQ(b.of("b()"), Statuses{running});
+  EXPECT_EQ(b.tick(), success);
+  EXPECT_EQ(b.of("Precondition"), Statuses{success});
+  EXPECT_TRUE(b.holds("(done-b)"));
+
+  Bench otherwise({kSync, R"(<Sequence>
+      <Precondition if="false"><a/></Precondition>
+      <Precondition if="false" else="SKIPPED"><b/></Precondition>
+      <Precondition if="1 == 1" else="SKIPPED"><c/></Precondition>
+    </Sequence>)"});
+  EXPECT_EQ(otherwise.tick(), failure);  // else defaults to FAILURE
+  EXPECT_EQ(otherwise.of("a()"), Statuses{});
+
+  Bench skipping({kSync, R"(<Sequence>
+      <Precondition if="false" else="SKIPPED"><b/></Precondition>
+      <Precondition if="1 == 1" else="SKIPPED"><c/></Precondition>
+    </Sequence>)"});
+  EXPECT_EQ(skipping.tick(), success);
+  EXPECT_EQ(skipping.of("Precondition", 0), Statuses{skipped});
+  EXPECT_FALSE(skipping.holds("(done-b)"));
+  EXPECT_TRUE(skipping.holds("(done-c)"));
+}
+
+TEST(NodeKindScript, SubTreeScopesAndAutoremap) {
+  Bench b({kSync, R"(<root BTCPP_format="4" main_tree_to_execute="Main">
+      <BehaviorTree ID="Main"><Sequence>
+        <Script code="x := 1"/>
+        <SubTree ID="Inner" _autoremap="true"/>
+        <SubTree ID="Inner"/>
+        <ScriptCondition code="x == 2"/>
+      </Sequence></BehaviorTree>
+      <BehaviorTree ID="Inner"><Script code="x := 5; x = 2"/></BehaviorTree>
+    </root>)"});
+  EXPECT_EQ(b.tick(), success);
+  EXPECT_EQ(b.runner().entry("Main:x"), "long 2");     // the remapped instance wrote it
+  EXPECT_EQ(b.runner().entry("Inner#2:x"), "long 2");  // the other has its own
 }
 
 // ---------------------------------------------------------------------------------------------

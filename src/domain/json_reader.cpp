@@ -481,7 +481,7 @@ class TaskReader {
       const EmbeddedText embedded = w_.embedded(*g, text);
       t.goal = parse_embedded(embedded, [&] { return parse_formula_text(text, embedded.start()); });
     }
-    if (const auto b = root.get("blackboard")) blackboard(*b, t.blackboard);
+    if (const auto b = root.get("blackboard")) blackboard(*b, t.blackboard, t.blackboard_numbers);
     t.source_file = w_.file();
   }
 
@@ -491,7 +491,8 @@ class TaskReader {
     return parse_embedded(embedded, [&] { return parse_ground_atom(text, embedded.start()); });
   }
 
-  void blackboard(const Node& node, std::map<std::string, std::string>& out) const {
+  void blackboard(const Node& node, std::map<std::string, std::string>& out,
+                  std::set<std::string>& numbers) const {
     if (!node.value->is_object()) {
       w_.fail(node, "`blackboard` must be an object, got " + std::string(type_name(*node.value)));
     }
@@ -503,6 +504,7 @@ class TaskReader {
         out.emplace(entry.label, value.get<bool>() ? "true" : "false");
       } else if (value.is_number()) {
         out.emplace(entry.label, w_.number_text(entry));
+        numbers.insert(entry.label);
       } else {
         w_.fail(entry, "blackboard value `" + entry.label +
                            "` must be a string, number or boolean, got " +
@@ -551,6 +553,7 @@ BddlTask apply_bddl_overlay(const BddlOverlay& overlay, BddlTask activity) {
   t.unknown = overlay.task.unknown;
   t.one_of = overlay.task.one_of;
   t.blackboard = overlay.task.blackboard;
+  t.blackboard_numbers = overlay.task.blackboard_numbers;
   if (overlay.has_goal) t.goal = overlay.task.goal;
   t.source_file = overlay.task.source_file;
   t.also_read.push_back(overlay.bddl_path);

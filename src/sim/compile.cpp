@@ -1,9 +1,11 @@
 #include <algorithm>
 #include <charconv>
+#include <cstdlib>
 #include <functional>
 #include <map>
 #include <stdexcept>
 #include <unordered_map>
+#include <variant>
 
 #include <fmt/format.h>
 
@@ -79,15 +81,40 @@ bool ignored_port(const std::string& name) {
   return name == "_description" || name == "_uid" || name == "_fullpath";
 }
 
-// A pre/post-condition attribute (`_successIf`, `_onSuccess` ...): valid BehaviorTree.CPP
-// scripting on every node, leaves and controls alike, that the simulator does not run.
-void refuse_scripting_attribute(const tree::Node& node, const std::string& type,
-                                const tree::Port& port) {
+// The pre/post-condition attributes, in the order of ScriptedSlots (script_nodes.cpp).
+constexpr const char* kScriptingAttributes[] = {"_failureIf", "_successIf", "_skipIf",   "_while",
+                                                "_onSuccess", "_onFailure", "_onHalted", "_post"};
+
+bool scripting_attribute(const std::string& name) {
+  for (const char* a : kScriptingAttributes)
+    if (name == a) return true;
+  return false;
+}
+
+bool has_scripting_attribute(const tree::Node& node) {
+  for (const auto& port : node.ports)
+    if (scripting_attribute(port.name)) return true;
+  return false;
+}
+
+// Another attribute starting with `_` (BT.CPP refuses it at load time, like any unknown port).
+void refuse_reserved_attribute(const tree::Node& node, const std::string& type,
+                               const tree::Port& port) {
   if (port.name.empty() || port.name[0] != '_') return;
   throw InputError(port.where.known() ? port.where : node.where,
-                   fmt::format("`{}`: the scripting attribute `{}` is not supported by the "
-                               "simulator",
-                               type, port.name));
+                   fmt::format("`{}`: `{}` is not an attribute of BehaviorTree.CPP (its "
+                               "pre/post-condition attributes are {})",
+                               type, port.name, fmt::join(kScriptingAttributes, ", ")));
+}
+
+// A task's JSON number as the application would set it: an int64 when the text is an
+// integer, else a double.
+ScriptValue number_value(const std::string& text) {
+  int64_t i = 0;
+  const char* end = text.data() + text.size();
+  if (auto [ptr, ec] = std::from_chars(text.data(), end, i); ec == std::errc() && ptr == end)
+    return ScriptValue::of_integer(i);
+  return ScriptValue::of_real(std::strtod(text.c_str(), nullptr));
 }
 
 class Compiler {
@@ -96,6 +123,7 @@ class Compiler {
            const NodeKindRegistry& registry, const CompileOptions& options)
       : document_(document), problem_(problem), registry_(registry), options_(options) {
     out_.problem = &problem;
+    out_.values = std::make_shared<ValueTable>(&problem);
     out_.tick_period_ms = options.tick_period_ms;
   }
 
@@ -104,9 +132,12 @@ class Compiler {
     refuse_oversized_expansion(*main);
     Scope root_scope{main->id, nullptr, false, {}};
     scopes_.push_back(&root_scope);
-    for (const auto& [key, value] : problem_.task().blackboard) {
+    const domain::Task& task = problem_.task();
+    for (const auto& [key, value] : task.blackboard) {
       const int32_t slot = slot_in(root_scope, key);
-      out_.blackboard_init[slot] = intern_value(value);
+      out_.blackboard_init[slot] = task.blackboard_numbers.count(key)
+                                       ? out_.values->intern(number_value(value), &value)
+                                       : intern_value(value);
     }
     tree_stack_.push_back(main->id);
     out_.root =
@@ -118,31 +149,33 @@ class Compiler {
   // Blackboard lookup as BT.CPP does it: `@key` is the root blackboard's entry; otherwise the
   // scope's own entry or alias, else (with _autoremap, for keys not starting with `_`) the
   // parent's entry of the same name, else a new entry of this scope.
-  int32_t slot_in(Scope& scope, const std::string& key) {
-    if (!key.empty() && key[0] == '@') return slot_in(*scopes_.front(), key.substr(1));
+  int32_t slot_in(Scope& scope, const std::string& key, bool declared = true) {
+    if (!key.empty() && key[0] == '@') return slot_in(*scopes_.front(), key.substr(1), declared);
     auto it = scope.slots.find(key);
-    if (it != scope.slots.end()) return it->second;
+    if (it != scope.slots.end()) {
+      if (declared) out_.blackboard_declared[it->second] = 1;
+      return it->second;
+    }
     int32_t slot;
     if (scope.autoremap && scope.parent && !(!key.empty() && key[0] == '_')) {
-      slot = slot_in(*scope.parent, key);
+      slot = slot_in(*scope.parent, key, declared);
     } else {
-      slot = static_cast<int32_t>(out_.blackboard_names.size());
-      out_.blackboard_names.push_back(scope.name + ":" + key);
-      out_.blackboard_init.push_back(-1);
+      slot = new_slot(scope.name + ":" + key, -1);
+      out_.blackboard_declared[slot] = declared ? 1 : 0;
     }
     scope.slots.emplace(key, slot);
     return slot;
   }
 
-  int32_t intern_value(const std::string& literal) {
-    auto it = value_index_.find(literal);
-    if (it != value_index_.end()) return it->second;
-    const int32_t id = static_cast<int32_t>(out_.values.size());
-    out_.values.push_back(literal);
-    out_.value_object.push_back(problem_.find_object(literal));
-    value_index_.emplace(literal, id);
-    return id;
+  int32_t new_slot(std::string name, int32_t init) {
+    const auto slot = static_cast<int32_t>(out_.blackboard_names.size());
+    out_.blackboard_names.push_back(std::move(name));
+    out_.blackboard_init.push_back(init);
+    out_.blackboard_declared.push_back(1);
+    return slot;
   }
+
+  int32_t intern_value(const std::string& literal) { return out_.values->intern_text(literal); }
 
  private:
   const tree::BehaviorTree* main_tree() {
@@ -216,6 +249,9 @@ class Compiler {
                                                "SubTrees are expanded",
                                                options_.max_depth));
     out_.max_depth = std::max(out_.max_depth, depth);
+    if (has_scripting_attribute(node) && !wrapping_)
+      return compile_scripted(node, parent, path, tree_id, scope, depth);
+    wrapping_ = false;
     if (node.type == "SubTree" || node.category == tree::CategoryTag::subtree)
       return compile_subtree(node, parent, path, tree_id, scope, depth);
 
@@ -243,6 +279,57 @@ class Compiler {
     return compile_api_call(node, parent, std::move(info), scope);
   }
 
+  // A node with pre/post-condition attributes is compiled as the hidden decorator
+  // `@scripted` (script_nodes.cpp) whose child is the node itself: the decorator does what
+  // TreeNode::executeTick does around tick() (docs/bt-semantics.md 1.1-1.3).
+  int32_t compile_scripted(const tree::Node& node, int32_t parent, const std::string& path,
+                           const std::string& tree_id, Scope& scope, int depth) {
+    const NodeKind* kind = registry_.find_simulated("@scripted");
+    NodeInfo info;
+    info.type = "@scripted";
+    info.label =
+        fmt::format("pre/post-conditions of {}", node.name.empty() ? node.type : node.name);
+    info.path = path;
+    info.tree_id = tree_id;
+    info.where = node.where;
+    info.code_where = node.code_where;
+    const int32_t index = new_node(kind, parent, info);
+    std::vector<int32_t> params;
+    for (const char* name : kScriptingAttributes) {
+      const tree::Port* port = node.find_port(name);
+      params.push_back(port ? compile_script(port->value,
+                                             port->where.known() ? port->where : node.where,
+                                             fmt::format("`{}` of `{}`", name, node.type), scope)
+                            : -1);
+    }
+    out_.nodes[index].params_begin = static_cast<int32_t>(out_.params.size());
+    out_.nodes[index].param_count = static_cast<int32_t>(params.size());
+    out_.params.insert(out_.params.end(), params.begin(), params.end());
+    wrapping_ = true;
+    const int32_t child = compile_node(node, index, path, tree_id, scope, depth + 1);
+    finish_children(index, {child});
+    return index;
+  }
+
+ public:
+  // Parses a script and binds its names to blackboard slots of `scope`; a syntax error is an
+  // InputError at `where` (BT.CPP refuses the tree when it loads it).
+  int32_t compile_script(const std::string& text, const SourceLocation& where,
+                         const std::string& what, Scope& scope) {
+    auto parsed = Script::parse(text);
+    if (auto* error = std::get_if<ScriptSyntaxError>(&parsed))
+      throw InputError(
+          where, fmt::format("{}: the script `{}` does not parse: {}", what, text, error->message));
+    CompiledScript compiled;
+    compiled.program = std::move(std::get<Script>(parsed));
+    compiled.text = text;
+    for (const std::string& name : compiled.program.names())
+      compiled.slots.push_back(slot_in(scope, name, false));
+    out_.scripts.push_back(std::move(compiled));
+    return static_cast<int32_t>(out_.scripts.size() - 1);
+  }
+
+ private:
   void check_child_count(const tree::Node& node, const NodeKind& kind) {
     const int n = static_cast<int>(node.children.size());
     if (is_leaf(kind.category) && n > 0)
@@ -284,8 +371,21 @@ class Compiler {
     int tick_period_ms() const override { return c_.options_.tick_period_ms; }
     const GroundProblem& problem() const override { return c_.problem_; }
     BoundCall bound_call() const override { return call_; }
-    int32_t blackboard_slot(const std::string& key) override { return c_.slot_in(scope_, key); }
+    int32_t blackboard_slot(const std::string& key, bool declared) override {
+      return c_.slot_in(scope_, key, declared);
+    }
     int32_t value_id(const std::string& literal) override { return c_.intern_value(literal); }
+    int32_t script(const std::string& port_name) override {
+      const std::string* text = port(port_name);
+      if (!text) fail(node_.where, fmt::format("`{}` needs port `{}`", kind_.name, port_name));
+      if (!blackboard_key(*text).empty())
+        fail(port_location(port_name),
+             fmt::format("port `{}` of `{}` takes the script from the blackboard entry `{}`, "
+                         "which the simulator does not support; write the script itself",
+                         port_name, kind_.name, blackboard_key(*text)));
+      return c_.compile_script(*text, port_location(port_name),
+                               fmt::format("port `{}` of `{}`", port_name, kind_.name), scope_);
+    }
     void set_params(std::vector<int32_t> params) override {
       CompiledNode& n = c_.out_.nodes[index_];
       n.params_begin = static_cast<int32_t>(c_.out_.params.size());
@@ -338,9 +438,9 @@ class Compiler {
     for (const auto& spec : kind.ports)
       port_names.push_back(spec.name);
     for (const auto& port : node.ports) {
-      if (ignored_port(port.name)) continue;
+      if (ignored_port(port.name) || scripting_attribute(port.name)) continue;
       if (std::find(port_names.begin(), port_names.end(), port.name) != port_names.end()) continue;
-      refuse_scripting_attribute(node, kind.name, port);
+      refuse_reserved_attribute(node, kind.name, port);
       throw InputError(port.where.known() ? port.where : node.where,
                        fmt::format("`{}` has no port `{}`{}", kind.name, port.name,
                                    did_you_mean(port.name, port_names)));
@@ -393,7 +493,7 @@ class Compiler {
         child_scope.autoremap = *autoremap;
         continue;
       }
-      if (ignored_port(port.name)) continue;
+      if (ignored_port(port.name) || scripting_attribute(port.name)) continue;
       const std::string key = ConfigureContext::blackboard_key(port.value);
       if (key == "=") {
         child_scope.slots[port.name] = slot_in(scope, port.name);
@@ -401,10 +501,8 @@ class Compiler {
         child_scope.slots[port.name] = slot_in(scope, key);
       } else {
         // A literal: the subtree's own entry starts with this value.
-        const int32_t slot = static_cast<int32_t>(out_.blackboard_names.size());
-        out_.blackboard_names.push_back(child_scope.name + ":" + port.name);
-        out_.blackboard_init.push_back(intern_value(port.value));
-        child_scope.slots[port.name] = slot;
+        child_scope.slots[port.name] =
+            new_slot(child_scope.name + ":" + port.name, intern_value(port.value));
       }
     }
     tree_stack_.push_back(id);
@@ -473,10 +571,10 @@ class Compiler {
       for (const auto& p : *free_ports)
         param_names.push_back(p.name);
     for (const auto& port : node.ports) {
-      if (ignored_port(port.name) || is_free(port.name)) continue;
+      if (ignored_port(port.name) || is_free(port.name) || scripting_attribute(port.name)) continue;
       if (std::find(param_names.begin(), param_names.end(), port.name) != param_names.end())
         continue;
-      refuse_scripting_attribute(node, node.type, port);
+      refuse_reserved_attribute(node, node.type, port);
       throw InputError(
           port.where.known() ? port.where : node.where,
           fmt::format("`{}` has no parameter `{}`{}", node.type, port.name,
@@ -611,8 +709,8 @@ class Compiler {
   std::vector<Scope*> scopes_;
   std::vector<std::unique_ptr<Scope>> owned_scopes_;
   std::vector<std::string> tree_stack_;
-  std::unordered_map<std::string, int32_t> value_index_;
   int subtree_instances_ = 0;
+  bool wrapping_ = false;  // compile_node is called for the node that @scripted wraps
 };
 
 }  // namespace

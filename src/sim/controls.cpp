@@ -563,10 +563,10 @@ Step switch_tick(NodeContext& ctx) {
   int32_t match = cases;
   const int32_t variable = switch_value(ctx, 0);
   if (variable >= 0) {
-    const auto& values = ctx.engine().tree().values;
+    const ValueTable& values = *ctx.engine().tree().values;
     for (int32_t i = 0; i < cases; ++i) {
       const int32_t value = switch_value(ctx, 2 + 2 * i);
-      if (value >= 0 && switch_equal(values[variable], values[value])) {
+      if (value >= 0 && switch_equal(values.at(variable).text, values.at(value).text)) {
         match = i;
         break;
       }

@@ -245,10 +245,6 @@ NodeKind unsimulated_decorator(std::string name, std::string description,
 
 void register_unsimulated_decorators(NodeKindRegistry& registry) {
   registry.add(unsimulated_decorator(
-      "Precondition", "ticks its child while the script `if` holds, else returns `else`",
-      {input_port("if", PortType::text, true, "", "a script condition"),
-       input_port("else", PortType::status, false, "", "the status when `if` is false")}));
-  registry.add(unsimulated_decorator(
       "SkipUnlessUpdated", "ticks its child only when the entry `entry` was updated, else SKIPPED",
       {input_port("entry", PortType::key, true, "", "the entry watched")}));
   NodeKind wait = unsimulated_decorator(

@@ -29,10 +29,10 @@ int resolve_call(NodeContext& ctx, std::string* reason) {
                             tree.blackboard_names[call.arg_slot[i]]);
       return -1;
     }
-    args[i] = tree.value_object[v];
+    args[i] = tree.values->at(v).object;
     if (args[i] < 0) {
       *reason = fmt::format("blackboard entry `{}` holds `{}`, which is not an object",
-                            tree.blackboard_names[call.arg_slot[i]], tree.values[v]);
+                            tree.blackboard_names[call.arg_slot[i]], tree.values->at(v).text);
       return -1;
     }
   }
@@ -289,9 +289,9 @@ void configure_set_blackboard(ConfigureContext& ctx) {
 // tree was loaded; -2: a literal was written into it while it was untyped (stored nothing; the
 // next literal write throws); -3: removed by UnsetBlackboard (a later literal creates a new,
 // typed entry).
-constexpr int32_t kNeverWritten = -1;
-constexpr int32_t kEmptiedByUntypedWrite = -2;
-constexpr int32_t kRemoved = -3;
+constexpr int32_t kNeverWritten = kEntryNeverWritten;
+constexpr int32_t kEmptiedByUntypedWrite = kEntryEmptiedByUntypedWrite;
+constexpr int32_t kRemoved = kEntryRemoved;
 
 // Whether BT.CPP 4.10 creates the entry `slot` untyped when it loads the tree: a SetBlackboard
 // copies from it (`value="{k}"`: its `value` port is AnyTypeAllowed). docs/bt-semantics.md.
@@ -374,11 +374,6 @@ void register_unsimulated_leaves(NodeKindRegistry& registry) {
     kind.formats.v3 = false;
     registry.add(std::move(kind));
   };
-  unsimulated("Script", NodeCategory::action, "runs the script `code`, then returns SUCCESS",
-              port("code", PortType::text, PortDirection::input, "the script"));
-  unsimulated("ScriptCondition", NodeCategory::condition,
-              "SUCCESS when the script `code` is true, else FAILURE",
-              port("code", PortType::text, PortDirection::input, "the script"));
   unsimulated("WasEntryUpdated", NodeCategory::condition,
               "SUCCESS when the entry `entry` was updated since the last tick",
               port("entry", PortType::key, PortDirection::input, "the entry watched"));

@@ -97,6 +97,7 @@ const NodeKindRegistry& builtin_node_kinds() {
     register_control_nodes(r);
     register_decorator_nodes(r);
     register_leaf_nodes(r);
+    register_script_nodes(r);
     register_tamp_nodes(r);
     register_nav2_nodes(r);
     return r;

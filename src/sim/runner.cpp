@@ -7,15 +7,17 @@ namespace btcheck::sim {
 namespace {
 class Recorder final : public RunObserver {
  public:
-  explicit Recorder(std::vector<TickRunner::Returned>& out) : out_(out) {}
+  Recorder(std::vector<TickRunner::Returned>& out, std::string& reason)
+      : out_(out), reason_(reason) {}
   void on_status(int32_t node, Status status) override { out_.push_back({node, status}); }
   void on_effects(int32_t, const std::vector<AtomId>&, const std::vector<AtomId>&) override {}
-  void on_failure_reason(int32_t, const std::string&) override {}
+  void on_failure_reason(int32_t, const std::string& reason) override { reason_ = reason; }
   void on_outcome(int32_t, const std::string&) override {}
   void on_halt(int32_t) override {}
 
  private:
   std::vector<TickRunner::Returned>& out_;
+  std::string& reason_;
 };
 }  // namespace
 
@@ -30,8 +32,10 @@ TickRunner::TickRunner(const CompiledTree& tree, std::vector<int32_t> assignment
 Status TickRunner::tick(bool exactly_once) {
   returned_.clear();
   root_ticks_ = 0;
-  Recorder recorder(returned_);
+  std::string reason;
+  Recorder recorder(returned_, reason);
   engine_.observer = &recorder;
+  engine_.explain = explain_reasons;
   engine_.attach(config_);
   Status status = Status::idle;
   for (int guard = 0;; ++guard) {
@@ -43,7 +47,8 @@ Status TickRunner::tick(bool exactly_once) {
         throw std::runtime_error("TickRunner: an atom is unknown; give an assignment");
       if (stop.kind == EngineStop::Kind::abort) {
         engine_.observer = nullptr;
-        throw std::runtime_error("the tree aborted (BehaviorTree.CPP would throw)");
+        throw std::runtime_error("the tree aborted (BehaviorTree.CPP would throw)" +
+                                 (reason.empty() ? std::string() : ": " + reason));
       }
       int32_t choice = 0;
       if (!choices_.empty()) {
@@ -98,6 +103,18 @@ bool TickRunner::holds(const std::string& atom_text) {
   for (AtomId a = 0; a < p.atom_count(); ++a)
     if (p.atom_text(a) == atom_text) return engine_.known(a) && engine_.value(a);
   return false;
+}
+
+std::string TickRunner::entry(const std::string& slot_name) {
+  engine_.attach(config_);
+  for (std::size_t i = 0; i < tree_.blackboard_names.size(); ++i) {
+    if (tree_.blackboard_names[i] != slot_name) continue;
+    const int32_t id = engine_.blackboard()[i];
+    if (id < 0) return "(no value)";
+    const ScriptValue& v = tree_.values->at(id).value;
+    return fmt::format("{} {}", v.type_name(), v.shown());
+  }
+  throw std::runtime_error(fmt::format("no blackboard entry `{}`", slot_name));
 }
 
 void TickRunner::fire_event(const std::string& label) {

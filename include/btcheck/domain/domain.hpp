@@ -7,6 +7,7 @@
 
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -268,6 +269,9 @@ struct Task {
   std::vector<std::vector<GroundAtom>> one_of;  // exactly one atom of each group is true
   Formula goal;
   std::map<std::string, std::string> blackboard;  // initial blackboard values of the main tree
+  // The entries of `blackboard` written as JSON numbers: the application set a number (a
+  // script computes with it), not a string.
+  std::set<std::string> blackboard_numbers;
   std::string source_file;
   std::vector<std::string> also_read;  // other files it was built from (an overlay's BDDL file)
   SourceLocation where;

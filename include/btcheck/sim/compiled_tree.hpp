@@ -12,6 +12,7 @@
 #include "btcheck/sim/node_kind.hpp"
 #include "btcheck/sim/options.hpp"
 #include "btcheck/sim/problem.hpp"
+#include "btcheck/sim/script.hpp"
 #include "btcheck/tree/tree.hpp"
 
 namespace btcheck::sim {
@@ -73,6 +74,21 @@ struct DynamicCall {
   std::map<std::vector<int>, int> ground;  // object ids -> ground action / condition
 };
 
+// Blackboard slot values below 0 hold no value (SetBlackboard, leaves.cpp): never written
+// since the tree was loaded; a literal written while the entry was untyped (it stores nothing);
+// removed by UnsetBlackboard (the entry no longer exists).
+constexpr int32_t kEntryNeverWritten = -1;
+constexpr int32_t kEntryEmptiedByUntypedWrite = -2;
+constexpr int32_t kEntryRemoved = -3;
+
+// A script of the tree (a Script's code, a pre/post-condition attribute): parsed, with the
+// blackboard slot of each name it uses (Script::names()).
+struct CompiledScript {
+  Script program;
+  std::vector<int32_t> slots;
+  std::string text;
+};
+
 struct CompiledTree {
   std::vector<CompiledNode> nodes;
   std::vector<int32_t> child_nodes;
@@ -86,10 +102,15 @@ struct CompiledTree {
   // Blackboard: slot names ("Main:target", "Fetch#1:item") and initial values.
   std::vector<std::string> blackboard_names;
   std::vector<int32_t> blackboard_init;  // value id, -1 when unset
-  // Value table: every string a blackboard slot can hold; its object id or -1.
-  std::vector<std::string> values;
-  std::vector<int32_t> value_object;
+  // Whether the entry exists before anything writes it (BT.CPP creates the entries that ports
+  // and SubTree remappings name when it loads the tree, and the application's): a script's
+  // `=` on an entry that does not exist is an error, `:=` creates it.
+  std::vector<uint8_t> blackboard_declared;
+  // Value table: every typed value a blackboard slot holds (the literals of the tree and the
+  // task, and what scripts compute while a run ticks); with its object id or -1.
+  std::shared_ptr<ValueTable> values;
   std::vector<DynamicCall> dynamic_calls;
+  std::vector<CompiledScript> scripts;
 
   int tick_period_ms = 100;
   const GroundProblem* problem = nullptr;
@@ -127,9 +148,13 @@ class ConfigureContext {
     int32_t dynamic_call = -1;
   };
   virtual BoundCall bound_call() const = 0;
-  // Blackboard slot of `key` in this node's scope (created on first use).
-  virtual int32_t blackboard_slot(const std::string& key) = 0;
+  // Blackboard slot of `key` in this node's scope (created on first use). A slot a script
+  // names (`declared` false) exists only once something writes it.
+  virtual int32_t blackboard_slot(const std::string& key, bool declared = true) = 0;
   virtual int32_t value_id(const std::string& literal) = 0;
+  // Parses the script in port `name` (an InputError at the port when it does not parse) and
+  // returns its index in CompiledTree::scripts.
+  virtual int32_t script(const std::string& name) = 0;
   virtual void set_params(std::vector<int32_t> params) = 0;
   // Declares `count` memory slots; the ones listed in `timers` are counted down by the clock.
   virtual void declare_slots(int32_t count, std::vector<int32_t> timers = {}) = 0;

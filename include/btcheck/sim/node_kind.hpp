@@ -188,6 +188,9 @@ const NodeKindRegistry& builtin_node_kinds();
 void register_control_nodes(NodeKindRegistry& registry);
 void register_decorator_nodes(NodeKindRegistry& registry);
 void register_leaf_nodes(NodeKindRegistry& registry);
+// BehaviorTree.CPP's scripting: Script, ScriptCondition, Precondition, and the hidden decorator
+// `@scripted` that runs a node's pre/post-condition attributes (script_nodes.cpp).
+void register_script_nodes(NodeKindRegistry& registry);
 // The TAMP paper's task-level node, ReplanTasks (tamp_nodes.cpp; docs/generate.md).
 void register_tamp_nodes(NodeKindRegistry& registry);
 // Nav2's control and decorator nodes and its PathExpiringTimer (nav2_nodes.cpp; docs/nav2.md).

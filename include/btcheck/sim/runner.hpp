@@ -36,6 +36,12 @@ class TickRunner {
   // Environment choice for actions with failure outcomes: the next ones to use (default 0).
   void script_choices(std::vector<int32_t> choices) { choices_ = std::move(choices); }
   void fire_event(const std::string& label);  // applies an exogenous event now
+  // A blackboard slot's value ("Main:x"), as "long 3", "double 1.500000", "std::string 'a'",
+  // or "(no value)".
+  std::string entry(const std::string& slot_name);
+  // Ask the nodes for failure reasons (as traces do): an abort's message then gives the
+  // reason. Off by default: the engine's fast paths run only without it.
+  bool explain_reasons = false;
 
  private:
   Status tick(bool exactly_once);
