@@ -1413,7 +1413,7 @@ TEST(NodeKindScriptCondition, FalseIsFailureAndARunTimeErrorIsBadLogicWithTheRea
 
   EXPECT_EQ(abort_message(R"(<Sequence><Script code="x = 1"/></Sequence>)"),
             "the tree aborted (BehaviorTree.CPP would throw): the script `x = 1` throws: The "
-            "blackboard entry [x] doesn't exist, yet.\nIf you want to create a new one, use "
+            "blackboard entry [x] doesn't exist, yet. If you want to create a new one, use "
             "the operator [:=] instead of [=]");
   EXPECT_EQ(abort_message(R"(<ScriptCondition code="2"/>)"),
             "the tree aborted (BehaviorTree.CPP would throw): the script `2` gives 2, which "

@@ -3,6 +3,8 @@
 // the hidden decorator the compiler puts around a node with pre/post-condition attributes to
 // do what TreeNode::executeTick, checkPreConditions, checkPostConditions and haltNode do
 // (tree_node.cpp). docs/bt-semantics.md sections 1.1-1.3 and 8.
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include "btcheck/sim/engine.hpp"
@@ -53,7 +55,11 @@ bool run_script(NodeContext& ctx, int32_t index, const char* what, ScriptValue* 
     *result = script.program.run(env);
     return true;
   } catch (const ScriptRuntimeError& e) {
-    ctx.report(fmt::format("{} `{}` throws: {}", what, script.text, e.what()));
+    // BT.CPP's messages may hold a newline ("doesn't exist, yet.\nIf you want ..."): a reason
+    // is one line.
+    std::string reason = e.what();
+    std::replace(reason.begin(), reason.end(), '\n', ' ');
+    ctx.report(fmt::format("{} `{}` throws: {}", what, script.text, reason));
     return false;
   }
 }

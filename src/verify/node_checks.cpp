@@ -6,9 +6,11 @@
 #include <map>
 #include <optional>
 #include <set>
+#include <variant>
 
 #include <fmt/format.h>
 
+#include "btcheck/sim/script.hpp"
 #include "btcheck/tree/btcpp_names.hpp"
 #include "verify/lint_context.hpp"
 #include "verify/xml_edits.hpp"
@@ -175,7 +177,32 @@ class NodeChecks {
       visit(child, depth + 1, tree);
   }
 
+  // BT041: every script of the node parses (format 4: format 3 has no scripts).
+  void check_scripts(const Node& node) {
+    if (c_.v3()) return;
+    for (const tree::Port& port : node.ports) {
+      const bool code =
+          ((node.type == "Script" || node.type == "ScriptCondition") && port.name == "code") ||
+          (node.type == "Precondition" && port.name == "if");
+      if (!code && !(is_reserved_attribute(port.name) && port.name != "_description" &&
+                     port.name != "_uid" && port.name != "_fullpath"))
+        continue;
+      if (code && !blackboard_key_of(port.value).empty()) continue;  // read when ticked
+      const auto parsed = sim::Script::parse(port.value);
+      const auto* error = std::get_if<sim::ScriptSyntaxError>(&parsed);
+      if (!error) continue;
+      c_.add(rules::script_does_not_parse, port_location(node, port),
+             fmt::format("the script {} of {} does not parse: {}", ticked(port.value),
+                         code ? fmt::format("port {} of {}", ticked(port.name), ticked(node.type))
+                              : fmt::format("{} of {}", ticked(port.name), ticked(node.type)),
+                         error->message),
+             "BehaviorTree.CPP refuses the tree when it loads it; strings are written in single "
+             "quotes ('text'), and statements are separated by `;`");
+    }
+  }
+
   void check(const Node& node) {
+    check_scripts(node);
     if (const std::optional<OtherFormatName> other = other_format_name(node.type, c_.v3())) {
       Diagnostic& d = c_.add(
           rules::unknown_node_type, node.where,

@@ -47,6 +47,7 @@ const RuleCatalogue& tree_rule_catalogue() {
       &rules::never_written,
       &rules::tree_id_is_node_type,
       &rules::literal_into_untyped_entry,
+      &rules::script_does_not_parse,
       &domain::rules::besim_unknown_key,
       &domain::rules::unused_annotation,
   });

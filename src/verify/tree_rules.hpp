@@ -393,4 +393,15 @@ inline constexpr Rule literal_into_untyped_entry{
     .severity = Severity::warning,
     .docs = kRulesPage};
 
+inline constexpr Rule script_does_not_parse{
+    .code = "BT041",
+    .name = "Script does not parse",
+    .summary =
+        "A script (a pre/post-condition attribute such as _skipIf, the code of Script or "
+        "ScriptCondition, the if of Precondition) that BehaviorTree.CPP 4's script parser "
+        "refuses: the tree does not load.",
+    .fix = "Correct the script; strings are written in single quotes, 'like this'.",
+    .severity = Severity::error,
+    .docs = kRulesPage};
+
 }  // namespace btcheck::verify::rules
