@@ -2,7 +2,7 @@
 # instrumented library. Configured by the top-level option BTCHECK_FUZZ (clang only);
 # tools/fuzz-smoke.sh builds and runs them.
 set(BTCHECK_FUZZ_TARGETS tree_xml domain_json pddl bddl besim_task llm_answer codebt_rules
-                         score_rows plan_file)
+                         score_rows plan_file script)
 add_custom_target(btcheck_fuzzers)
 foreach(name IN LISTS BTCHECK_FUZZ_TARGETS)
   add_executable(fuzz_${name} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_${name}.cpp)

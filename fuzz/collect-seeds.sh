@@ -73,4 +73,14 @@ seed score_rows - "${rows[@]}"
 mapfile -t plans < <(files 'fixtures/*.plan')
 seed plan_file - "${plans[@]}"
 
+# Scripts: every code, if and pre/post-condition attribute of the fixtures' trees.
+mkdir -p "$out/script"
+for f in "${xml[@]}"; do
+  grep -oE '(code|if|_[a-zA-Z]+(If|while|Success|Failure|Halted|post))="[^"]*"' "$f" 2>/dev/null |
+    sed -E 's/^[^=]*="//; s/"$//; s/&gt;/>/g; s/&lt;/</g; s/&amp;/\&/g; s/&quot;/"/g' |
+    while IFS= read -r script; do
+      printf '%s' "$script" >"$out/script/$(printf '%s' "$script" | sha1sum | cut -c1-16)"
+    done || true
+done
+
 for d in "$out"/*/; do echo "$(basename "$d"): $(ls "$d" | wc -l) seeds"; done

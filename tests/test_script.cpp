@@ -180,8 +180,20 @@ TEST(ScriptSyntax, ErrorsAtTheirPosition) {
   EXPECT_EQ(run("'abc"), "syntax: 0: Invalid token ''abc' at position 0");
   EXPECT_EQ(run("x := 1 #"), "syntax: 7: Invalid token '#' at position 7");
   EXPECT_EQ(run("a := 1 b := 2; b"), "long 2");  // statements need no `;` between them
+  // btcheck's bound on hostile input (BT.CPP has none): nesting, right-nested assignments,
+  // and a long left-associative chain, all of which the evaluator would recurse over.
   EXPECT_EQ(run(std::string(300, '(') + "1" + std::string(300, ')')),
             "syntax: 256: Parse error at position 256: the script nests more than 256 levels");
+  std::string assignments, chain = "1";
+  for (int i = 0; i < 300; ++i) {
+    assignments += "a = ";
+    chain += "+1";
+  }
+  EXPECT_EQ(run(assignments + "1"),
+            "syntax: 1024: Parse error at position 1024: the script nests more than 256 levels");
+  EXPECT_EQ(run(chain),
+            "syntax: 513: Parse error at position 513: the script nests more than 256 levels");
+  EXPECT_EQ(run(chain.substr(0, 399)), "double 200.000000");
 }
 
 TEST(ScriptSyntax, NamesInOrderIncludingRootEntries) {

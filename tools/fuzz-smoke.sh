@@ -8,7 +8,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${FUZZ_SECONDS:-20}"
-targets=(${FUZZ_TARGETS:-tree_xml domain_json pddl bddl besim_task llm_answer codebt_rules score_rows plan_file})
+targets=(${FUZZ_TARGETS:-tree_xml domain_json pddl bddl besim_task llm_answer codebt_rules score_rows plan_file script})
 cxx="${FUZZ_CXX:-clang++}"
 command -v "$cxx" >/dev/null || { echo "fuzz-smoke: $cxx not found (tools/install-deps.sh)" >&2; exit 1; }
 launcher=()
@@ -25,6 +25,7 @@ dict_of() {
     tree_xml) echo xml ;;
     pddl | bddl | plan_file) echo pddl ;;
     codebt_rules) echo python ;;
+    script) echo script ;;
     *) echo json ;;
   esac
 }

@@ -3,6 +3,7 @@
 // docs/bt-semantics.md section 8 for every rule and message.
 #include "btcheck/sim/script.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
@@ -489,7 +490,19 @@ class Parser {
            fmt::format("Parse error at position {}: {} (got '{}')", peek().pos, what, peek().text));
     advance();
   }
+  // Also bounds the tree's height, which the evaluator recurses over: `1+1+...+1` is
+  // parsed by a loop but evaluated recursively.
   int32_t add(Script::Node node) {
+    int32_t height = 0;
+    for (const int32_t child : {node.a, node.b, node.c})
+      if (child >= 0) height = std::max(height, heights_[child]);
+    if (node.op == Script::Op::comparison)
+      for (int32_t i = 0; i <= node.count; ++i)
+        height = std::max(height, heights_[s_.operands_[node.index + i]]);
+    if (height + 1 > kMaxNesting)
+      fail(peek(), fmt::format("Parse error at position {}: the script nests more than {} levels",
+                               peek().pos, kMaxNesting));
+    heights_.push_back(height + 1);
     s_.nodes_.push_back(node);
     return static_cast<int32_t>(s_.nodes_.size() - 1);
   }
@@ -520,7 +533,6 @@ class Parser {
 
   int32_t prefix() {
     const Token& t = peek();
-    Nesting nesting(*this, t);
     switch (t.type) {
       case Tok::minus:
       case Tok::tilde:
@@ -565,6 +577,7 @@ class Parser {
   }
 
   int32_t expr(int min_bp) {
+    Nesting nesting(*this, peek());
     int32_t left = prefix();
     for (;;) {
       const Tok type = peek().type;
@@ -615,6 +628,7 @@ class Parser {
   std::vector<Token> tokens_;
   std::size_t at_ = 0;
   int depth_ = 0;
+  std::vector<int32_t> heights_;  // per node of s_.nodes_
   Script& s_;
 };
 
