@@ -254,6 +254,52 @@ void BM_FallbackChain100_Engine(benchmark::State& state) {
 }
 BENCHMARK(BM_FallbackChain100_Engine);
 
+// ---- 2b. the same chain with scripts and pre/post-condition attributes -------------------
+
+// A Script resets the counter `n`; each guard is a Fallback with `_while`, its condition with
+// `_skipIf` and its action with `_onSuccess="n += 1"`; the tail `reset` restores the world,
+// and `n` counts 0..100 again every tick, so the value table stops growing after the first
+// tick and every iteration is the same work. Node ticks per iteration are counted (each node
+// with attributes is two compiled nodes, the hidden @scripted decorator and the node).
+std::string scripted_chain_tree() {
+  std::string s = R"(<Sequence><Script code="n := 0"/>)";
+  for (int i = 0; i < kChain; ++i)
+    s += fmt::format(R"(<Fallback _while="n &lt; 1000"><ok x="o{0}" _skipIf="n &lt; 0"/>)"
+                     R"(<fix x="o{0}" _onSuccess="n += 1"/></Fallback>)",
+                     i);
+  return tree_xml(s + "<reset/></Sequence>");
+}
+
+void BM_ScriptedChain100_Engine(benchmark::State& state) {
+  Fixture f(task_pddl(kChain, 0, 0), scripted_chain_tree());
+  int64_t ticks = 0;
+  {
+    sim::TickRunner runner(f.tree);
+    for (int warm = 0; warm < 2; ++warm) {
+      if (runner.tick_once() != sim::Status::success || runner.holds("(ok o0)") ||
+          runner.entry("Main:n") != "long 100") {
+        state.SkipWithError("the scripted chain is not a steady state");
+        return;
+      }
+      ticks = static_cast<int64_t>(runner.returned().size());
+    }
+  }
+  sim::Engine engine(f.tree);
+  sim::Config config = engine.initial_config();
+  engine.attach(config);
+  const uint64_t before = g_allocations.load(std::memory_order_relaxed);
+  const double start = thread_cpu_ns();
+  for (auto _ : state) {
+    const sim::EngineStop stop = engine.run();
+    engine.reset_status(f.tree.root);
+    benchmark::DoNotOptimize(stop);
+  }
+  const double cpu_ns = thread_cpu_ns() - start;
+  report_allocations(state, before);
+  report_node_ticks(state, ticks, cpu_ns);
+}
+BENCHMARK(BM_ScriptedChain100_Engine);
+
 // ---- 3. simulate over 2^20 initial states -----------------------------------------------------
 
 // 20 unknown atoms `ok o0..o19`, tree: Sequence of 20 guards Fallback(ok oI, fix oI) = 61
