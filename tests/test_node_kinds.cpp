@@ -1017,7 +1017,7 @@ TEST(NodeKindForceFailure, TurnsACompletedChildIntoFailure) {
 // Repeat (§3.4)
 
 // The compiler's messages for what BT.CPP accepts but the simulator does not run: a blackboard
-// count; scripting attributes on a leaf or a control are simulated (§8).
+// count; scripting attributes on a leaf or a control are simulated (§9).
 TEST(NodeKindRepeat, ABlackboardCountAndScriptingOnALeafAreExplained) {
   auto message = [](const std::string& tree) {
     try {
@@ -1358,7 +1358,7 @@ TEST(NodeKindSleep, AHaltedSleepStartsAgain) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Scripting (§8): Script, ScriptCondition, the pre/post-condition attributes (§1.1-1.3) and
+// Scripting (§9): Script, ScriptCondition, the pre/post-condition attributes (§1.1-1.3) and
 // Precondition
 
 // The message of the InputError compiling `tree` throws, or "compiled".

@@ -1,4 +1,4 @@
-// BehaviorTree.CPP 4's script language (docs/bt-semantics.md section 8): the value of every
+// BehaviorTree.CPP 4's script language (docs/bt-semantics.md section 9): the value of every
 // operator, precedence and associativity, assignment and its type rules, the run-time errors
 // BT.CPP throws and the syntax errors it reports, and the value table.
 #include <gtest/gtest.h>

@@ -1,6 +1,6 @@
 // BehaviorTree.CPP 4's script language: tokens, a precedence-climbing parser and the
 // evaluator with SafeAny's type rules. Restated from BT.CPP's scripting sources; see
-// docs/bt-semantics.md section 8 for every rule and message.
+// docs/bt-semantics.md section 9 for every rule and message.
 #include "btcheck/sim/script.hpp"
 
 #include <algorithm>

@@ -2,7 +2,7 @@
 // script_condition.h), the Precondition decorator (script_precondition.h), and `@scripted`,
 // the hidden decorator the compiler puts around a node with pre/post-condition attributes to
 // do what TreeNode::executeTick, checkPreConditions, checkPostConditions and haltNode do
-// (tree_node.cpp). docs/bt-semantics.md sections 1.1-1.3 and 8.
+// (tree_node.cpp). docs/bt-semantics.md sections 1.1-1.3 and 9.
 #include <algorithm>
 
 #include <fmt/format.h>
@@ -224,7 +224,7 @@ Step scripted_resume(NodeContext& ctx, Status child) {
 }
 
 // haltNode() of a RUNNING node: its halt(), then `_onHalted` (a script that throws there is
-// not followed: halt cannot end the run; docs/bt-semantics.md 8.5).
+// not followed: halt cannot end the run; docs/bt-semantics.md 9.5).
 void scripted_halt(NodeContext& ctx) {
   ctx.halt_child(0);
   const int32_t script = ctx.params()[kOnHalted];

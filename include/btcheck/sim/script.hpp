@@ -1,6 +1,6 @@
 // BehaviorTree.CPP 4's script language (the `Script`, `ScriptCondition` and `Precondition`
 // nodes and the pre/post attributes `_skipIf` ... `_post`): its tokens, its precedence, its
-// values and its type rules, as docs/bt-semantics.md section 8 restates them from
+// values and its type rules, as docs/bt-semantics.md section 9 restates them from
 // BehaviorTree.CPP's src/scripting/ (tokenizer, script_parser.cpp) and
 // include/behaviortree_cpp/scripting/operators.hpp. Also the table of typed values that
 // blackboard slots hold (value ids in a run's configuration).
