@@ -1657,9 +1657,9 @@ TEST(NodeKindSubtle, KeepRunningUntilFailureOverASuccessIsStuckAcrossTicks) {
   EXPECT_EQ(simulate(b.compiled(), options).verdict, Verdict::stuck);
 }
 
-// ReplanTasks (the TAMP paper's task-level recovery, src/sim/tamp_nodes.cpp): the simulator does
-// not replan yet (docs/generate.md), so it fails at once and changes nothing; a Fallback after
-// it goes on to its next child.
+// ReplanTasks (the TAMP paper's task-level recovery, src/sim/tamp_nodes.cpp): compiled without a
+// replanning table (CompileOptions::replan, which check::run_check supplies; tests/test_replan.cpp)
+// it fails at once and changes nothing; a Fallback after it goes on to its next child.
 TEST(NodeKindReplanTasks, FailsAtOnceAndChangesNothing) {
   Bench b({kSync, "<Fallback><ReplanTasks/><a/></Fallback>"});
   EXPECT_EQ(b.tick(), success);

@@ -11,6 +11,7 @@
 #include "btcheck/plan/planner.hpp"
 #include "btcheck/report/diagnostics_report.hpp"
 #include "btcheck/verify/verify.hpp"
+#include "replan.hpp"
 
 namespace btcheck::check {
 
@@ -238,8 +239,13 @@ CheckResult run_check(const domain::DomainAndTask& task, const Scenario& scenari
   else
     document = read_tree(task.domain, candidate, options, out);
   if (document) {
-    out.simulation =
-        sim::simulate_tree(*document, *out.problem, options.compile, options.simulation);
+    sim::SimulationOptions simulation = options.simulation;
+    simulation.reinit_on_change = options.reinit_on_change.value_or(is_tamp_style(*document));
+    if (options.replan && can_replan(*document))
+      out.simulation =
+          simulate_replanning(task, *document, *out.problem, options.compile, simulation);
+    else
+      out.simulation = sim::simulate_tree(*document, *out.problem, options.compile, simulation);
     if (options.quality)
       out.quality = quality_score(
           *document, *out.simulation, task,

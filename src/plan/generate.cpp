@@ -566,7 +566,7 @@ class Generator {
     }
     out.notes.push_back(
         "`ReplanTasks` runs when the state differs from the one the plan was computed from; "
-        "the simulator does not replan yet (issue 10 item 3), so there it returns FAILURE");
+        "`btcheck simulate` plans again from the simulated state there (docs/simulation.md)");
     return out;
   }
 

@@ -97,6 +97,7 @@ class Compiler {
       : document_(document), problem_(problem), registry_(registry), options_(options) {
     out_.problem = &problem;
     out_.tick_period_ms = options.tick_period_ms;
+    out_.replan = options.replan;
   }
 
   CompiledTree run() {
@@ -227,7 +228,10 @@ class Compiler {
     info.where = node.where;
     info.code_where = node.code_where;
 
-    if (const NodeKind* kind = registry_.find_simulated(node.type); kind && node.type[0] != '@') {
+    // `@` kinds are the compiler's own: the domain leaves (bound below) and the controls a
+    // caller builds into a tree (`@plan_variants`), which no XML element can name.
+    if (const NodeKind* kind = registry_.find_simulated(node.type);
+        kind && (node.type[0] != '@' || kind->category == NodeCategory::control)) {
       check_child_count(node, *kind);
       const int32_t index = new_node(kind, parent, info);
       configure(node, *kind, index, scope);
@@ -282,6 +286,7 @@ class Compiler {
       return node_.where;
     }
     int tick_period_ms() const override { return c_.options_.tick_period_ms; }
+    const CompileOptions& options() const override { return c_.options_; }
     const GroundProblem& problem() const override { return c_.problem_; }
     BoundCall bound_call() const override { return call_; }
     int32_t blackboard_slot(const std::string& key) override { return c_.slot_in(scope_, key); }

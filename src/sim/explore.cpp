@@ -353,7 +353,15 @@ class alignas(kCacheLine) Explorer {
             engine_.count_event(e);
             if (description) *description = fmt::format("event `{}`", event.label);
             if (engine_.explaining()) engine_.observer->on_outcome(-1, event.label);
-            engine_.apply_effects(-1, event.effects);
+            if (options_.reinit_on_change) {
+              // The executor observes a change of state and re-initialises the tree.
+              const int32_t world = 2 * engine_.layout().world_words;
+              const std::vector<uint64_t> before(c.words(), c.words() + world);
+              engine_.apply_effects(-1, event.effects);
+              if (!std::equal(before.begin(), before.end(), c.words())) engine_.halt(tree_.root);
+            } else {
+              engine_.apply_effects(-1, event.effects);
+            }
             break;
           }
         }

@@ -36,6 +36,9 @@ struct SimulateArgs {
   bool stats = false;
   bool no_coverage = false;
   bool no_hints = false;
+  bool reinit = false;
+  bool no_reinit = false;
+  bool no_replan = false;
   std::vector<std::string> include_roots;
   CodeInputArgs code;
   domain::DomainOptions domain_options;
@@ -75,6 +78,8 @@ int run_simulate(const SimulateArgs& args) {
   options.simulation.memo_bytes = args.memo_mb << 20;
   options.simulation.memoize = !args.no_memo;
   options.repair_hints = !args.no_hints;
+  options.replan = !args.no_replan;
+  if (args.reinit || args.no_reinit) options.reinit_on_change = args.reinit;
   {
     codebt::CodeLintOptions code = code_lint_options(args.code, loaded.domain);
     options.program = code.program;
@@ -139,6 +144,16 @@ Command add_simulate_command(CLI::App& app) {
   simulate->add_flag("--no-memo", args->no_memo, "do not memoise configurations (for benchmarks)");
   simulate->add_flag("--stats", args->stats, "exploration statistics");
   simulate->add_flag("--no-coverage", args->no_coverage, "leave node coverage out");
+  auto* reinit = simulate->add_flag(
+      "--reinit-on-change", args->reinit,
+      "re-initialise the tree when an exogenous event changes the state, as the TAMP paper's "
+      "executor does (default for a tree with the Task Level behaviour, TaskLevelBehavior)");
+  simulate
+      ->add_flag("--no-reinit-on-change", args->no_reinit,
+                 "never re-initialise the tree on a change of state (the default for other trees)")
+      ->excludes(reinit);
+  simulate->add_flag("--no-replan", args->no_replan,
+                     "`ReplanTasks` fails instead of planning again from the simulated state");
   simulate->add_flag("--no-hints", args->no_hints,
                      "no repair hints (the planner's steps that make a failed action's "
                      "precondition hold; docs/repair-hints.md)");

@@ -66,6 +66,14 @@ struct CheckOptions {
   // docs/repair-hints.md). Bounded by `repair.max_states`; off: no planning after simulating.
   bool repair_hints = true;
   plan::RepairOptions repair;
+  // A tree with the Execute ActionPlan subtree and `ReplanTasks` replans in simulation: the
+  // planner plans from each state `ReplanTasks` meets, and the generated plan's subtrees run
+  // (docs/simulation.md, "Replanning"). Off: `ReplanTasks` fails.
+  bool replan = true;
+  // SimulationOptions::reinit_on_change; unset: on for a tree in the tamp style (one with the
+  // Task Level behaviour's ID), as the paper's executor does, off for others. The value in
+  // `simulation` is ignored.
+  std::optional<bool> reinit_on_change;
 };
 
 struct CheckResult {

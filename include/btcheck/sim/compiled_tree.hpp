@@ -93,6 +93,7 @@ struct CompiledTree {
 
   int tick_period_ms = 100;
   const GroundProblem* problem = nullptr;
+  std::shared_ptr<const ReplanTable> replan;  // CompileOptions::replan
 };
 
 // Compiles the main tree of `document` (SubTrees expanded, each instance with its own memory)
@@ -119,6 +120,7 @@ class ConfigureContext {
   virtual const std::string* port(const std::string& name) const = 0;
   virtual SourceLocation port_location(const std::string& name) const = 0;
   virtual int tick_period_ms() const = 0;
+  virtual const CompileOptions& options() const = 0;
   virtual const GroundProblem& problem() const = 0;
   // A domain leaf (@action, @condition): the ground action or condition it calls, or (with
   // blackboard arguments) its index in CompiledTree::dynamic_calls; both -1 for other kinds.

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <root BTCPP_format="4" main_tree_to_execute="MainTree">
-  <!-- written by btcheck generate, style ppa, for task `gin_and_tonic` of domain `tamp_bartender`; plan: (go_to shelf) (pick gin) (go_to bar) (serve gin) (go_to fridge) (detect_pose tonic) (pick tonic) (go_to bar) (serve tonic) -->
+  <!-- written by btcheck generate, style ppa, for task `gin_and_tonic` of domain `tamp_bartender`; plan: (go_to shelf) (pick gin) (go_to bar) (serve gin) (search_storage tonic) (pick tonic) (go_to bar) (serve tonic) -->
   <BehaviorTree ID="MainTree">
     <Sequence>
       <Fallback>
@@ -21,7 +21,7 @@
             <customer_informed drink="tonic"/>
           </Sequence>
         </Fallback>
-        <SubTree ID="serve_9"/>
+        <SubTree ID="serve_8"/>
       </Fallback>
     </Sequence>
   </BehaviorTree>
@@ -74,33 +74,24 @@
       </Sequence>
     </Fallback>
   </BehaviorTree>
-  <BehaviorTree ID="go_to_5">
+  <BehaviorTree ID="search_storage_5">
     <Fallback>
-      <robot_at location="fridge"/>
-      <go_to location="fridge"/>
-    </Fallback>
-  </BehaviorTree>
-  <BehaviorTree ID="detect_pose_6">
-    <Fallback>
-      <drink_pose_valid drink="tonic"/>
       <Sequence>
-        <drink_in_reach drink="tonic"/>
-        <detect_pose drink="tonic"/>
+        <drink_pose_valid drink="tonic"/>
+        <robot_at location="fridge"/>
       </Sequence>
+      <search_storage drink="tonic"/>
     </Fallback>
   </BehaviorTree>
-  <BehaviorTree ID="pick_7">
+  <BehaviorTree ID="pick_6">
     <Fallback>
       <is_holding drink="tonic"/>
       <Sequence>
         <Fallback>
           <drink_in_reach drink="tonic"/>
-          <SubTree ID="go_to_5"/>
+          <SubTree ID="search_storage_5"/>
         </Fallback>
-        <Fallback>
-          <drink_pose_valid drink="tonic"/>
-          <SubTree ID="detect_pose_6"/>
-        </Fallback>
+        <drink_pose_valid drink="tonic"/>
         <Fallback>
           <Sequence>
             <gripper_free/>
@@ -114,23 +105,23 @@
       </Sequence>
     </Fallback>
   </BehaviorTree>
-  <BehaviorTree ID="go_to_8">
+  <BehaviorTree ID="go_to_7">
     <Fallback>
       <robot_at location="bar"/>
       <go_to location="bar"/>
     </Fallback>
   </BehaviorTree>
-  <BehaviorTree ID="serve_9">
+  <BehaviorTree ID="serve_8">
     <Fallback>
       <drink_served drink="tonic"/>
       <Sequence>
         <Fallback>
           <is_holding drink="tonic"/>
-          <SubTree ID="pick_7"/>
+          <SubTree ID="pick_6"/>
         </Fallback>
         <Fallback>
           <robot_at location="bar"/>
-          <SubTree ID="go_to_8"/>
+          <SubTree ID="go_to_7"/>
         </Fallback>
         <serve drink="tonic"/>
       </Sequence>
