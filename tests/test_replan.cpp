@@ -1,0 +1,152 @@
+// Replanning in simulation (issue 10 item 3; docs/simulation.md, "Replanning"): the TAMP paper's
+// ReplanTasks plans again from the simulated state and runs the new plan's Execute ActionPlan,
+// and the executor re-initialises the tree on an observed change of state. Per TAMP task of
+// domains/tamp, the tamp tree's exact counts with replanning and without, so each change of the
+// world that needs the task level is seen to be recovered from.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "btcheck/check/check.hpp"
+#include "btcheck/domain/load.hpp"
+#include "btcheck/sim/simulate.hpp"
+
+namespace {
+
+using namespace btcheck;
+
+const std::string kTamp = std::string(BTCHECK_SOURCE_DIR) + "/domains/tamp/";
+
+using Counts = std::array<uint64_t, sim::kVerdictCount>;  // good, unreachable, stuck, bad_logic
+
+struct Outcome {
+  Counts counts{};
+  std::string reason;  // the worst counterexample's
+};
+
+struct Options {
+  bool replan = true;
+  std::optional<bool> reinit;
+  int threads = 1;
+  bool memoize = true;
+};
+
+Outcome simulate(const std::string& world, const std::string& tree, const std::string& task,
+                 const Options& o = {}) {
+  const auto loaded = domain::load_domain_and_task(kTamp + world + "/domain.json",
+                                                   kTamp + world + "/tasks/" + task + ".json");
+  check::CheckOptions options;
+  options.replan = o.replan;
+  options.reinit_on_change = o.reinit;
+  options.simulation.threads = o.threads;
+  options.simulation.parallel_after_forks = o.threads > 1 ? 0 : 4096;
+  options.simulation.memoize = o.memoize;
+  const auto result = check::run_check(
+      loaded, {}, check::Candidate::tree_file(kTamp + world + "/" + tree), options);
+  Outcome run;
+  run.counts = result.simulation->result.counts;
+  if (!result.simulation->result.counterexamples.empty())
+    run.reason = result.simulation->result.counterexamples.front().reason;
+  return run;
+}
+
+Counts counts(uint64_t good, uint64_t bad_logic, uint64_t unreachable = 0, uint64_t stuck = 0) {
+  return {good, unreachable, stuck, bad_logic};
+}
+
+struct TaskCase {
+  const char* world;
+  const char* tree;
+  const char* task;
+  Counts replanning;
+  Counts without;  // --no-replan: ReplanTasks fails
+};
+
+const char* const kPlaceOne = "generated/place_one/task_level.xml";
+const char* const kFullOrder = "generated/full_order/task_level.xml";
+
+// Every task of domains/tamp with the tamp tree generated for it or for its world's first task.
+const TaskCase kCases[] = {
+    {"pick_place", kPlaceOne, "place_one", counts(2, 0), counts(2, 0)},
+    {"pick_place", kPlaceOne, "nudged", counts(2, 0), counts(2, 0)},
+    {"pick_place", kPlaceOne, "arm_anywhere", counts(4, 0), counts(4, 0)},
+    // The cube already in b: the empty plan.
+    {"pick_place", kPlaceOne, "maybe_done", counts(4, 0), counts(2, 2)},
+    // Moved to c during execution: re-initialised, then replanned from c.
+    {"pick_place", kPlaceOne, "moved", counts(2, 0), counts(0, 2)},
+    {"pick_place", "generated/place_two/task_level.xml", "place_two", counts(4, 0), counts(4, 0)},
+    {"bartender", kFullOrder, "pose_changed", counts(2, 0), counts(2, 0)},
+    // Moved to the fridge or the cabinet.
+    {"bartender", kFullOrder, "location_changed", counts(6, 0), counts(2, 4)},
+    // Moved to the fridge, or sold out: search, then tell the customer.
+    {"bartender", kFullOrder, "full_order", counts(6, 0), counts(2, 4)},
+    {"bartender", "generated/gin_and_tonic/task_level.xml", "gin_and_tonic", counts(6, 0),
+     counts(2, 4)},
+    // Sold out, and the goal has no alternative: no plan.
+    {"bartender", kFullOrder, "must_serve", counts(2, 2), counts(2, 2)},
+};
+
+TEST(Replan, ReplanTasksRecoversFromEveryTampTasksChangesOfTheWorld) {
+  for (const TaskCase& c : kCases) {
+    SCOPED_TRACE(std::string(c.world) + " " + c.task);
+    EXPECT_EQ(simulate(c.world, c.tree, c.task).counts, c.replanning);
+    Options off;
+    off.replan = false;
+    EXPECT_EQ(simulate(c.world, c.tree, c.task, off).counts, c.without);
+  }
+}
+
+TEST(Replan, WithoutReplanningReplanTasksFailsSayingSo) {
+  Options off;
+  off.replan = false;
+  EXPECT_EQ(simulate("pick_place", kPlaceOne, "maybe_done", off).reason,
+            "`ReplanTasks` at " + kTamp +
+                "pick_place/generated/place_one/task_level.xml:12:9 failed: `ReplanTasks`: the "
+                "state differs from the one the plan was computed from, and this simulation does "
+                "not replan (docs/simulation.md)");
+}
+
+TEST(Replan, NoPlanFailsWithThePlannersReason) {
+  const Outcome run = simulate("bartender", kFullOrder, "must_serve");
+  EXPECT_EQ(run.counts, counts(2, 2));
+  EXPECT_NE(run.reason.find("failed: `ReplanTasks`: no plan from the perceived state: the search "
+                            "explored all the states reachable from the initial state"),
+            std::string::npos)
+      << run.reason;
+}
+
+// The executor's re-initialisation: without it the Sequence goes on with the old plan after the
+// cube was moved, and pick fails where the plan expected the cube.
+TEST(Replan, ReinitOnChangeIsWhatRecoversFromAChangeDuringExecution) {
+  Options no_reinit;
+  no_reinit.reinit = false;
+  const Outcome run = simulate("pick_place", kPlaceOne, "moved", no_reinit);
+  EXPECT_EQ(run.counts, counts(0, 2));
+  EXPECT_NE(run.reason.find("`pick({obj}, {region})`"), std::string::npos) << run.reason;
+  EXPECT_NE(run.reason.find("`(at cube a)` is false"), std::string::npos) << run.reason;
+  Options reinit;
+  reinit.reinit = true;
+  EXPECT_EQ(simulate("pick_place", kPlaceOne, "moved", reinit).counts, counts(2, 0));
+  // The default for a tamp tree is on; for the ppa tree (no TaskLevelBehavior) off, and turning
+  // it on changes nothing there, since backward chaining has no plan to redo.
+  EXPECT_EQ(simulate("pick_place", "generated/place_one/ppa.xml", "moved").counts, counts(0, 2));
+  EXPECT_EQ(simulate("pick_place", "generated/place_one/ppa.xml", "moved", reinit).counts,
+            counts(0, 2));
+}
+
+TEST(Replan, TheSameCountsOnTwoThreadsAndWithoutMemoisation) {
+  for (const TaskCase& c : kCases) {
+    SCOPED_TRACE(std::string(c.world) + " " + c.task);
+    Options parallel;
+    parallel.threads = 2;
+    EXPECT_EQ(simulate(c.world, c.tree, c.task, parallel).counts, c.replanning);
+    Options no_memo;
+    no_memo.memoize = false;
+    EXPECT_EQ(simulate(c.world, c.tree, c.task, no_memo).counts, c.replanning);
+  }
+}
+
+}  // namespace
