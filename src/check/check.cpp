@@ -222,6 +222,40 @@ void add_repair_hints(const domain::DomainAndTask& task, const CheckOptions& opt
   }
 }
 
+// The perturbations, one simulation each, tick by tick and atom by atom; the first one not
+// survived is simulated again for its counterexample.
+template <typename Simulate>
+Robustness robustness(const sim::GroundProblem& problem, const std::vector<sim::AtomId>& atoms,
+                      int ticks, sim::SimulationOptions options, const Simulate& simulate) {
+  Robustness out;
+  for (const sim::AtomId atom : atoms)
+    out.atoms.push_back(problem.atom_text(atom));
+  out.ticks = ticks;
+  options.counterexamples = false;
+  for (int tick = 1; tick <= ticks; ++tick) {
+    for (std::size_t i = 0; i < atoms.size(); ++i) {
+      options.perturb_atom = atoms[i];
+      options.perturb_after_tick = tick;
+      const sim::SimulationResult result = simulate(options).result;
+      ++out.perturbations;
+      out.runs += result.initial_states;
+      out.good_runs += result.counts[static_cast<std::size_t>(sim::Verdict::good)];
+      if (result.verdict == sim::Verdict::good) {
+        ++out.survived;
+        continue;
+      }
+      if (out.first_failure) continue;
+      Perturbation p{out.atoms[i], tick, result.verdict, result.counts, std::nullopt};
+      options.counterexamples = true;
+      const sim::SimulationResult traced = simulate(options).result;
+      options.counterexamples = false;
+      if (!traced.counterexamples.empty()) p.counterexample = traced.counterexamples.front();
+      out.first_failure = std::move(p);
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 CheckResult run_check(const domain::DomainAndTask& task, const Scenario& scenario,
@@ -233,6 +267,18 @@ CheckResult run_check(const domain::DomainAndTask& task, const Scenario& scenari
     out.problem->add_unknown(atom);
   for (const auto& group : scenario.one_of)
     out.problem->add_one_of(group);
+  // Interned before the tree is compiled against the problem.
+  std::vector<sim::AtomId> perturbed;
+  for (const domain::GroundAtom& atom : options.perturb)
+    perturbed.push_back(out.problem->intern_atom(atom, {task.task.source_file, 0, 0}));
+  if (perturbed.empty() && options.perturb_goal_atoms) {
+    const auto& nodes = out.problem->formula_nodes();
+    const sim::FormulaId goal = out.problem->goal();
+    std::set<sim::AtomId> seen;
+    for (int32_t i = goal; goal != sim::kNoFormula && i < goal + nodes[goal].size; ++i)
+      if (nodes[i].op == sim::FormulaNode::Op::atom && seen.insert(nodes[i].arg).second)
+        perturbed.push_back(nodes[i].arg);
+  }
   std::optional<tree::TreeDocument> document;
   if (candidate.kind == Candidate::Kind::code)
     document = convert_code(task, candidate, options, out);
@@ -241,11 +287,17 @@ CheckResult run_check(const domain::DomainAndTask& task, const Scenario& scenari
   if (document) {
     sim::SimulationOptions simulation = options.simulation;
     simulation.reinit_on_change = options.reinit_on_change.value_or(is_tamp_style(*document));
-    if (options.replan && can_replan(*document))
-      out.simulation =
-          simulate_replanning(task, *document, *out.problem, options.compile, simulation);
-    else
-      out.simulation = sim::simulate_tree(*document, *out.problem, options.compile, simulation);
+    const bool replans = options.replan && can_replan(*document);
+    ReplanState replanned;
+    const auto simulate = [&](const sim::SimulationOptions& with) {
+      return replans ? simulate_replanning(replanned, task, *document, *out.problem,
+                                           options.compile, with)
+                     : sim::simulate_tree(*document, *out.problem, options.compile, with);
+    };
+    out.simulation = simulate(simulation);
+    if (!perturbed.empty() || options.perturb_goal_atoms)
+      out.robustness =
+          robustness(*out.problem, perturbed, options.perturb_ticks, simulation, simulate);
     if (options.quality)
       out.quality = quality_score(
           *document, *out.simulation, task,
@@ -316,6 +368,72 @@ nlohmann::ordered_json check_json(const CheckResult& result,
   return out;
 }
 
+namespace {
+
+std::string percent(uint64_t part, uint64_t whole) {
+  return whole == 0 ? std::string("-") : fmt::format("{:.1f}%", 100.0 * part / whole);
+}
+
+nlohmann::ordered_json robustness_json(const Robustness& r) {
+  nlohmann::ordered_json out;
+  out["atoms"] = r.atoms;
+  out["ticks"] = r.ticks;
+  out["perturbations"] = r.perturbations;
+  out["survived"] = r.survived;
+  out["survived_share"] =
+      r.perturbations == 0 ? 1.0 : static_cast<double>(r.survived) / r.perturbations;
+  out["runs"] = r.runs;
+  out["good_runs"] = r.good_runs;
+  if (!r.first_failure) {
+    out["first_failure"] = nullptr;
+    return out;
+  }
+  const Perturbation& p = *r.first_failure;
+  nlohmann::ordered_json f;
+  f["atom"] = p.atom;
+  f["after_tick"] = p.after_tick;
+  f["verdict"] = std::string(to_string(p.verdict));
+  f["counts"] = nlohmann::ordered_json::object();
+  for (int v = 0; v < sim::kVerdictCount; ++v)
+    f["counts"][std::string(to_string(static_cast<sim::Verdict>(v)))] = p.counts[v];
+  if (p.counterexample) {
+    nlohmann::ordered_json initial = nlohmann::ordered_json::object();
+    for (const auto& a : p.counterexample->initial_state)
+      initial[a.atom] = a.value;
+    f["initial_state"] = std::move(initial);
+    f["choices"] = p.counterexample->choices;
+    f["reason"] = p.counterexample->reason;
+  }
+  out["first_failure"] = std::move(f);
+  return out;
+}
+
+std::string robustness_text(const Robustness& r) {
+  std::string out = fmt::format(
+      "\nperturbations: {} ({} atom{} flipped once after each of ticks 1-{}); survived {} "
+      "({}): the goal reached in every initial state; runs good {} of {} ({})\n",
+      r.perturbations, r.atoms.size(), r.atoms.size() == 1 ? "" : "s", r.ticks, r.survived,
+      percent(r.survived, r.perturbations), r.good_runs, r.runs, percent(r.good_runs, r.runs));
+  if (!r.first_failure) return out + "  every perturbation survived\n";
+  const Perturbation& p = *r.first_failure;
+  out += fmt::format("  first not survived: `{}` flipped after tick {}: {} (good {} of {})\n",
+                     p.atom, p.after_tick, to_string(p.verdict),
+                     p.counts[static_cast<std::size_t>(sim::Verdict::good)],
+                     p.counts[0] + p.counts[1] + p.counts[2] + p.counts[3]);
+  if (p.counterexample) {
+    std::vector<std::string> initial;
+    for (const auto& a : p.counterexample->initial_state)
+      initial.push_back(fmt::format("{}={}", a.atom, a.value ? "true" : "false"));
+    if (!initial.empty()) out += fmt::format("    initial state: {}\n", fmt::join(initial, " "));
+    for (const auto& c : p.counterexample->choices)
+      out += "    environment: " + c + "\n";
+    out += "    reason: " + p.counterexample->reason + "\n";
+  }
+  return out;
+}
+
+}  // namespace
+
 std::string render(const CheckResult& result, OutputFormat format,
                    const report::SimulationReportOptions& options) {
   const AnswerFormat& answer = answer_format(result.answer);
@@ -337,6 +455,7 @@ std::string render(const CheckResult& result, OutputFormat format,
       nlohmann::ordered_json json =
           report::simulation_json(simulated.compiled, simulated.result, options);
       if (result.quality) json["quality"] = quality_json(*result.quality);
+      if (result.robustness) json["robustness"] = robustness_json(*result.robustness);
       return json.dump(2) + "\n";
     }
     case OutputFormat::feedback:
@@ -347,6 +466,7 @@ std::string render(const CheckResult& result, OutputFormat format,
       break;
   }
   std::string out = report::render_simulation_text(simulated.compiled, simulated.result, options);
+  if (result.robustness) out += robustness_text(*result.robustness);
   if (!result.findings.empty() && simulated.result.verdict != sim::Verdict::good)
     out += "\nthe code's warnings (often the fix):\n" +
            report::render_text(result.findings, result.sources);

@@ -134,16 +134,16 @@ bool can_replan(const tree::TreeDocument& document) {
   return false;
 }
 
-sim::TreeSimulation simulate_replanning(const domain::DomainAndTask& task,
+sim::TreeSimulation simulate_replanning(ReplanState& state, const domain::DomainAndTask& task,
                                         const tree::TreeDocument& document,
                                         sim::GroundProblem& problem,
                                         sim::CompileOptions compile_options,
                                         const sim::SimulationOptions& options,
                                         const ReplanOptions& replan) {
-  auto table = std::make_shared<sim::ReplanTable>();
-  compile_options.replan = table;
-  std::vector<std::vector<tree::BehaviorTree>> variants;
-  std::map<std::string, int32_t> variant_of_text;
+  sim::ReplanTable* table = state.table.get();
+  compile_options.replan = state.table;
+  auto& variants = state.variants;
+  auto& variant_of_text = state.variant_of_text;
   for (;;) {
     table->variants = static_cast<int32_t>(variants.size() + 1);
     sim::TreeSimulation simulation =

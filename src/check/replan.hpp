@@ -7,6 +7,10 @@
 #pragma once
 
 #include <cstddef>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
 
 #include "btcheck/domain/domain.hpp"
 #include "btcheck/sim/simulate.hpp"
@@ -24,7 +28,16 @@ struct ReplanOptions {
   std::size_t max_search_states = 200000;  // per plan (no time limit: deterministic)
 };
 
-sim::TreeSimulation simulate_replanning(const domain::DomainAndTask& task,
+// What replanning has planned so far: the table and the generated plans' trees (variant k is
+// variants[k - 1]), kept across simulations of one tree (its perturbations) so that each state is
+// planned from once.
+struct ReplanState {
+  std::shared_ptr<sim::ReplanTable> table = std::make_shared<sim::ReplanTable>();
+  std::vector<std::vector<tree::BehaviorTree>> variants;
+  std::map<std::string, int32_t> variant_of_text;  // the generated files' text -> variant
+};
+
+sim::TreeSimulation simulate_replanning(ReplanState& state, const domain::DomainAndTask& task,
                                         const tree::TreeDocument& document,
                                         sim::GroundProblem& problem,
                                         sim::CompileOptions compile_options,

@@ -409,7 +409,7 @@ class TaskReader {
     }
     const auto root = w_.object(w_.root(), "a task file",
                                 {"task", "domain", "description", "objects", "init", "unknown",
-                                 "one_of", "goal", "blackboard"});
+                                 "one_of", "perturbable", "goal", "blackboard"});
     Task t = named(root);
     if (const auto d = root.get("domain")) {
       const std::string domain_name = w_.string(*d);
@@ -435,9 +435,9 @@ class TaskReader {
   // A BDDL overlay (docs/bddl-import.md): the activity gives objects and init; the overlay
   // names it and adds what the task format adds to those.
   BddlOverlay overlay() const {
-    const auto root =
-        w_.object(w_.root(), "a BDDL overlay task",
-                  {"task", "bddl", "description", "unknown", "one_of", "goal", "blackboard"});
+    const auto root = w_.object(
+        w_.root(), "a BDDL overlay task",
+        {"task", "bddl", "description", "unknown", "one_of", "perturbable", "goal", "blackboard"});
     BddlOverlay o;
     o.task = named(root);
     const Node bddl = w_.require(root, "bddl", "a BDDL overlay task");
@@ -464,6 +464,8 @@ class TaskReader {
   void uncertainty_goal_blackboard(const Walker::Object& root, Task& t) const {
     for (const auto& n : w_.optional_array(root, "unknown"))
       t.unknown.push_back(atom(n));
+    for (const auto& n : w_.optional_array(root, "perturbable"))
+      t.perturbable.push_back(atom(n));
     for (const auto& group : w_.optional_array(root, "one_of")) {
       if (!group.value->is_array()) {
         w_.fail(group, "each entry of `one_of` must be an array of atoms, got " +
@@ -550,6 +552,7 @@ BddlTask apply_bddl_overlay(const BddlOverlay& overlay, BddlTask activity) {
   t.description = overlay.task.description;
   t.unknown = overlay.task.unknown;
   t.one_of = overlay.task.one_of;
+  t.perturbable = overlay.task.perturbable;
   t.blackboard = overlay.task.blackboard;
   if (overlay.has_goal) t.goal = overlay.task.goal;
   t.source_file = overlay.task.source_file;

@@ -745,6 +745,13 @@ void DomainValidator::task(const Task& t) {
     }
     unknown.insert(&a);
   }
+  std::set<const GroundAtom*, decltype(less)> perturbable(less);
+  for (const auto& a : t.perturbable) {
+    ground(a, t.where);
+    if (!perturbable.insert(&a).second)
+      fail(at(a.where, t.where),
+           "atom " + quoted(to_string(a)) + " is listed twice in perturbable");
+  }
   std::map<const GroundAtom*, std::size_t, decltype(less)> group_of(less);
   for (std::size_t g = 0; g < t.one_of.size(); ++g) {
     if (t.one_of[g].empty()) fail(t.where, "one-of group " + std::to_string(g + 1) + " is empty");

@@ -213,6 +213,15 @@ class alignas(kCacheLine) Explorer {
   }
 
   Engine& engine() { return engine_; }
+  // A fresh configuration (Engine::initial_config) with the options' perturbation pending.
+  Config start_config() {
+    Config c = engine_.initial_config();
+    if (options_.perturb_atom >= 0) {
+      engine_.attach(c);
+      engine_.set_perturbation(options_.perturb_after_tick + 1);
+    }
+    return c;
+  }
   // Per node: the statuses it returned, as bits (Engine::coverage).
   const uint8_t* coverage() const { return coverage_.data() + kCacheLine; }
   SimulationStats& stats() { return stats_; }
@@ -242,6 +251,16 @@ class alignas(kCacheLine) Explorer {
             stop.value = problem.variable_of_atom(unknown);
             return stop;
         }
+      }
+      if (engine_.perturbation() == 1) {
+        const AtomId atom = options_.perturb_atom;
+        if (!engine_.known(atom)) {
+          Stop stop;
+          stop.kind = Stop::Kind::split;
+          stop.value = problem.variable_of_atom(atom);
+          return stop;
+        }
+        perturb(atom);
       }
       if (engine_.events_pending()) {
         int32_t enabled = 0;
@@ -311,6 +330,7 @@ class alignas(kCacheLine) Explorer {
         }
         engine_.advance_clock();
         if (!problem.events().empty()) engine_.set_events_pending(true);
+        if (engine_.perturbation() > 1) engine_.set_perturbation(engine_.perturbation() - 1);
       }
       // Ticks are numbered from 1: a configuration between two tickOnces belongs to the one
       // that just ended, one between two root ticks of a tickOnce to the one under way.
@@ -323,6 +343,23 @@ class alignas(kCacheLine) Explorer {
         return stop;
       }
     }
+  }
+
+  // The perturbation: the atom flips (traced as an event with its effect); with
+  // reinit_on_change the executor observes it and re-initialises the tree.
+  void perturb(AtomId atom) {
+    const bool was = engine_.value(atom);
+    engine_.set_atom(atom, !was);
+    engine_.set_perturbation(0);
+    if (engine_.explaining()) {
+      const std::vector<AtomId> changed{atom};
+      engine_.observer->on_outcome(
+          -1, fmt::format("perturbation: `{}` becomes {}", engine_.problem().atom_text(atom),
+                          was ? "false" : "true"));
+      engine_.observer->on_effects(-1, was ? std::vector<AtomId>{} : changed,
+                                   was ? changed : std::vector<AtomId>{});
+    }
+    if (options_.reinit_on_change) engine_.halt(tree_.root);
   }
 
   // Makes option `option` of the fork `stop` (at configuration c) happen.
@@ -558,7 +595,7 @@ Counterexample witness(Explorer& explorer, const CompiledTree& tree, DecisionDia
   std::vector<int32_t> assignment(problem.variables().size(), 0);
   for (auto [var, value] : path)
     assignment[var] = value;
-  Config c = engine.initial_config();
+  Config c = explorer.start_config();
   engine.attach(c);
   for (std::size_t v = 0; v < assignment.size(); ++v) {
     engine.assign(static_cast<int32_t>(v), assignment[v]);
@@ -844,7 +881,7 @@ uint64_t thread_cpu_ns() {
 
 void explore_in_parallel(Exploration& x, const CompiledTree& tree, const SimulationOptions& options,
                          int threads) {
-  Config initial = x.explorer.engine().initial_config();
+  Config initial = x.explorer.start_config();
   // Expand the top forks here until there are several tasks per thread.
   int32_t spawn_depth = 0;
   while ((1 << spawn_depth) < threads * 8)
@@ -923,7 +960,7 @@ SimulationResult simulate(const CompiledTree& tree, const SimulationOptions& opt
   try {
     x->explorer.set_limits(caller_depth_limit(),
                            threads > 1 ? options.parallel_after_forks : UINT64_MAX);
-    x->root = x->explorer.explore(x->explorer.engine().initial_config(), 0, 0).dd;
+    x->root = x->explorer.explore(x->explorer.start_config(), 0, 0).dd;
   } catch (const Explorer::NeedsBigStack&) {
     on_caller = false;
   } catch (const Explorer::OverBudget&) {
@@ -935,7 +972,7 @@ SimulationResult simulate(const CompiledTree& tree, const SimulationOptions& opt
       if (threads > 1)
         explore_in_parallel(*x, tree, options, threads);
       else
-        x->root = x->explorer.explore(x->explorer.engine().initial_config(), 0, 0).dd;
+        x->root = x->explorer.explore(x->explorer.start_config(), 0, 0).dd;
     }});
   }
   DecisionDiagram& dd = x->dd;

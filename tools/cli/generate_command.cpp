@@ -33,6 +33,7 @@ struct GenerateArgs {
   std::string output;
   std::string initial_state;
   double max_seconds = plan::PlanOptions{}.max_seconds;
+  std::size_t max_states = plan::PlanOptions{}.max_states;
   domain::DomainOptions domain_options;
 };
 
@@ -103,6 +104,7 @@ int run_generate(const GenerateArgs& args) {
   } else {
     plan::PlanOptions options;
     options.max_seconds = args.max_seconds;
+    options.max_states = args.max_states;
     options.initial_state = initial;
     const plan::PlanResult result = plan::find_plan(loaded.domain, loaded.task, options);
     for (const auto& note : result.notes)
@@ -160,6 +162,8 @@ Command add_generate_command(CLI::App& app) {
       "--initial-state", args->initial_state,
       "the state the plan is for, e.g. \"(at cup table) (hand-empty)\"; default: the task's "
       "nominal state (one-of groups' first atoms, unknown geometric atoms true)");
+  generate->add_option("--max-states", args->max_states,
+                       "states the planner's search may store (0: no limit)");
   generate->add_option("--max-seconds", args->max_seconds, "planning time limit (0: none)")
       ->check(CLI::Range(0.0, 1e9));
   add_domain_options(*generate, args->domain_options);

@@ -39,6 +39,9 @@ struct SimulateArgs {
   bool reinit = false;
   bool no_reinit = false;
   bool no_replan = false;
+  bool perturb = false;
+  std::vector<std::string> perturbable;
+  int perturb_ticks = 20;
   std::vector<std::string> include_roots;
   CodeInputArgs code;
   domain::DomainOptions domain_options;
@@ -79,6 +82,15 @@ int run_simulate(const SimulateArgs& args) {
   options.simulation.memoize = !args.no_memo;
   options.repair_hints = !args.no_hints;
   options.replan = !args.no_replan;
+  if (args.perturb) {
+    options.perturb = loaded.task.perturbable;
+    if (!args.perturbable.empty()) options.perturb.clear();
+    for (const auto& atom : args.perturbable)
+      options.perturb.push_back(domain::parse_ground_atom(atom, {"--perturbable", 0, 0}));
+    // A task that marks none: the atoms its goal reads.
+    options.perturb_goal_atoms = options.perturb.empty();
+    options.perturb_ticks = args.perturb_ticks;
+  }
   if (args.reinit || args.no_reinit) options.reinit_on_change = args.reinit;
   {
     codebt::CodeLintOptions code = code_lint_options(args.code, loaded.domain);
@@ -152,6 +164,16 @@ Command add_simulate_command(CLI::App& app) {
       ->add_flag("--no-reinit-on-change", args->no_reinit,
                  "never re-initialise the tree on a change of state (the default for other trees)")
       ->excludes(reinit);
+  simulate->add_flag("--perturb", args->perturb,
+                     "flip each perturbable atom once, after each of ticks 1..--perturb-ticks, one "
+                     "perturbation per simulation, and report the share the tree survives");
+  simulate->add_option("--perturbable", args->perturbable,
+                       "with --perturb: an atom to flip, instead of the task's `perturbable` "
+                       "(repeatable)");
+  simulate
+      ->add_option("--perturb-ticks", args->perturb_ticks,
+                   "with --perturb: the last tick after which an atom is flipped (default 20)")
+      ->check(CLI::Range(1, 10000));
   simulate->add_flag("--no-replan", args->no_replan,
                      "`ReplanTasks` fails instead of planning again from the simulated state");
   simulate->add_flag("--no-hints", args->no_hints,

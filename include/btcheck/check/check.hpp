@@ -5,6 +5,7 @@
 // bindings all go through run_check(), so they cannot disagree on what a candidate means.
 #pragma once
 
+#include <array>
 #include <functional>
 #include <map>
 #include <memory>
@@ -74,6 +75,34 @@ struct CheckOptions {
   // Task Level behaviour's ID), as the paper's executor does, off for others. The value in
   // `simulation` is ignored.
   std::optional<bool> reinit_on_change;
+  // `btcheck simulate --perturb` (docs/simulation.md, "Perturbations"): with atoms here, each is
+  // flipped once after each tickOnce 1..perturb_ticks, one perturbation per simulation, and
+  // CheckResult::robustness says how many the tree survives.
+  std::vector<domain::GroundAtom> perturb;
+  // With `perturb` empty: perturb the atoms the task's goal reads, in the goal's order (a task
+  // that marks no atom perturbable: a finished part of the goal undone, or done by another).
+  bool perturb_goal_atoms = false;
+  int perturb_ticks = 20;
+};
+
+// One perturbation: `atom` flipped after tickOnce `after_tick`.
+struct Perturbation {
+  std::string atom;  // "(at cube a)"
+  int after_tick = 0;
+  sim::Verdict verdict = sim::Verdict::good;
+  std::array<uint64_t, sim::kVerdictCount> counts{};
+  std::optional<sim::Counterexample> counterexample;  // the worst verdict's
+};
+
+struct Robustness {
+  std::vector<std::string> atoms;
+  int ticks = 0;
+  uint64_t perturbations = 0;  // atoms x ticks
+  uint64_t survived = 0;       // perturbations after which every initial state is good
+  uint64_t runs = 0;           // perturbations x initial states
+  uint64_t good_runs = 0;
+  // The first not survived, in the order tick by tick, atoms in their order.
+  std::optional<Perturbation> first_failure;
 };
 
 struct CheckResult {
@@ -86,7 +115,8 @@ struct CheckResult {
   // compiled tree inside points into `problem`.
   std::unique_ptr<sim::GroundProblem> problem;
   std::optional<sim::TreeSimulation> simulation;
-  std::optional<QualityScore> quality;  // with CheckOptions::quality, when simulated
+  std::optional<QualityScore> quality;   // with CheckOptions::quality, when simulated
+  std::optional<Robustness> robustness;  // with CheckOptions::perturb, when simulated
 
   bool simulated() const { return simulation.has_value(); }
   bool has_errors() const;  // an error finding

@@ -266,6 +266,8 @@ struct Task {
   std::vector<GroundAtom> init;                 // true initially (closed world: others false)
   std::vector<GroundAtom> unknown;              // free: both values enumerated
   std::vector<std::vector<GroundAtom>> one_of;  // exactly one atom of each group is true
+  // Atoms `btcheck simulate --perturb` flips during a run (docs/domain-format.md, Tasks).
+  std::vector<GroundAtom> perturbable;
   Formula goal;
   std::map<std::string, std::string> blackboard;  // initial blackboard values of the main tree
   std::string source_file;

@@ -33,6 +33,7 @@ enum Misc : int32_t {
   kPendingChoice,  // the environment's choice for the leaf at the top of the stack, or -1
   kPhase,          // 0: next is a tick; 1: at a boundary, events not yet decided
   kFinished,       // root's final status (a Status value), 0 while the run goes on
+  kPerturbation,   // SimulationOptions::perturb_atom: tickOnces to go + 1; 1: due; 0: none/done
   kMiscCount
 };
 
@@ -218,6 +219,9 @@ class Engine {
   // How often event `e` happened in this run; count_event adds one.
   int32_t event_count(std::size_t e) const { return events_[e]; }
   void count_event(std::size_t e) { ++events_[e]; }
+  // The pending perturbation's countdown (Misc::kPerturbation).
+  int32_t perturbation() const { return misc_[kPerturbation]; }
+  void set_perturbation(int32_t countdown) { misc_[kPerturbation] = countdown; }
   // The root's final status once the run is over (then no more ticks), else IDLE.
   bool run_finished() const { return misc_[kFinished] != 0; }
   Status final_status() const { return static_cast<Status>(misc_[kFinished]); }

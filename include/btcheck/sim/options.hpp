@@ -63,6 +63,11 @@ struct SimulationOptions {
   // an exogenous event happened, the tree is halted (BT.CPP's haltTree) before the next tick, so
   // every check runs again from the root. docs/simulation.md.
   bool reinit_on_change = false;
+  // `btcheck simulate --perturb` (docs/simulation.md, "Perturbations"): after tickOnce
+  // `perturb_after_tick` (1-based) of a run that is still going, atom `perturb_atom` (an AtomId)
+  // is flipped, once: an observed change of state, like an event's. -1: none.
+  int32_t perturb_atom = -1;
+  int32_t perturb_after_tick = 0;
 };
 
 }  // namespace btcheck::sim
