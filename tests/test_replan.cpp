@@ -11,8 +11,10 @@
 #include <vector>
 
 #include "btcheck/check/check.hpp"
+#include "btcheck/domain/json.hpp"
 #include "btcheck/domain/load.hpp"
 #include "btcheck/sim/simulate.hpp"
+#include "input_error_text.hpp"
 
 namespace {
 
@@ -147,6 +149,96 @@ TEST(Replan, TheSameCountsOnTwoThreadsAndWithoutMemoisation) {
     no_memo.memoize = false;
     EXPECT_EQ(simulate(c.world, c.tree, c.task, no_memo).counts, c.replanning);
   }
+}
+
+// --- btcheck simulate --perturb (item 6) ---
+
+check::Robustness perturbed(const std::string& tree, const std::string& task, int ticks,
+                            std::optional<bool> reinit = std::nullopt) {
+  const auto loaded = domain::load_domain_and_task(kTamp + "pick_place/domain.json",
+                                                   kTamp + "pick_place/tasks/" + task + ".json");
+  check::CheckOptions options;
+  options.simulation.threads = 1;
+  options.reinit_on_change = reinit;
+  options.perturb = loaded.task.perturbable;
+  options.perturb_ticks = ticks;
+  const auto result = check::run_check(
+      loaded, {}, check::Candidate::tree_file(kTamp + "pick_place/" + tree), options);
+  return *result.robustness;
+}
+
+TEST(Perturb, TheSequenceSurvivesNoFlipOfTheGraspPoseAndSaysWhichFirst) {
+  const check::Robustness r = perturbed("generated/place_one/sequence.xml", "place_one", 5);
+  EXPECT_EQ(r.atoms, std::vector<std::string>{"(grasp-valid cube)"});
+  EXPECT_EQ(r.perturbations, 5u);
+  EXPECT_EQ(r.survived, 0u);
+  EXPECT_EQ(r.runs, 10u);
+  // The stale pose fails the sequence whenever it is flipped (5 runs); a valid one made stale
+  // after tick 1 fails it too, since pick starts after the two ticks of move_arm; later flips
+  // come after the pick, and the run with a valid pose is good.
+  EXPECT_EQ(r.good_runs, 5u);
+  ASSERT_TRUE(r.first_failure.has_value());
+  const check::Perturbation& p = *r.first_failure;
+  EXPECT_EQ(p.atom, "(grasp-valid cube)");
+  EXPECT_EQ(p.after_tick, 1);
+  EXPECT_EQ(p.verdict, sim::Verdict::bad_logic);
+  EXPECT_EQ(p.counts, counts(1, 1));
+  ASSERT_TRUE(p.counterexample.has_value());
+  ASSERT_EQ(p.counterexample->initial_state.size(), 1u);
+  EXPECT_TRUE(p.counterexample->initial_state[0].value);
+  EXPECT_EQ(p.counterexample->reason,
+            "`pick(cube, a)` at " + kTamp +
+                "pick_place/generated/place_one/sequence.xml:7:7 failed: precondition does not "
+                "hold: `(grasp-valid cube)` is false (`detect_grasp_pose`, `place` can make it "
+                "true)");
+  // The flip is in the trace as an event with its effect.
+  const auto& trace = p.counterexample->trace;
+  std::size_t at = 0;
+  while (at < trace.size() &&
+         !(trace[at].kind == sim::TraceEvent::Kind::event &&
+           trace[at].text == "perturbation: `(grasp-valid cube)` becomes false"))
+    ++at;
+  ASSERT_LT(at + 1, trace.size());
+  EXPECT_EQ(trace[at].tick, 2);  // "before tick 2", as an event between ticks 1 and 2 is
+  EXPECT_EQ(trace[at + 1].kind, sim::TraceEvent::Kind::effects);
+  EXPECT_EQ(trace[at + 1].deleted, std::vector<std::string>{"(grasp-valid cube)"});
+}
+
+TEST(Perturb, TheTampTreeSurvivesEveryFlipOfTheGraspPose) {
+  const check::Robustness r = perturbed("generated/place_one/task_level.xml", "place_one", 5);
+  EXPECT_EQ(r.perturbations, 5u);
+  EXPECT_EQ(r.survived, 5u);
+  EXPECT_EQ(r.runs, 10u);
+  EXPECT_EQ(r.good_runs, 10u);
+  EXPECT_FALSE(r.first_failure.has_value());
+}
+
+// The cube moved during execution on top of a flipped pose: without re-initialisation no
+// perturbation is survived, with it (the default for the tamp tree) every one.
+TEST(Perturb, ReinitialisationDecidesWhetherTheTampTreeSurvivesOnMoved) {
+  const check::Robustness off = perturbed("generated/place_one/task_level.xml", "moved", 5, false);
+  EXPECT_EQ(off.survived, 0u);
+  EXPECT_EQ(off.good_runs, 0u);
+  const check::Robustness on = perturbed("generated/place_one/task_level.xml", "moved", 5);
+  EXPECT_EQ(on.survived, 5u);
+  EXPECT_EQ(on.good_runs, 10u);
+}
+
+TEST(Perturb, ThePerturbableAtomsOfATaskAreValidatedWhereTheyAreWritten) {
+  const auto d = domain::load_domain(kTamp + "pick_place/domain.json");
+  const std::string text =
+      R"J({"task": "t", "objects": [{"name": "cube", "type": "item"}], "init": [],)J"
+      "\n"
+      R"J( "perturbable": ["(grasp-valid cube)", "(grasp-valid cub)"], "goal": "(holding cube)"})J";
+  EXPECT_EQ(btcheck::testing::input_error_text([&] { domain::parse_task_json(text, "t.json", d); }),
+            "t.json:2:41: unknown object `cub` in (grasp-valid cub); did you mean `cube`?");
+  const std::string twice =
+      R"J({"task": "t", "objects": [{"name": "cube", "type": "item"}], "init": [],)J"
+      "\n"
+      R"J( "perturbable": ["(grasp-valid cube)", "(grasp-valid cube)"], "goal": "(holding cube)"})J";
+  EXPECT_EQ(
+      btcheck::testing::input_error_text([&] { domain::parse_task_json(twice, "t.json", d); }),
+      "t.json:2:41: atom `(grasp-valid cube)` is listed twice in perturbable");
 }
 
 }  // namespace
