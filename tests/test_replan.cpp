@@ -14,6 +14,7 @@
 #include "btcheck/domain/json.hpp"
 #include "btcheck/domain/load.hpp"
 #include "btcheck/sim/simulate.hpp"
+#include "cli_test_support.hpp"
 #include "input_error_text.hpp"
 
 namespace {
@@ -239,6 +240,37 @@ TEST(Perturb, ThePerturbableAtomsOfATaskAreValidatedWhereTheyAreWritten) {
   EXPECT_EQ(
       btcheck::testing::input_error_text([&] { domain::parse_task_json(twice, "t.json", d); }),
       "t.json:2:41: atom `(grasp-valid cube)` is listed twice in perturbable");
+}
+
+TEST(Perturb, TheCliReportsTheShareAndTheFirstPerturbationNotSurvived) {
+  const std::string tamp = "domains/tamp/pick_place/";
+  const auto run = btcheck::testing::run_cli(
+      {"simulate", tamp + "generated/place_one/sequence.xml", "-d", tamp + "domain.json", "-t",
+       tamp + "tasks/place_one.json", "--no-coverage", "--perturb", "--perturb-ticks", "5"});
+  EXPECT_EQ(run.exit_code, 1) << run.err;
+  const std::string expected =
+      "\nperturbations: 5 (1 atom flipped once after each of ticks 1-5); survived 0 (0.0%): the "
+      "goal reached in every initial state; runs good 5 of 10 (50.0%)\n"
+      "  first not survived: `(grasp-valid cube)` flipped after tick 1: bad_logic (good 1 of 2)\n"
+      "    initial state: (grasp-valid cube)=true\n"
+      "    reason: `pick(cube, a)` at " +
+      tamp +
+      "generated/place_one/sequence.xml:7:7 failed: precondition does not hold: `(grasp-valid "
+      "cube)` is false (`detect_grasp_pose`, `place` can make it true)\n";
+  ASSERT_GE(run.out.size(), expected.size());
+  EXPECT_EQ(run.out.substr(run.out.size() - expected.size()), expected) << run.out;
+  // --perturbable and --perturb-ticks need --perturb; the two re-initialisation flags exclude
+  // each other.
+  EXPECT_EQ(btcheck::testing::run_cli({"simulate", tamp + "generated/place_one/sequence.xml", "-d",
+                                       tamp + "domain.json", "-t", tamp + "tasks/place_one.json",
+                                       "--perturb-ticks", "5"})
+                .exit_code,
+            2);
+  EXPECT_EQ(btcheck::testing::run_cli({"simulate", tamp + "generated/place_one/sequence.xml", "-d",
+                                       tamp + "domain.json", "-t", tamp + "tasks/place_one.json",
+                                       "--reinit-on-change", "--no-reinit-on-change"})
+                .exit_code,
+            2);
 }
 
 }  // namespace

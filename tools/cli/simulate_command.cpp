@@ -164,16 +164,20 @@ Command add_simulate_command(CLI::App& app) {
       ->add_flag("--no-reinit-on-change", args->no_reinit,
                  "never re-initialise the tree on a change of state (the default for other trees)")
       ->excludes(reinit);
-  simulate->add_flag("--perturb", args->perturb,
-                     "flip each perturbable atom once, after each of ticks 1..--perturb-ticks, one "
-                     "perturbation per simulation, and report the share the tree survives");
-  simulate->add_option("--perturbable", args->perturbable,
-                       "with --perturb: an atom to flip, instead of the task's `perturbable` "
-                       "(repeatable)");
+  auto* perturb = simulate->add_flag(
+      "--perturb", args->perturb,
+      "flip each perturbable atom once, after each of ticks 1..--perturb-ticks, one "
+      "perturbation per simulation, and report the share the tree survives");
+  simulate
+      ->add_option("--perturbable", args->perturbable,
+                   "with --perturb: an atom to flip, instead of the task's `perturbable` "
+                   "(repeatable)")
+      ->needs(perturb);
   simulate
       ->add_option("--perturb-ticks", args->perturb_ticks,
                    "with --perturb: the last tick after which an atom is flipped (default 20)")
-      ->check(CLI::Range(1, 10000));
+      ->check(CLI::Range(1, 10000))
+      ->needs(perturb);
   simulate->add_flag("--no-replan", args->no_replan,
                      "`ReplanTasks` fails instead of planning again from the simulated state");
   simulate->add_flag("--no-hints", args->no_hints,
