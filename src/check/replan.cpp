@@ -163,8 +163,15 @@ sim::TreeSimulation simulate_replanning(ReplanState& state, const domain::Domain
       plan_options.max_seconds = 0;
       plan_options.max_states = replan.max_search_states;
       plan_options.initial_state = state;
-      const plan::PlanResult found = plan::find_plan(task.domain, task.task, plan_options);
       sim::ReplanTable::Entry entry;
+      plan::PlanResult found;
+      try {
+        found = plan::find_plan(task.domain, task.task, plan_options);
+      } catch (const InputError& e) {
+        // Over the planner's grounding bounds: no plan, and why.
+        found.status = plan::PlanStatus::state_limit;
+        found.reason = e.message();
+      }
       if (found.status != plan::PlanStatus::solved) {
         entry.reason = found.reason;
       } else {
