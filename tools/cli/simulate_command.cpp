@@ -41,6 +41,12 @@ struct SimulateArgs {
   bool no_hints = false;
   std::string dot;  // --dot FILE: the picture's DOT text
   std::string svg;  // --svg FILE: the picture drawn
+  bool reinit = false;
+  bool no_reinit = false;
+  bool no_replan = false;
+  bool perturb = false;
+  std::vector<std::string> perturbable;
+  int perturb_ticks = 20;
   std::vector<std::string> include_roots;
   CodeInputArgs code;
   domain::DomainOptions domain_options;
@@ -103,6 +109,17 @@ int run_simulate(const SimulateArgs& args) {
   options.simulation.memo_bytes = args.memo_mb << 20;
   options.simulation.memoize = !args.no_memo;
   options.repair_hints = !args.no_hints;
+  options.replan = !args.no_replan;
+  if (args.perturb) {
+    options.perturb = loaded.task.perturbable;
+    if (!args.perturbable.empty()) options.perturb.clear();
+    for (const auto& atom : args.perturbable)
+      options.perturb.push_back(domain::parse_ground_atom(atom, {"--perturbable", 0, 0}));
+    // A task that marks none: the atoms its goal reads.
+    options.perturb_goal_atoms = options.perturb.empty();
+    options.perturb_ticks = args.perturb_ticks;
+  }
+  if (args.reinit || args.no_reinit) options.reinit_on_change = args.reinit;
   {
     codebt::CodeLintOptions code = code_lint_options(args.code, loaded.domain);
     options.program = code.program;
@@ -171,6 +188,30 @@ Command add_simulate_command(CLI::App& app) {
   simulate->add_flag("--no-memo", args->no_memo, "do not memoise configurations (for benchmarks)");
   simulate->add_flag("--stats", args->stats, "exploration statistics");
   simulate->add_flag("--no-coverage", args->no_coverage, "leave node coverage out");
+  auto* reinit = simulate->add_flag(
+      "--reinit-on-change", args->reinit,
+      "re-initialise the tree when an exogenous event changes the state, as the TAMP paper's "
+      "executor does (default for a tree with the Task Level behaviour, TaskLevelBehavior)");
+  simulate
+      ->add_flag("--no-reinit-on-change", args->no_reinit,
+                 "never re-initialise the tree on a change of state (the default for other trees)")
+      ->excludes(reinit);
+  auto* perturb = simulate->add_flag(
+      "--perturb", args->perturb,
+      "flip each perturbable atom once, after each of ticks 1..--perturb-ticks, one "
+      "perturbation per simulation, and report the share the tree survives");
+  simulate
+      ->add_option("--perturbable", args->perturbable,
+                   "with --perturb: an atom to flip, instead of the task's `perturbable` "
+                   "(repeatable)")
+      ->needs(perturb);
+  simulate
+      ->add_option("--perturb-ticks", args->perturb_ticks,
+                   "with --perturb: the last tick after which an atom is flipped (default 20)")
+      ->check(CLI::Range(1, 10000))
+      ->needs(perturb);
+  simulate->add_flag("--no-replan", args->no_replan,
+                     "`ReplanTasks` fails instead of planning again from the simulated state");
   simulate->add_flag("--no-hints", args->no_hints,
                      "no repair hints (the planner's steps that make a failed action's "
                      "precondition hold; docs/repair-hints.md)");

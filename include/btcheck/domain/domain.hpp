@@ -308,6 +308,8 @@ struct Task {
   std::vector<GroundAtom> init;                 // true initially (closed world: others false)
   std::vector<GroundAtom> unknown;              // free: both values enumerated
   std::vector<std::vector<GroundAtom>> one_of;  // exactly one atom of each group is true
+  // Atoms `btcheck simulate --perturb` flips during a run (docs/domain-format.md, Tasks).
+  std::vector<GroundAtom> perturbable;
   Formula goal;
   std::map<std::string, std::string> blackboard;  // initial blackboard values of the main tree
   // The entries of `blackboard` written as JSON numbers: the application set a number (a
