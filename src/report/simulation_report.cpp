@@ -135,16 +135,19 @@ std::string render_simulation_text(const sim::CompiledTree& tree,
     }
   }
   if (options.coverage) {
-    std::size_t ticked = 0;
+    std::size_t ticked = 0, nodes = 0;
     std::vector<std::string> never;
     for (const auto& c : result.coverage) {
+      // The hidden decorator of pre/post-condition attributes is no node of the file.
+      if (tree.nodes[c.node].kind->name == "@scripted") continue;
+      ++nodes;
       if (c.ticked())
         ++ticked;
       else
         never.push_back(
             fmt::format("{} ({})", tree.info[c.node].label, sim::place_of(tree.info[c.node])));
     }
-    out += fmt::format("\ncoverage: {} of {} nodes ticked", ticked, result.coverage.size());
+    out += fmt::format("\ncoverage: {} of {} nodes ticked", ticked, nodes);
     if (!never.empty()) {
       out += "; never ticked:";
       for (std::size_t i = 0; i < never.size() && i < 10; ++i)
@@ -275,6 +278,7 @@ nlohmann::ordered_json simulation_json(const sim::CompiledTree& tree,
   if (options.coverage) {
     nlohmann::ordered_json coverage = nlohmann::ordered_json::array();
     for (const auto& c : result.coverage) {
+      if (tree.nodes[c.node].kind->name == "@scripted") continue;  // as in the text report
       nlohmann::ordered_json n = node_json(tree, c.node);
       n["ticked"] = c.ticked();
       n["results"] = statuses_of(c.statuses);

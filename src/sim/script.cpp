@@ -114,12 +114,13 @@ int32_t ValueTable::intern(const ScriptValue& value, const std::string* text) {
   if (auto it = index_.find(key); it != index_.end()) return it->second;
   const int32_t id = size_.load(std::memory_order_relaxed);
   if (id >= kMaxValues) return -1;
-  Entry* chunk = chunks_[id >> kChunkBits].load(std::memory_order_relaxed);
+  const Place at = place(id);
+  Entry* chunk = chunks_[at.chunk].load(std::memory_order_relaxed);
   if (!chunk) {
-    chunk = new Entry[kChunkSize];
-    chunks_[id >> kChunkBits].store(chunk, std::memory_order_release);
+    chunk = new Entry[chunk_size(at.chunk)];
+    chunks_[at.chunk].store(chunk, std::memory_order_release);
   }
-  Entry& e = chunk[id & (kChunkSize - 1)];
+  Entry& e = chunk[at.offset];
   e.value = value;
   e.text = text ? *text : value.as_text();
   e.object = value.is_string() && problem_ ? problem_->find_object(value.text) : -1;

@@ -39,6 +39,8 @@ void report_coverage(TreeLintContext& c, const sim::CompiledTree& compiled,
   std::map<PlaceKey, Place> places;
   std::vector<PlaceKey> order;
   for (const sim::NodeCoverage& cov : result.coverage) {
+    // The hidden decorator of pre/post-condition attributes shares its node's place.
+    if (compiled.nodes[static_cast<std::size_t>(cov.node)].kind->name == "@scripted") continue;
     const sim::NodeInfo& info = compiled.info[static_cast<std::size_t>(cov.node)];
     const PlaceKey key = key_of(info.where);
     auto [it, added] = places.emplace(key, Place{&info});

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <atomic>
+#include <bit>
 #include <cstdint>
 #include <memory>
 #include <mutex>
@@ -139,19 +140,35 @@ class ValueTable {
   int32_t intern(const ScriptValue& value, const std::string* text = nullptr);
   int32_t intern_text(const std::string& text) { return intern(ScriptValue::of_string(text)); }
   const Entry& at(int32_t id) const {
-    return chunks_[id >> kChunkBits].load(std::memory_order_acquire)[id & (kChunkSize - 1)];
+    const auto [chunk, offset] = place(id);
+    return chunks_[chunk].load(std::memory_order_acquire)[offset];
   }
   int32_t size() const { return size_.load(std::memory_order_acquire); }
 
-  static constexpr int32_t kChunkBits = 12;
-  static constexpr int32_t kChunkSize = 1 << kChunkBits;
-  static constexpr int32_t kMaxChunks = 4096;
-  static constexpr int32_t kMaxValues = kChunkSize * kMaxChunks;  // 2^24
+  static constexpr int32_t kMaxValues = 1 << 24;
 
  private:
+  // Chunks that double in size, so a small table is small: chunk 0 holds ids 0..255, chunk
+  // k >= 1 the ids from 2^(k+7) to 2^(k+8)-1. Entries never move once added.
+  static constexpr int kFirstBits = 8;
+  static constexpr int kChunks = 24 - kFirstBits + 1;
+  struct Place {
+    int chunk;
+    uint32_t offset;
+  };
+  static Place place(int32_t id) {
+    const auto u = static_cast<uint32_t>(id);
+    const int bits = std::bit_width(u);
+    if (bits <= kFirstBits) return {0, u};
+    return {bits - kFirstBits, u - (uint32_t{1} << (bits - 1))};
+  }
+  static uint32_t chunk_size(int chunk) {
+    return chunk == 0 ? uint32_t{1} << kFirstBits : uint32_t{1} << (chunk + kFirstBits - 1);
+  }
+
   const GroundProblem* problem_;
   std::mutex mutex_;
-  std::atomic<Entry*> chunks_[kMaxChunks] = {};
+  std::atomic<Entry*> chunks_[kChunks] = {};
   std::atomic<int32_t> size_{0};
   std::unordered_map<std::string, int32_t> index_;  // key: type tag + payload bytes
 };
