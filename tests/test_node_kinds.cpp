@@ -1502,6 +1502,20 @@ TEST(NodeKindPreConditions, OnlyWhileIsCheckedWhileRunning) {
   EXPECT_EQ(b.runner().entry("Main:h"), "long 7");
 }
 
+// Every node with attributes is two nodes on the engine's stack (the decorator and the node):
+// a running leaf under 40 of them keeps the whole path, and the depth limit still counts the
+// file's levels.
+TEST(NodeKindPreConditions, NestedScriptedNodesKeepTheirStack) {
+  std::string tree = "<b _post=\"n += 1\"/>";
+  for (int i = 0; i < 40; ++i)
+    tree = "<Sequence _post=\"n += 1\">" + tree + "</Sequence>";
+  Bench b({{{"b", 1}}, "<Sequence><Script code=\"n := 0\"/>" + tree + "</Sequence>"});
+  EXPECT_EQ(b.compiled().max_depth, 1 + 2 * 41);  // the root Sequence, then 41 pairs
+  EXPECT_EQ(b.tick(), running);
+  EXPECT_EQ(b.tick(), success);
+  EXPECT_EQ(b.runner().entry("Main:n"), "long 41");
+}
+
 TEST(NodeKindPostConditions, OnSuccessOrOnFailureThenPost) {
   Bench ok({kSync, R"(<Sequence><Script code="r := 0"/>
       <a _onSuccess="r = 1" _onFailure="r = 2" _post="r += 10"/></Sequence>)"});

@@ -248,7 +248,8 @@ class Compiler {
       throw InputError(node.where, fmt::format("the tree is deeper than {} levels once its "
                                                "SubTrees are expanded",
                                                options_.max_depth));
-    out_.max_depth = std::max(out_.max_depth, depth);
+    // The engine's stack also holds the @scripted decorators above the node.
+    out_.max_depth = std::max(out_.max_depth, depth + wrappers_above_);
     if (has_scripting_attribute(node) && !wrapping_)
       return compile_scripted(node, parent, path, tree_id, scope, depth);
     wrapping_ = false;
@@ -305,8 +306,11 @@ class Compiler {
     out_.nodes[index].params_begin = static_cast<int32_t>(out_.params.size());
     out_.nodes[index].param_count = static_cast<int32_t>(params.size());
     out_.params.insert(out_.params.end(), params.begin(), params.end());
+    // The node keeps its depth (the limit counts the file's levels, as lint's BT032 does).
     wrapping_ = true;
-    const int32_t child = compile_node(node, index, path, tree_id, scope, depth + 1);
+    ++wrappers_above_;
+    const int32_t child = compile_node(node, index, path, tree_id, scope, depth);
+    --wrappers_above_;
     finish_children(index, {child});
     return index;
   }
@@ -710,7 +714,8 @@ class Compiler {
   std::vector<std::unique_ptr<Scope>> owned_scopes_;
   std::vector<std::string> tree_stack_;
   int subtree_instances_ = 0;
-  bool wrapping_ = false;  // compile_node is called for the node that @scripted wraps
+  bool wrapping_ = false;   // compile_node is called for the node that @scripted wraps
+  int wrappers_above_ = 0;  // @scripted decorators on the path to the node being compiled
 };
 
 }  // namespace
