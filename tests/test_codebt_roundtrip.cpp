@@ -343,7 +343,7 @@ std::vector<std::pair<std::string, std::string>> xml_files_in(
 TEST(CodeBtRoundTrip, TheProjectsTreesMadeOfSequencesAndFallbacks) {
   // These are the fixtures made only of Sequence, Fallback, leaves and SubTrees
   // (fixtures/trees/besim_plain.xml is one since its condition's ignored `class` is no port).
-  // (fixtures/verify/BT030_bad.xml is not: its unsimulated node is a LoopDouble, no leaf.)
+  // (fixtures/verify/BT030_bad.xml is not: its unsimulated node is a SkipUnlessUpdated, no leaf.)
   EXPECT_EQ(round_trip_documents(xml_files_in({std::string(BTCHECK_SOURCE_DIR) + "/fixtures"})),
             20);
 }

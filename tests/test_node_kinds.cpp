@@ -1604,6 +1604,62 @@ TEST(NodeKindScript, SubTreeScopesAndAutoremap) {
 }
 
 // ---------------------------------------------------------------------------------------------
+// LoopInt, LoopDouble, LoopString, LoopBool (§3.12)
+
+// One element per tick: the child runs with it and the loop returns RUNNING; the tick after
+// the last element returns if_empty.
+TEST(NodeKindLoop, PopsOneElementPerTickThenReturnsIfEmpty) {
+  Bench b({kSync, R"(<Sequence><Script code="sum := 0"/>
+      <LoopInt queue="1;2;3" value="{x}"><Script code="sum += x"/></LoopInt></Sequence>)"});
+  EXPECT_EQ(b.tick(), running);
+  EXPECT_EQ(b.of("LoopInt"), Statuses{running});
+  EXPECT_EQ(b.runner().entry("Main:x"), "long 1");
+  EXPECT_EQ(b.tick(), running);
+  EXPECT_EQ(b.tick(), running);
+  EXPECT_EQ(b.runner().entry("Main:sum"), "long 6");
+  EXPECT_EQ(b.tick(), success);
+  EXPECT_EQ(b.of("Script", 1), Statuses{});  // the empty queue ticks no child
+}
+
+TEST(NodeKindLoop, ValuesAreTypedAndAFailingChildFailsTheLoop) {
+  Bench d({kSync, R"(<LoopDouble queue="0.5;2" value="{v}"><Script code="w := v"/></LoopDouble>)"});
+  EXPECT_EQ(d.tick(), running);
+  EXPECT_EQ(d.runner().entry("Main:v"), "double 0.500000");
+  Bench s(
+      {kSync, R"(<LoopString queue="kitchen;hall" value="{to}"><goto to="{to}"/></LoopString>)"});
+  EXPECT_EQ(s.tick(), running);
+  EXPECT_TRUE(s.holds("(robot-at kitchen)"));
+  EXPECT_EQ(s.tick(), running);
+  EXPECT_TRUE(s.holds("(robot-at hall)"));
+  EXPECT_EQ(s.tick(), success);
+  Bench f({kSync, R"(<LoopBool queue="true;false;true" value="{ok}">
+      <ScriptCondition code="ok == 1"/></LoopBool>)"});
+  EXPECT_EQ(f.tick(), running);
+  EXPECT_EQ(f.tick(), failure);  // the second element fails the child
+  EXPECT_EQ(f.tick(), running);  // IDLE again: a fresh copy of the queue
+  EXPECT_EQ(f.runner().entry("Main:ok"), "long 1");
+  Bench skip(
+      {kSync, R"(<Sequence><LoopInt queue="" if_empty="SKIPPED"><a/></LoopInt><b/></Sequence>)"});
+  EXPECT_EQ(skip.tick(), success);
+  EXPECT_EQ(skip.of("LoopInt"), Statuses{skipped});
+}
+
+TEST(NodeKindLoop, ARunningChildKeepsItsElementAndBadQueuesAreLoadErrors) {
+  Bench b({{{"b", 1}}, R"(<LoopInt queue="7;8" value="{x}"><b/></LoopInt>)"});
+  EXPECT_EQ(b.tick(), running);  // b runs with 7
+  EXPECT_EQ(b.tick(), running);  // b finishes; still 7
+  EXPECT_EQ(b.runner().entry("Main:x"), "long 7");
+  EXPECT_EQ(b.tick(), running);  // b starts with 8
+  EXPECT_EQ(b.runner().entry("Main:x"), "long 8");
+  EXPECT_EQ(compile_message(R"(<LoopInt queue="1;x"><a/></LoopInt>)"),
+            "tree.xml:1:85: `LoopInt`: element `x` of `queue` is not an int");
+  EXPECT_EQ(compile_message(R"(<LoopInt queue="{q}"><a/></LoopInt>)"),
+            "tree.xml:1:85: `LoopInt`: a queue read from the blackboard entry `q` is not "
+            "simulated (the entry would hold a std::deque); write the elements, e.g. "
+            "queue=\"1;2;3\"");
+}
+
+// ---------------------------------------------------------------------------------------------
 // SetBlackboard and UnsetBlackboard (§4)
 
 TEST(NodeKindSetBlackboard, ALiteralIsReadByAnActionThroughItsKey) {

@@ -44,6 +44,17 @@ bool ConfigureContext::boolean_port(const std::string& name) {
   return *value;
 }
 
+Status ConfigureContext::status_port(const std::string& name) {
+  const std::string* text = port(name);
+  if (!text) fail(node().where, fmt::format("`{}` needs port `{}`", kind().name, name));
+  for (const Status s : {Status::success, Status::failure, Status::running, Status::skipped})
+    if (*text == to_string(s)) return s;
+  fail(port_location(name), fmt::format("port `{}` of `{}` must be SUCCESS, FAILURE, RUNNING or "
+                                        "SKIPPED, got `{}`",
+                                        name, kind().name, *text));
+  return Status::failure;  // not reached: fail() throws
+}
+
 int32_t ConfigureContext::ticks_of_ms(int64_t ms) const {
   const int64_t period = std::max(1, tick_period_ms());
   const int64_t ticks = (ms + period - 1) / period;
@@ -379,6 +390,9 @@ class Compiler {
       return c_.slot_in(scope_, key, declared);
     }
     int32_t value_id(const std::string& literal) override { return c_.intern_value(literal); }
+    int32_t typed_value_id(const ScriptValue& value) override {
+      return c_.out_.values->intern(value);
+    }
     int32_t script(const std::string& port_name) override {
       const std::string* text = port(port_name);
       if (!text) fail(node_.where, fmt::format("`{}` needs port `{}`", kind_.name, port_name));

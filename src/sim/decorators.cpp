@@ -1,5 +1,10 @@
 // Decorator node kinds with BehaviorTree.CPP 4.10's tick and halt behaviour, as resumable state
 // machines (see controls.cpp), and the SubTree node that SubTree expansion compiles to.
+#include <algorithm>
+#include <charconv>
+#include <climits>
+#include <optional>
+
 #include <fmt/format.h>
 
 #include "btcheck/sim/engine.hpp"
@@ -204,6 +209,102 @@ Step delay_tick(NodeContext& ctx) {
   return Step::tick_child(0);
 }
 
+// ---- LoopInt, LoopDouble, LoopString, LoopBool (loop_node.h, LoopNode<T>::tick) ----
+// Params: [value slot or -1, if_empty status, n, the n elements' value ids]. Slots: [0]
+// child_running_, [1] the next element of the node's copy of the queue. Only a literal queue
+// ("1;2;3", split at `;`, each part converted as BT.CPP's convertFromString<T>) is simulated.
+enum class LoopType { integer, real, text, boolean };
+
+template <LoopType Type>
+void configure_loop(ConfigureContext& ctx) {
+  const std::string* queue = ctx.port("queue");
+  if (const std::string key = ConfigureContext::blackboard_key(*queue); !key.empty())
+    ctx.fail(ctx.port_location("queue"),
+             fmt::format("`{}`: a queue read from the blackboard entry `{}` is not simulated "
+                         "(the entry would hold a std::deque); write the elements, e.g. "
+                         "queue=\"1;2;3\"",
+                         ctx.kind().name, key));
+  std::vector<int32_t> params;
+  const std::string* value = ctx.port("value");
+  if (value) {
+    const std::string key = ConfigureContext::blackboard_key(*value);
+    if (key.empty())
+      ctx.fail(ctx.port_location("value"),
+               fmt::format("output port `value` of `{}` must name a blackboard entry, e.g. "
+                           "value=\"{{{}}}\"",
+                           ctx.kind().name, *value));
+    params.push_back(ctx.blackboard_slot(key));
+  } else {
+    params.push_back(-1);
+  }
+  params.push_back(static_cast<int32_t>(ctx.status_port("if_empty")));
+  std::vector<int32_t> elements;
+  std::size_t start = 0;
+  while (!queue->empty() && start <= queue->size()) {
+    const std::size_t end = std::min(queue->find(';', start), queue->size());
+    const std::string part = queue->substr(start, end - start);
+    start = end + 1;
+    ScriptValue element;
+    const auto bad = [&](const char* what) {
+      ctx.fail(ctx.port_location("queue"),
+               fmt::format("`{}`: element `{}` of `queue` is not {}", ctx.kind().name, part, what));
+    };
+    if constexpr (Type == LoopType::integer) {
+      int64_t v = 0;
+      const auto [ptr, ec] = std::from_chars(part.data(), part.data() + part.size(), v);
+      if (ec != std::errc() || ptr != part.data() + part.size() || v < INT32_MIN || v > INT32_MAX)
+        bad("an int");
+      element = ScriptValue::of_integer(v);
+    } else if constexpr (Type == LoopType::real) {
+      double v = 0;
+      const auto [ptr, ec] = std::from_chars(part.data(), part.data() + part.size(), v);
+      if (ec != std::errc() || ptr != part.data() + part.size() || part.empty()) bad("a number");
+      element = ScriptValue::of_real(v);
+    } else if constexpr (Type == LoopType::boolean) {
+      const std::optional<bool> v = tree::parse_btcpp_bool(part);
+      if (!v) bad("true or false");
+      element = ScriptValue::of_integer(*v ? 1 : 0);
+    } else {
+      element = ScriptValue::of_string(part);
+    }
+    elements.push_back(ctx.typed_value_id(element));
+  }
+  params.push_back(static_cast<int32_t>(elements.size()));
+  params.insert(params.end(), elements.begin(), elements.end());
+  ctx.set_params(std::move(params));
+  ctx.declare_slots(2);
+}
+
+Step queue_loop_tick(NodeContext& ctx) {
+  int32_t* m = ctx.slots();
+  const int32_t* p = ctx.params();
+  if (ctx.status() == Status::idle) {  // a fresh copy of the queue
+    m[0] = 0;
+    m[1] = 0;
+  }
+  bool popped = false;
+  if (!m[0] && m[1] < p[2]) {
+    if (p[0] >= 0) ctx.engine().blackboard()[p[0]] = p[3 + m[1]];
+    ++m[1];
+    popped = true;
+  }
+  if (!popped && !m[0]) return finish(static_cast<Status>(p[1]));
+  if (ctx.status() == Status::idle) ctx.set_running();
+  return Step::tick_child(0);
+}
+
+Step queue_loop_resume(NodeContext& ctx, Status child) {
+  ctx.slots()[0] = child == Status::running ? 1 : 0;
+  if (completed(child)) ctx.halt_child(0);
+  return finish(child == Status::failure ? Status::failure : Status::running);
+}
+
+void queue_loop_halt(NodeContext& ctx) {
+  ctx.halt_child(0);
+  ctx.slots()[0] = 0;
+  ctx.slots()[1] = 0;
+}
+
 NodeKind decorator(std::string name, Step (*resume)(NodeContext&, Status),
                    std::string description) {
   NodeKind kind;
@@ -252,20 +353,6 @@ void register_unsimulated_decorators(NodeKindRegistry& registry) {
       {input_port("entry", PortType::key, true, "", "the entry watched")});
   wait.traits.may_return_running = true;
   registry.add(wait);
-  for (const char* type : {"Int", "Double", "String", "Bool"}) {
-    NodeKind loop = unsimulated_decorator(
-        fmt::format("Loop{}", type),
-        "pops each element of `queue` into `value` and ticks its child with it",
-        {input_port("queue", PortType::text, true, "", "the elements (a list or an entry)"),
-         input_port("if_empty", PortType::status, false, "", "the status of an empty queue")});
-    loop.ports.push_back({.name = "value",
-                          .type = PortType::text,
-                          .direction = PortDirection::output,
-                          .required = false,
-                          .default_value = "",
-                          .description = "the current element"});
-    registry.add(loop);
-  }
   // Format 3 only (docs/bt-semantics.md section 5: not registered in 4.10).
   for (const char* type : {"Int", "Double", "String", "Bool"}) {
     NodeKind check = unsimulated_decorator(
@@ -363,6 +450,31 @@ void register_decorator_nodes(NodeKindRegistry& registry) {
   delay.halt = timer_decorator_halt;
   registry.add(delay);
 
+  const auto loop = [&](const char* type, void (*configure)(ConfigureContext&)) {
+    NodeKind kind;
+    kind.name = fmt::format("Loop{}", type);
+    kind.category = NodeCategory::decorator;
+    kind.min_children = 1;
+    kind.max_children = 1;
+    kind.description = "pops each element of `queue` into `value` and ticks its child with it";
+    kind.ports = {input_port("queue", PortType::text, true, "", "the elements, separated by `;`"),
+                  input_port("if_empty", PortType::status, false, "SUCCESS",
+                             "the status once the queue is empty"),
+                  {.name = "value",
+                   .type = PortType::text,
+                   .direction = PortDirection::output,
+                   .required = false,
+                   .default_value = "",
+                   .description = "the current element"}};
+    kind.formats.v3 = false;
+    kind.traits.may_return_running = true;
+    kind.set_behaviour(configure, queue_loop_tick, queue_loop_resume, queue_loop_halt);
+    registry.add(std::move(kind));
+  };
+  loop("Int", configure_loop<LoopType::integer>);
+  loop("Double", configure_loop<LoopType::real>);
+  loop("String", configure_loop<LoopType::text>);
+  loop("Bool", configure_loop<LoopType::boolean>);
   register_unsimulated_decorators(registry);
 }
 

@@ -102,24 +102,7 @@ Step no_resume(NodeContext&, Status) {
 // ---- Precondition: params [if script, else status]; slots [0] _children_running ----
 
 void configure_precondition(ConfigureContext& ctx) {
-  const std::string* otherwise = ctx.port("else");
-  Status status = Status::failure;
-  if (otherwise) {
-    const std::string& t = *otherwise;
-    if (t == "SUCCESS")
-      status = Status::success;
-    else if (t == "FAILURE")
-      status = Status::failure;
-    else if (t == "SKIPPED")
-      status = Status::skipped;
-    else if (t == "RUNNING")
-      status = Status::running;
-    else
-      ctx.fail(ctx.port_location("else"),
-               fmt::format("port `else` of `Precondition` must be SUCCESS, FAILURE, RUNNING or "
-                           "SKIPPED, got `{}`",
-                           t));
-  }
+  const Status status = ctx.status_port("else");
   ctx.set_params({ctx.script("if"), static_cast<int32_t>(status)});
   ctx.declare_slots(1);
 }

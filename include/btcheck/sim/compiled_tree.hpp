@@ -152,6 +152,7 @@ class ConfigureContext {
   // names (`declared` false) exists only once something writes it.
   virtual int32_t blackboard_slot(const std::string& key, bool declared = true) = 0;
   virtual int32_t value_id(const std::string& literal) = 0;
+  virtual int32_t typed_value_id(const ScriptValue& value) = 0;
   // Parses the script in port `name` (an InputError at the port when it does not parse) and
   // returns its index in CompiledTree::scripts.
   virtual int32_t script(const std::string& name) = 0;
@@ -166,6 +167,9 @@ class ConfigureContext {
   // Helpers over port(): parse with BehaviorTree.CPP's conversions, failing with a message.
   int64_t integer_port(const std::string& name);
   bool boolean_port(const std::string& name);
+  // A NodeStatus port (Precondition's `else`, the Loop nodes' `if_empty`): SUCCESS, FAILURE,
+  // RUNNING or SKIPPED.
+  Status status_port(const std::string& name);
   // Milliseconds to ticks of the simulated clock, rounded up.
   int32_t ticks_of_ms(int64_t ms) const;
   // A non-negative milliseconds port (Sleep's msec, Timeout's msec, Delay's delay_msec) as
