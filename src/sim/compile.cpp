@@ -97,6 +97,7 @@ constexpr const char* kScriptingAttributes[] = {"_failureIf", "_successIf", "_sk
                                                 "_onSuccess", "_onFailure", "_onHalted", "_post"};
 
 bool scripting_attribute(const std::string& name) {
+  if (name.size() < 5 || name[0] != '_') return false;  // most ports: no comparison at all
   for (const char* a : kScriptingAttributes)
     if (name == a) return true;
   return false;
