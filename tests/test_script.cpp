@@ -79,6 +79,10 @@ TEST(ScriptBitwise, IntegersOnlyAndComplement) {
   EXPECT_EQ(run("6 ^ 3"), "double 5.000000");
   EXPECT_EQ(run("~0"), "double -1.000000");
   EXPECT_EQ(run("1 | 2 & 3"), "double 3.000000");  // & binds tighter than |
+  // INT64_MAX as a double is 2^63, out of int64's range (BT.CPP's check lets it through to an
+  // undefined conversion; btcheck refuses it).
+  EXPECT_EQ(run("~9223372036854775807"), "error: Number out of range for bitwise operation");
+  EXPECT_EQ(run("~-4"), "double 3.000000");
   EXPECT_EQ(run("1.5 & 1"),
             "error: Binary operators are not allowed if one of the operands is not an integer");
 }

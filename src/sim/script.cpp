@@ -768,7 +768,7 @@ ScriptValue Script::eval(int32_t index, ScriptEnvironment& env) const {
       const double d = v.number();
       if (n.sub == '-') return ScriptValue::of_real(-d);
       if (n.sub == '!') return ScriptValue::of_real(d != 0 ? 0.0 : 1.0);
-      if (!(d >= -9.2233720368547758e18 && d <= 9.2233720368547758e18))
+      if (!(d >= -9.2233720368547758e18 && d < 9.2233720368547758e18))
         error("Number out of range for bitwise operation");
       return ScriptValue::of_real(static_cast<double>(~static_cast<int64_t>(d)));
     }
