@@ -46,6 +46,17 @@ bool ConfigureContext::boolean_port(const std::string& name) {
   return *value;
 }
 
+Status ConfigureContext::status_port(const std::string& name) {
+  const std::string* text = port(name);
+  if (!text) fail(node().where, fmt::format("`{}` needs port `{}`", kind().name, name));
+  for (const Status s : {Status::success, Status::failure, Status::running, Status::skipped})
+    if (*text == to_string(s)) return s;
+  fail(port_location(name), fmt::format("port `{}` of `{}` must be SUCCESS, FAILURE, RUNNING or "
+                                        "SKIPPED, got `{}`",
+                                        name, kind().name, *text));
+  return Status::failure;  // not reached: fail() throws
+}
+
 int32_t ConfigureContext::ticks_of_ms(int64_t ms) const {
   const int64_t period = std::max(1, tick_period_ms());
   const int64_t ticks = (ms + period - 1) / period;
@@ -88,6 +99,7 @@ constexpr const char* kScriptingAttributes[] = {"_failureIf", "_successIf", "_sk
                                                 "_onSuccess", "_onFailure", "_onHalted", "_post"};
 
 bool scripting_attribute(const std::string& name) {
+  if (name.size() < 5 || name[0] != '_') return false;  // most ports: no comparison at all
   for (const char* a : kScriptingAttributes)
     if (name == a) return true;
   return false;
@@ -251,7 +263,8 @@ class Compiler {
       throw InputError(node.where, fmt::format("the tree is deeper than {} levels once its "
                                                "SubTrees are expanded",
                                                options_.max_depth));
-    out_.max_depth = std::max(out_.max_depth, depth);
+    // The engine's stack also holds the @scripted decorators above the node.
+    out_.max_depth = std::max(out_.max_depth, depth + wrappers_above_);
     if (has_scripting_attribute(node) && !wrapping_)
       return compile_scripted(node, parent, path, tree_id, scope, depth);
     wrapping_ = false;
@@ -360,8 +373,11 @@ class Compiler {
     out_.nodes[index].params_begin = static_cast<int32_t>(out_.params.size());
     out_.nodes[index].param_count = static_cast<int32_t>(params.size());
     out_.params.insert(out_.params.end(), params.begin(), params.end());
+    // The node keeps its depth (the limit counts the file's levels, as lint's BT032 does).
     wrapping_ = true;
-    const int32_t child = compile_node(node, index, path, tree_id, scope, depth + 1);
+    ++wrappers_above_;
+    const int32_t child = compile_node(node, index, path, tree_id, scope, depth);
+    --wrappers_above_;
     finish_children(index, {child});
     return index;
   }
@@ -431,6 +447,9 @@ class Compiler {
       return c_.slot_in(scope_, key, declared);
     }
     int32_t value_id(const std::string& literal) override { return c_.intern_value(literal); }
+    int32_t typed_value_id(const ScriptValue& value) override {
+      return c_.out_.values->intern(value);
+    }
     int32_t script(const std::string& port_name) override {
       const std::string* text = port(port_name);
       if (!text) fail(node_.where, fmt::format("`{}` needs port `{}`", kind_.name, port_name));
@@ -801,7 +820,8 @@ class Compiler {
   std::deque<tree::Node> expanded_;  // custom nodes' stages (stable addresses)
   std::unordered_map<std::string, int32_t> value_index_;
   int subtree_instances_ = 0;
-  bool wrapping_ = false;  // compile_node is called for the node that @scripted wraps
+  bool wrapping_ = false;   // compile_node is called for the node that @scripted wraps
+  int wrappers_above_ = 0;  // @scripted decorators on the path to the node being compiled
 };
 
 }  // namespace

@@ -114,12 +114,13 @@ int32_t ValueTable::intern(const ScriptValue& value, const std::string* text) {
   if (auto it = index_.find(key); it != index_.end()) return it->second;
   const int32_t id = size_.load(std::memory_order_relaxed);
   if (id >= kMaxValues) return -1;
-  Entry* chunk = chunks_[id >> kChunkBits].load(std::memory_order_relaxed);
+  const Place at = place(id);
+  Entry* chunk = chunks_[at.chunk].load(std::memory_order_relaxed);
   if (!chunk) {
-    chunk = new Entry[kChunkSize];
-    chunks_[id >> kChunkBits].store(chunk, std::memory_order_release);
+    chunk = new Entry[chunk_size(at.chunk)];
+    chunks_[at.chunk].store(chunk, std::memory_order_release);
   }
-  Entry& e = chunk[id & (kChunkSize - 1)];
+  Entry& e = chunk[at.offset];
   e.value = value;
   e.text = text ? *text : value.as_text();
   e.object = value.is_string() && problem_ ? problem_->find_object(value.text) : -1;
@@ -767,7 +768,7 @@ ScriptValue Script::eval(int32_t index, ScriptEnvironment& env) const {
       const double d = v.number();
       if (n.sub == '-') return ScriptValue::of_real(-d);
       if (n.sub == '!') return ScriptValue::of_real(d != 0 ? 0.0 : 1.0);
-      if (!(d >= -9.2233720368547758e18 && d <= 9.2233720368547758e18))
+      if (!(d >= -9.2233720368547758e18 && d < 9.2233720368547758e18))
         error("Number out of range for bitwise operation");
       return ScriptValue::of_real(static_cast<double>(~static_cast<int64_t>(d)));
     }
