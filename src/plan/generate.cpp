@@ -331,6 +331,9 @@ Formula conjunction(std::vector<Formula> parts) {
 struct CausalLinks {
   std::vector<std::set<AtomId>> supplied;  // per step: atoms it supplies to later steps
   std::set<AtomId> from_initial;           // atoms the initial state supplies
+  // Atoms false from the start until a step or the goal needs them false (a door that must be
+  // closed for `open` to apply): the initial state's check tests them negated.
+  std::set<AtomId> false_from_initial;
   // per consumer (step j, or n for the goal): (atom, supplier step or -1 for the initial state)
   std::vector<std::vector<std::pair<AtomId, int>>> consumed;
 };
@@ -370,6 +373,7 @@ class PlanReplay {
     out.consumed.resize(n + 1);
     // The step that last made each atom true (-1: true from the start).
     std::vector<int> risen(static_cast<std::size_t>(task_.problem().atom_count()), -1);
+    std::vector<bool> ever_true(risen.size(), false);
     for (std::size_t j = 0; j <= n; ++j) {
       const State& s = states_[j];
       if (j > 0) {
@@ -380,9 +384,18 @@ class PlanReplay {
           }
         }
       }
+      for (std::size_t a = 0; a < ever_true.size(); ++a)
+        if (holds(s.data(), static_cast<AtomId>(a))) ever_true[a] = true;
       // Only an atom the precondition (or goal) mentions can be needed by it.
       for (AtomId a : atoms_of(j < n ? ops_[j].precondition : task_.goal())) {
-        if (!holds(s.data(), a)) continue;
+        if (!holds(s.data(), a)) {
+          if (ever_true[static_cast<std::size_t>(a)]) continue;  // a step made it false
+          State raised = s;
+          set_atom(raised.data(), a);
+          if (j < n ? !task_.applicable(ops_[j], raised.data()) : !task_.is_goal(raised.data()))
+            out.false_from_initial.insert(a);
+          continue;
+        }
         State cleared = s;
         clear_atom(cleared.data(), a);
         const bool breaks =
@@ -654,8 +667,8 @@ class Generator {
                      true);
   }
 
-  // The atoms of the initial state the plan relies on, leaving out geometric ones (the Action
-  // Level behaviours check those).
+  // The atoms of the initial state the plan relies on, true and false, leaving out geometric
+  // ones (the Action Level behaviours check those).
   Node initial_state_check() const {
     std::vector<std::string> texts;
     std::map<std::string, AtomId> by_text;
@@ -664,10 +677,23 @@ class Generator {
       if (domain_.predicates[static_cast<std::size_t>(predicate)].geometric) continue;
       by_text.emplace(replay_.problem().atom_text(a), a);
     }
+    std::map<std::string, AtomId> false_by_text;
+    for (AtomId a : links_.false_from_initial) {
+      const int predicate = replay_.problem().atom_predicate(a);
+      if (domain_.predicates[static_cast<std::size_t>(predicate)].geometric) continue;
+      false_by_text.emplace(replay_.problem().atom_text(a), a);
+    }
     std::vector<Formula> parts;
     for (const auto& [text, atom] : by_text) {
       parts.push_back(atom_formula_of(atom));
       parts.back().where = task_.where;  // refused: at the task
+    }
+    for (const auto& [text, atom] : false_by_text) {
+      Formula negated;
+      negated.kind = Formula::Kind::negation;
+      negated.children.push_back(atom_formula_of(atom));
+      negated.where = negated.children.back().where = task_.where;
+      parts.push_back(std::move(negated));
     }
     if (parts.empty()) return element("AlwaysSuccess");
     return conditions_.tree(conjunction(std::move(parts)), {});

@@ -13,7 +13,12 @@
     </Sequence>
   </BehaviorTree>
   <BehaviorTree ID="InitialStateHolds">
-    <drink_at drink="gin" location="shelf"/>
+    <Sequence>
+      <drink_at drink="gin" location="shelf"/>
+      <Inverter>
+        <is_holding drink="gin"/>
+      </Inverter>
+    </Sequence>
   </BehaviorTree>
   <BehaviorTree ID="GoalHolds">
     <Fallback>

@@ -21,6 +21,12 @@
     <Sequence>
       <drink_at drink="gin" location="shelf"/>
       <drink_at drink="tonic" location="fridge"/>
+      <Inverter>
+        <is_holding drink="gin"/>
+      </Inverter>
+      <Inverter>
+        <is_holding drink="tonic"/>
+      </Inverter>
     </Sequence>
   </BehaviorTree>
   <BehaviorTree ID="GoalHolds">
