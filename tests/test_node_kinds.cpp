@@ -2026,6 +2026,77 @@ TEST(NodeKindSwitch, AChangedVariableHaltsTheRunningChild) {
 // ---------------------------------------------------------------------------------------------
 // Nav2's controls and decorators (§8; src/sim/nav2_nodes.cpp). `(flag)` and its events are not
 // used: every world here is deterministic.
+// ---------------------------------------------------------------------------------------------
+// SkipUnlessUpdated, WaitValueUpdate, WasEntryUpdated (section 3.10): an entry's sequence id
+// against the one the node saw last.
+
+TEST(NodeKindEntryUpdated, AnEntryCreatedAtLoadIsNotUpdatedUntilWritten) {
+  // `x` exists from the load (SetBlackboard's port names it) with sequence id 0: the first
+  // SkipUnlessUpdated skips; after the write the second one ticks its child.
+  Bench b({kSync, R"(<Sequence><SkipUnlessUpdated entry="{x}"><a/></SkipUnlessUpdated>
+      <SetBlackboard output_key="x" value="1"/>
+      <SkipUnlessUpdated entry="{x}" name="second"><b/></SkipUnlessUpdated></Sequence>)"});
+  EXPECT_EQ(b.tick(), success);
+  EXPECT_EQ(b.of("SkipUnlessUpdated"), Statuses{skipped});
+  EXPECT_EQ(b.of("a()"), Statuses{});
+  EXPECT_EQ(b.of("second"), Statuses{success});
+  EXPECT_EQ(b.of("b()"), Statuses{success});
+  // Next tickOnce: each SkipUnlessUpdated sees the write made since its last look (writing
+  // the same value again is an update: Blackboard::set moves the sequence id).
+  EXPECT_EQ(b.tick(), success);
+  EXPECT_EQ(b.of("a()"), Statuses{success});
+  EXPECT_EQ(b.of("b()"), Statuses{success});
+}
+
+TEST(NodeKindEntryUpdated, WasEntryUpdatedSeesTheApplicationsValueOnce) {
+  // The task sets `x` (sequence id 1): the first look is an update, the second is not.
+  Bench b(
+      {kSync, R"(<Sequence><WasEntryUpdated entry="{x}"/><a/></Sequence>)", {}, "", R"({"x": 3})"});
+  EXPECT_EQ(b.tick(), success);
+  EXPECT_EQ(b.of("WasEntryUpdated"), Statuses{success});
+  EXPECT_EQ(b.tick(), failure);
+  EXPECT_EQ(b.of("WasEntryUpdated"), Statuses{failure});
+  EXPECT_EQ(b.of("a()"), Statuses{});
+}
+
+TEST(NodeKindEntryUpdated, AMissingEntryIsNeverUpdated) {
+  // Nothing creates `y`: getEntry() finds nothing, every look fails.
+  Bench b({kSync, R"(<WasEntryUpdated entry="y"/>)"});
+  EXPECT_EQ(b.tick(), failure);
+  EXPECT_EQ(b.tick(), failure);
+}
+
+TEST(NodeKindEntryUpdated, WaitValueUpdateRunsUntilTheEntryIsWritten) {
+  Bench b({kSync, R"(<Parallel success_count="2" failure_count="1">
+      <WaitValueUpdate entry="{x}"><a/></WaitValueUpdate>
+      <Sequence><Sleep msec="100"/><SetBlackboard output_key="x" value="go"/></Sequence>
+    </Parallel>)"});
+  EXPECT_EQ(b.tick(), running);
+  EXPECT_EQ(b.of("WaitValueUpdate"), Statuses{running});
+  EXPECT_EQ(b.tick(), running);  // it looked before the write of this tick
+  EXPECT_EQ(b.of("WaitValueUpdate"), Statuses{running});
+  EXPECT_EQ(b.of("SetBlackboard"), Statuses{success});
+  EXPECT_EQ(b.tick(), success);
+  EXPECT_EQ(b.of("a()"), Statuses{success});
+}
+
+TEST(NodeKindEntryUpdated, ARunningChildIsTickedAgainWithoutLooking) {
+  // still_executing_child_: b runs 2 ticks, and the decorator does not look meanwhile.
+  Bench b({{{"a"}, {"b", 1}}, R"(<Sequence><SetBlackboard output_key="x" value="1"/>
+      <SkipUnlessUpdated entry="{x}"><b/></SkipUnlessUpdated></Sequence>)"});
+  EXPECT_EQ(b.tick(), running);
+  EXPECT_EQ(b.of("b()"), Statuses{running});
+  EXPECT_EQ(b.tick(), success);
+  EXPECT_EQ(b.of("b()"), Statuses{success});
+}
+
+TEST(NodeKindEntryUpdated, WaitingForAnEntryNothingWritesIsStuck) {
+  Bench b({kSync, R"(<WaitValueUpdate entry="{x}"><a/></WaitValueUpdate>)", {}, "(done-a)"});
+  SimulationOptions options;
+  options.threads = 1;
+  EXPECT_EQ(simulate(b.compiled(), options).verdict, Verdict::stuck);
+}
+
 namespace nav2 {
 
 TEST(NodeKindPipelineSequence, ReTicksEarlierChildrenWhileALaterOneRuns) {

@@ -158,6 +158,7 @@ class Compiler {
     out_.root =
         compile_node(main->root, -1, main->id + "/" + main->root.type, main->id, root_scope, 1);
     refuse_unannotated();
+    out_.entry_watchers.resize(out_.blackboard_names.size());
     return std::move(out_);
   }
 
@@ -474,6 +475,16 @@ class Compiler {
       for (int32_t t : timers)
         c_.out_.timer_slots.push_back(n.slots_begin + t);
       c_.out_.slot_count += count;
+    }
+    void watch_entry(int32_t entry, int32_t own_slot) override {
+      auto& watchers = c_.out_.entry_watchers;
+      if (watchers.size() <= static_cast<std::size_t>(entry))
+        watchers.resize(static_cast<std::size_t>(entry) + 1);
+      watchers[static_cast<std::size_t>(entry)].push_back(c_.out_.nodes[index_].slots_begin +
+                                                          own_slot);
+    }
+    bool entry_initially_set(int32_t entry) const override {
+      return c_.out_.blackboard_init[static_cast<std::size_t>(entry)] >= 0;
     }
     void set_immediate(const ImmediateLeaf& leaf) override {
       CompiledNode& n = c_.out_.nodes[index_];

@@ -284,7 +284,7 @@ Step queue_loop_tick(NodeContext& ctx) {
   }
   bool popped = false;
   if (!m[0] && m[1] < p[2]) {
-    if (p[0] >= 0) ctx.engine().blackboard()[p[0]] = p[3 + m[1]];
+    if (p[0] >= 0) ctx.engine().write_entry(p[0], p[3 + m[1]]);
     ++m[1];
     popped = true;
   }
@@ -345,14 +345,6 @@ NodeKind unsimulated_decorator(std::string name, std::string description,
 }
 
 void register_unsimulated_decorators(NodeKindRegistry& registry) {
-  registry.add(unsimulated_decorator(
-      "SkipUnlessUpdated", "ticks its child only when the entry `entry` was updated, else SKIPPED",
-      {input_port("entry", PortType::key, true, "", "the entry watched")}));
-  NodeKind wait = unsimulated_decorator(
-      "WaitValueUpdate", "RUNNING until the entry `entry` is updated, then ticks its child",
-      {input_port("entry", PortType::key, true, "", "the entry watched")});
-  wait.traits.may_return_running = true;
-  registry.add(wait);
   // Format 3 only (docs/bt-semantics.md section 5: not registered in 4.10).
   for (const char* type : {"Int", "Double", "String", "Bool"}) {
     NodeKind check = unsimulated_decorator(

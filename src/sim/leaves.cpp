@@ -99,10 +99,9 @@ int32_t write_combinations(const std::vector<OutputWrite>* writes) {
 // Writes combination `combination` (mixed radix over the ports, first port fastest).
 void apply_writes(NodeContext& ctx, const std::vector<OutputWrite>* writes, int32_t combination) {
   if (!writes) return;
-  int32_t* bb = ctx.engine().blackboard();
   for (const OutputWrite& w : *writes) {
     const auto n = static_cast<int32_t>(w.values.size());
-    bb[w.slot] = w.values[combination % n];
+    ctx.engine().write_entry(w.slot, w.values[combination % n]);
     combination /= n;
   }
 }
@@ -373,13 +372,14 @@ Step set_blackboard_tick(NodeContext& ctx) {
     }
     static_assert(kNeverWritten == -1);  // the compiler's initial value of an entry
     bb[p[0]] = kEmptiedByUntypedWrite;
+    ctx.engine().note_written(p[0]);  // Blackboard::set ran, though it stored nothing
     return Step::finish(Status::success);
   }
   const int32_t value = p[2] >= 0 ? bb[p[2]] : p[1];
   if (value < 0)
     return fail_with(ctx, fmt::format("blackboard entry `{}` has no value",
                                       ctx.engine().tree().blackboard_names[p[2]]));
-  bb[p[0]] = value;
+  ctx.engine().write_entry(p[0], value);
   return Step::finish(Status::success);
 }
 
@@ -411,23 +411,6 @@ PortSpec port(std::string name, PortType type, PortDirection direction, std::str
           .required = true,
           .default_value = "",
           .description = std::move(description)};
-}
-
-// Leaves of BT.CPP 4.10 that the verifier checks but the simulator does not run.
-void register_unsimulated_leaves(NodeKindRegistry& registry) {
-  const auto unsimulated = [&](std::string name, NodeCategory category, std::string description,
-                               PortSpec only_port) {
-    NodeKind kind;
-    kind.name = std::move(name);
-    kind.category = category;
-    kind.description = std::move(description);
-    kind.ports = {std::move(only_port)};
-    kind.formats.v3 = false;
-    registry.add(std::move(kind));
-  };
-  unsimulated("WasEntryUpdated", NodeCategory::condition,
-              "SUCCESS when the entry `entry` was updated since the last tick",
-              port("entry", PortType::key, PortDirection::input, "the entry watched"));
 }
 
 }  // namespace
@@ -475,8 +458,6 @@ void register_leaf_nodes(NodeKindRegistry& registry) {
   unset.formats.v3 = false;
   unset.configure = configure_unset_blackboard;
   registry.add(unset);
-
-  register_unsimulated_leaves(registry);
 }
 
 }  // namespace btcheck::sim

@@ -355,7 +355,7 @@ Step goal_updater_tick(NodeContext& ctx) {
   const int32_t* p = ctx.params();
   int32_t* bb = ctx.engine().blackboard();
   for (int i = 0; i < 6; i += 3)
-    if (p[i + 2] >= 0) bb[p[i + 2]] = p[i] >= 0 ? bb[p[i]] : p[i + 1];
+    if (p[i + 2] >= 0) ctx.engine().write_entry(p[i + 2], p[i] >= 0 ? bb[p[i]] : p[i + 1]);
   return Step::tick_child(0);
 }
 

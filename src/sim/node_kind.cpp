@@ -100,6 +100,7 @@ const NodeKindRegistry& builtin_node_kinds() {
     register_script_nodes(r);
     register_tamp_nodes(r);
     register_nav2_nodes(r);
+    register_entry_updated_nodes(r);
     return r;
   }();
   return registry;

@@ -16,7 +16,7 @@ namespace {
 class BlackboardEnvironment final : public ScriptEnvironment {
  public:
   BlackboardEnvironment(Engine& engine, const CompiledScript& script)
-      : tree_(engine.tree()), bb_(engine.blackboard()), script_(script) {}
+      : engine_(engine), tree_(engine.tree()), bb_(engine.blackboard()), script_(script) {}
 
   bool read(int32_t name, ScriptValue* value) override {
     const int32_t slot = script_.slots[name];
@@ -38,10 +38,11 @@ class BlackboardEnvironment final : public ScriptEnvironment {
           fmt::format("the simulator's table of blackboard values is full "
                       "({} values)",
                       ValueTable::kMaxValues));
-    bb_[script_.slots[name]] = id;
+    engine_.write_entry(script_.slots[name], id);
   }
 
  private:
+  Engine& engine_;
   const CompiledTree& tree_;
   int32_t* bb_;
   const CompiledScript& script_;

@@ -87,6 +87,9 @@ struct OutputWrite {
 constexpr int32_t kEntryNeverWritten = -1;
 constexpr int32_t kEntryEmptiedByUntypedWrite = -2;
 constexpr int32_t kEntryRemoved = -3;
+// The memory slot of a node watching an entry (SkipUnlessUpdated, ...) once the entry was
+// written since the node last looked (entry_updated_nodes.cpp; Engine::note_written).
+constexpr int32_t kEntryUpdated = 2;
 
 // A script of the tree (a Script's code, a pre/post-condition attribute): parsed, with the
 // blackboard slot of each name it uses (Script::names()).
@@ -118,6 +121,8 @@ struct CompiledTree {
   std::shared_ptr<ValueTable> values;
   std::vector<DynamicCall> dynamic_calls;
   std::vector<std::vector<OutputWrite>> output_writes;  // per action node that writes
+  // Per blackboard slot: the memory slots (absolute) of the nodes that watch the entry.
+  std::vector<std::vector<int32_t>> entry_watchers;
   std::vector<CompiledScript> scripts;
 
   int tick_period_ms = 100;
@@ -176,6 +181,12 @@ class ConfigureContext {
   virtual void set_params(std::vector<int32_t> params) = 0;
   // Declares `count` memory slots; the ones listed in `timers` are counted down by the clock.
   virtual void declare_slots(int32_t count, std::vector<int32_t> timers = {}) = 0;
+  // Memory slot `own_slot` of this node (declared before) becomes kEntryUpdated whenever the
+  // blackboard entry `entry` is written (Engine::note_written).
+  virtual void watch_entry(int32_t entry, int32_t own_slot) = 0;
+  // Whether the run starts with the entry set (the task's blackboard, a SubTree's literal
+  // remapping): BT.CPP's Blackboard::set gave it a sequence id above 0.
+  virtual bool entry_initially_set(int32_t entry) const = 0;
   // Declares this leaf immediate (see ImmediateLeaf): only for a kind whose tick() returns
   // exactly what the test says whenever it is decided and no trace is explained.
   virtual void set_immediate(const ImmediateLeaf& leaf) = 0;

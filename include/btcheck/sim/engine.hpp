@@ -193,6 +193,16 @@ class Engine {
   void reset_status(int32_t node) { status_[node] = Status::idle; }
   void set_running(int32_t node) { status_[node] = Status::running; }
   int32_t* blackboard() { return bb_; }
+  // A write of the blackboard entry in `slot`, as BT.CPP's Blackboard::set makes it: the value,
+  // and the entry's sequence id moves, which the nodes watching it see (note_written).
+  void write_entry(int32_t slot, int32_t value) {
+    bb_[slot] = value;
+    note_written(slot);
+  }
+  void note_written(int32_t slot) {
+    for (int32_t watcher : tree_->entry_watchers[static_cast<std::size_t>(slot)])
+      slots_[watcher] = kEntryUpdated;
+  }
 
   // --- the run's registers, for the explorer and the runner ---
   // A node emitted a wake-up signal during this root tick (BT.CPP's latched flag).

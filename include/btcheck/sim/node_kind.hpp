@@ -195,6 +195,8 @@ void register_script_nodes(NodeKindRegistry& registry);
 void register_tamp_nodes(NodeKindRegistry& registry);
 // Nav2's control and decorator nodes and its PathExpiringTimer (nav2_nodes.cpp; docs/nav2.md).
 void register_nav2_nodes(NodeKindRegistry& registry);
+// SkipUnlessUpdated, WaitValueUpdate, WasEntryUpdated (entry_updated_nodes.cpp).
+void register_entry_updated_nodes(NodeKindRegistry& registry);
 
 // The manifest as the markdown table of docs/bt-semantics.md (and `btcheck api --nodes`):
 // one row per public kind, in declaration order.
