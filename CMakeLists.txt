@@ -18,11 +18,33 @@ find_package(tinyxml2 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
+# The Python bindings (python/, docs/python.md) are built for Debian's interpreter when it is
+# there, whichever `python3` comes first on PATH; -DPython3_EXECUTABLE=... picks another 3.11.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 3.11 REQUIRED COMPONENTS Development.Embed OPTIONAL_COMPONENTS Interpreter
+             Development.Module)
+# pybind11 (Debian's pybind11-dev) builds the module `btcheck` (python/, docs/python.md) when it
+# is installed, over the same static module libraries; they are then position-independent.
+find_package(pybind11 2.10 CONFIG QUIET)
+set(BTCHECK_PYTHON_DEFAULT OFF)
+if(pybind11_FOUND AND Python3_Interpreter_FOUND AND Python3_Development.Module_FOUND)
+  set(BTCHECK_PYTHON_DEFAULT ON)
+endif()
+option(BTCHECK_BUILD_PYTHON "Build the Python module btcheck (needs pybind11-dev)"
+       ${BTCHECK_PYTHON_DEFAULT})
+if(BTCHECK_BUILD_PYTHON)
+  if(NOT pybind11_FOUND OR NOT Python3_Development.Module_FOUND)
+    message(FATAL_ERROR "BTCHECK_BUILD_PYTHON needs pybind11-dev and Python 3.11's headers "
+                        "(tools/install-deps.sh), or -DBTCHECK_BUILD_PYTHON=OFF")
+  endif()
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 # The Code-BT linter parses Python with CPython's own parser (embedded, isolated). The library
 # is compiled against CPython's headers but not linked with libpython: it opens the library the
 # first time it reads code (src/codebt/embedded_python.cpp, docs/codebt.md "Loading Python"), so
 # that commands on XML trees never load it.
-find_package(Python3 3.11 REQUIRED COMPONENTS Development.Embed)
 get_filename_component(BTCHECK_LIBPYTHON_FILE "${Python3_LIBRARIES}" REALPATH)
 get_filename_component(BTCHECK_LIBPYTHON_NAME "${BTCHECK_LIBPYTHON_FILE}" NAME)
 add_library(btcheck_python_headers INTERFACE)
@@ -198,4 +220,10 @@ if(BTCHECK_FUZZ)
   endforeach()
   target_link_options(btcheck_lib INTERFACE -fsanitize=address,undefined)
   add_subdirectory(fuzz)
+endif()
+
+# The Python module (python/, docs/python.md): the top of the layering, over btcheck_lib;
+# nothing in src/ includes it.
+if(BTCHECK_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()

@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # Installs btcheck's build and test dependencies from Debian's packages (Debian 12). clang and
 # libclang-rt-14-dev (libFuzzer and the sanitizer runtimes; only recommended by clang) build the
-# fuzz targets (tools/fuzz-smoke.sh).
+# fuzz targets (tools/fuzz-smoke.sh). pybind11-dev builds the Python module; pytest, distributed (Dask)
+# and tqdm are what its tests and btcheck.dask use (docs/python.md).
 set -euo pipefail
 packages=(build-essential cmake clang-format git nlohmann-json3-dev libtinyxml2-dev libcli11-dev libfmt-dev libcpptoml-dev
           libboost-graph-dev googletest libgtest-dev libbenchmark-dev librapidcheck-dev
-          libpython3.11-dev
+          libpython3.11-dev pybind11-dev python3-pytest python3-distributed python3-tqdm
           clang libclang-rt-14-dev)
 missing=()
 for p in "${packages[@]}"; do

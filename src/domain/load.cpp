@@ -201,7 +201,11 @@ Task load_task(const std::string& path, const Domain& domain) {
 // are read against it as they are.
 DomainAndTask load_domain_and_task(const std::string& domain_path, const std::string& task_path,
                                    const DomainOptions& options) {
-  Domain domain = load_domain(domain_path, options);
+  return load_task_of(load_domain(domain_path, options), task_path, options);
+}
+
+DomainAndTask load_task_of(Domain domain, const std::string& task_path,
+                           const DomainOptions& options) {
   if (is_bddl_file(task_path)) return load_bddl_task(task_path, domain);
   const std::string text = read_file(task_path, "a domain or task file");
   if (format_of(task_path, text) == Format::json) {

@@ -331,33 +331,10 @@ void parse_manifest(const std::string& text, Dataset& dataset, const fs::path& b
   });
 }
 
-void parse_jsonl(const std::string& text, Dataset& dataset, const fs::path& base) {
+void parse_jsonl(const std::string& text, Dataset& dataset) {
   refuse_pretty_printed(text, dataset.file);
-  std::size_t begin = 0;
-  int line_number = 0;
-  while (begin < text.size()) {
-    std::size_t end = text.find('\n', begin);
-    if (end == std::string::npos) end = text.size();
-    ++line_number;
-    std::string line = text.substr(begin, end - begin);
-    begin = end + 1;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.find_first_not_of(" \t") == std::string::npos) continue;
-    DatasetRow& entry = dataset.rows.emplace_back();
-    entry.text_hash = InputHash().add(line).value();
-    const std::string default_id = fmt::format("line {}", line_number);
-    try {
-      Walker walker(line, dataset.file, json::parse_located_json(line, dataset.file));
-      const RowReader reader(walker, base, dataset.file, line_number - 1);
-      read_row(walker, walker.root(), reader, default_id, false, entry);
-    } catch (const InputError& e) {  // the line is not JSON
-      entry.row.id = default_id;
-      entry.row.where = {dataset.file, line_number, 1};
-      SourceLocation where = e.where();
-      where.line = line_number;
-      entry.error = error_text(InputError(where, e.message(), e.help()));
-    }
-  }
+  for (const DatasetLine& line : jsonl_lines(text))
+    dataset.rows.push_back(parse_dataset_line(dataset.file, line));
 }
 
 }  // namespace
@@ -378,7 +355,7 @@ Dataset parse_dataset(const std::string& text, const std::string& file) {
     parse_manifest(std::string(body), dataset, base);
   } else if (body[first] == '{') {
     dataset.format = Dataset::Format::jsonl;
-    parse_jsonl(std::string(body), dataset, base);
+    parse_jsonl(std::string(body), dataset);
   } else {
     throw InputError(location_of_offset(body, first, file),
                      "not a dataset: expected JSON Lines (one row object per line) or a JSON "
@@ -388,6 +365,42 @@ Dataset parse_dataset(const std::string& text, const std::string& file) {
   if (dataset.rows.empty()) throw InputError({file, 1, 1}, fmt::format("`{}` holds no rows", file));
   mark_duplicate_ids(dataset);
   return dataset;
+}
+
+std::vector<DatasetLine> jsonl_lines(std::string_view text) {
+  std::vector<DatasetLine> lines;
+  std::size_t begin = 0;
+  int line_number = 0;
+  while (begin < text.size()) {
+    std::size_t end = text.find('\n', begin);
+    if (end == std::string::npos) end = text.size();
+    ++line_number;
+    std::string line(text.substr(begin, end - begin));
+    begin = end + 1;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.find_first_not_of(" \t") == std::string::npos) continue;
+    lines.push_back({line_number, std::move(line)});
+  }
+  return lines;
+}
+
+DatasetRow parse_dataset_line(const std::string& file, const DatasetLine& line) {
+  DatasetRow entry;
+  entry.text_hash = InputHash().add(line.text).value();
+  const std::string default_id = fmt::format("line {}", line.number);
+  const fs::path base = fs::path(file).parent_path();  // paths in the row are relative to it
+  try {
+    Walker walker(line.text, file, json::parse_located_json(line.text, file));
+    const RowReader reader(walker, base, file, line.number - 1);
+    read_row(walker, walker.root(), reader, default_id, false, entry);
+  } catch (const InputError& e) {  // the line is not JSON
+    entry.row.id = default_id;
+    entry.row.where = {file, line.number, 1};
+    SourceLocation where = e.where();
+    where.line = line.number;
+    entry.error = error_text(InputError(where, e.message(), e.help()));
+  }
+  return entry;
 }
 
 Dataset load_dataset(const std::string& path) {

@@ -52,5 +52,9 @@ Task load_task(const std::string& path, const Domain& domain);
 // `--domain` and `--task` load through this.
 DomainAndTask load_domain_and_task(const std::string& domain_path, const std::string& task_path,
                                    const DomainOptions& options = {});
+// The same for a domain loaded already (`options` as it was loaded with): a caller that keeps one
+// domain for many tasks (the Python package's Domain) reads it once.
+DomainAndTask load_task_of(Domain domain, const std::string& task_path,
+                           const DomainOptions& options = {});
 
 }  // namespace btcheck::domain

@@ -109,6 +109,17 @@ inline constexpr std::size_t kMaxDatasetBytes = std::size_t{1} << 30;
 Dataset load_dataset(const std::string& path);
 Dataset parse_dataset(const std::string& text, const std::string& file);
 
+// A JSONL dataset's rows one by one, for scoring a slice of a dataset elsewhere (the Python
+// package's Dask scoring, docs/scale-out.md): the lines that hold rows (not blank), numbered from
+// 1, without their line ends; and the row parse_dataset() reads from one of them, less the
+// duplicate-id check, which needs every row. `text` without a byte order mark.
+struct DatasetLine {
+  int number = 0;
+  std::string text;
+};
+std::vector<DatasetLine> jsonl_lines(std::string_view text);
+DatasetRow parse_dataset_line(const std::string& file, const DatasetLine& line);
+
 struct ScoreOptions {
   int max_ticks = 10000;  // per run, unless the row sets `max_ticks`
   uint64_t max_states = uint64_t{1} << 32;
