@@ -14,7 +14,8 @@ if [ "$version" != "3.11" ]; then
   echo "install-python.sh: $python is Python $version; the module is built for 3.11" >&2
   exit 2
 fi
-build="$PWD/build/release"
+# BTCHECK_BUILD_DIR: another build folder (a developer's build/dev, say).
+build="$(realpath -m "${BTCHECK_BUILD_DIR:-build/release}")"
 # The build's other options are left as they are (quickstart.sh and test.sh configure them).
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DBTCHECK_BUILD_PYTHON=ON >/dev/null
 cmake --build "$build" -j"$(nproc)" --target _btcheck

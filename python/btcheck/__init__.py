@@ -85,11 +85,9 @@ def load_domain(path_or_text: PathOrText, *, name: Optional[str] = None,
                 annotates: Optional[PathOrText] = None,
                 single_initial_state: bool = False) -> Domain:
     """A domain (PDDL, JSON, a BeSimulator task or annotation), from a file or from its text."""
-    value = path_or_text if isinstance(path_or_text, str) else os.fspath(path_or_text)
-    if not isinstance(path_or_text, str):
-        value = value.replace("\n", "")  # a path object is always a path
-    return _btcheck.load_domain(value, name or "", os.fspath(annotates) if annotates else "",
-                                single_initial_state)
+    is_text = isinstance(path_or_text, str) and _is_text(path_or_text)
+    return _btcheck.load_domain(os.fspath(path_or_text), is_text, name or "",
+                                os.fspath(annotates) if annotates else "", single_initial_state)
 
 
 def load_task(domain: Union[Domain, PathOrText], path: PathOrText, *,

@@ -51,25 +51,20 @@ struct PyTask {
   std::shared_ptr<const domain::DomainAndTask> loaded;
 };
 
-bool is_text(const std::string& path_or_text) {
-  const std::size_t first = path_or_text.find_first_not_of(" \t\r\n");
-  return path_or_text.find('\n') != std::string::npos ||
-         (first != std::string::npos &&
-          (path_or_text[first] == '(' || path_or_text[first] == '{' || path_or_text[first] == '<'));
-}
-
-PyDomain load_domain(const std::string& path_or_text, const std::string& name,
+// `is_text`: `path_or_text` is the domain's text (JSON when it starts with `{`, else PDDL), read
+// as the file `name`; otherwise a path.
+PyDomain load_domain(const std::string& path_or_text, bool is_text, const std::string& name,
                      const std::string& annotates, bool single_initial_state) {
   PyDomain out;
   out.options.annotates = annotates;
   out.options.single_initial_state = single_initial_state;
   py::gil_scoped_release release;
-  if (!is_text(path_or_text)) {
+  if (!is_text) {
     out.domain = std::make_shared<domain::Domain>(domain::load_domain(path_or_text, out.options));
     return out;
   }
   const std::size_t first = path_or_text.find_first_not_of(" \t\r\n");
-  if (path_or_text[first] == '{') {
+  if (first != std::string::npos && path_or_text[first] == '{') {
     out.domain = std::make_shared<domain::Domain>(
         domain::parse_domain_json(path_or_text, name.empty() ? "domain.json" : name, out.options));
   } else {
@@ -488,8 +483,8 @@ PYBIND11_MODULE(_btcheck, m) {
       .def_property_readonly("name", [](const PyTask& t) { return t.loaded->task.name; })
       .def_property_readonly("file", [](const PyTask& t) { return t.loaded->task.source_file; })
       .def_property_readonly("domain_name", [](const PyTask& t) { return t.loaded->domain.name; });
-  m.def("load_domain", &load_domain, py::arg("path_or_text"), py::arg("name") = "",
-        py::arg("annotates") = "", py::arg("single_initial_state") = false);
+  m.def("load_domain", &load_domain, py::arg("path_or_text"), py::arg("is_text"),
+        py::arg("name") = "", py::arg("annotates") = "", py::arg("single_initial_state") = false);
   m.def("load_task", &load_task, py::arg("domain"), py::arg("path"));
   m.def("load_domain_and_task", &load_domain_and_task, py::arg("domain"), py::arg("task"),
         py::arg("annotates") = "", py::arg("single_initial_state") = false);

@@ -183,3 +183,16 @@ def test_gil_released_while_simulating():
     assert end - start > 0.1, "the call is too short to tell"
     gaps = [b - a for a, b in zip([start] + during, during + [end])]
     assert max(gaps) < (end - start) / 2
+
+
+def test_blank_domain_text_is_input_error():
+    with pytest.raises(btcheck.InputError) as caught:
+        btcheck.load_domain("  \n", name="blank.pddl")
+    assert caught.value.file == "blank.pddl"
+
+
+def test_path_object_is_always_a_path(tmp_path):
+    odd = tmp_path / "(domain).pddl"
+    odd.write_text(pathlib.Path(f"{KITCHEN}/domain.pddl").read_text())
+    domain = btcheck.load_domain(odd)
+    assert domain.file == str(odd)

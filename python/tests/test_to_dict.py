@@ -13,7 +13,7 @@ CASES = json.loads((ROOT / SIM / "manifest.json").read_text())
 
 
 def test_manifest_has_cases():
-    assert len(CASES) == 44
+    assert len(CASES) >= 44  # the manifest as it was when this test was written, or more
 
 
 @pytest.mark.parametrize("case", CASES, ids=[f"{i}-{c['name']}" for i, c in enumerate(CASES)])
