@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "btcheck/check/check.hpp"
+#include "btcheck/codebt/code_options.hpp"
 #include "btcheck/codebt/code_writer.hpp"
 #include "btcheck/codebt/lint.hpp"
 #include "btcheck/diagnostics/answer_format.hpp"
@@ -140,12 +141,7 @@ struct CodeOptions {
 };
 
 codebt::CodeLintOptions code_lint_options(const CodeOptions& code, const domain::Domain& domain) {
-  codebt::CodeLintOptions options;
-  options.program.allow_and_or = code.allow_and_or;
-  options.program.main_function = code.main_function;
-  if (!code.selection.empty())
-    options.selection = codebt::read_selection_answer(code.selection, domain);
-  return options;
+  return codebt::code_lint_options(code.allow_and_or, code.main_function, code.selection, domain);
 }
 
 // The options of `btcheck simulate` (and `check`), by their Python names.

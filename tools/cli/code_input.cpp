@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
+#include "btcheck/codebt/code_options.hpp"
 #include "btcheck/domain/load.hpp"
 
 namespace btcheck::cli {
@@ -53,12 +54,7 @@ std::vector<codebt::CodeFile> code_rounds(const std::string& path, const CodeInp
 }
 
 codebt::CodeLintOptions code_lint_options(const CodeInputArgs& args, const domain::Domain& domain) {
-  codebt::CodeLintOptions options;
-  options.program.allow_and_or = args.allow_and_or;
-  options.program.main_function = args.main_function;
-  if (!args.selection.empty())
-    options.selection = codebt::read_selection_answer(args.selection, domain);
-  return options;
+  return codebt::code_lint_options(args.allow_and_or, args.main_function, args.selection, domain);
 }
 
 codebt::CodeLintResult lint_code_input(const std::string& path, const domain::Domain& domain,
