@@ -24,17 +24,10 @@ def main():
     parser.add_argument("--binary", default="build/release/btcheck")
     parser.add_argument("--workers", type=int, nargs="+", default=[1, 2, 4])
     parser.add_argument("--partition-rows", type=int, default=2000)
+    parser.add_argument("--no-reference", action="store_true",
+                        help="skip the one-machine run (and so the byte comparison)")
     args = parser.parse_args()
-    with tempfile.NamedTemporaryFile(suffix=".jsonl") as out:
-        start = time.perf_counter()
-        subprocess.run([args.binary, "score", args.dataset, "--no-time", "-q", "-o", out.name,
-                        "--summary", "none"], check=False)
-        seconds = time.perf_counter() - start
-        with open(out.name, encoding="utf-8") as f:
-            expected = f.read()
-    rows = expected.count("\n")
-    print(f"{rows} rows; btcheck score -j0 (one process, all cores): {seconds:.1f} s, "
-          f"{rows / seconds:.0f} rows/s")
+    expected = None if args.no_reference else reference(args)
     for workers in args.workers:
         cluster = distributed.LocalCluster(n_workers=workers, threads_per_worker=1,
                                            processes=True, dashboard_address=None,
@@ -45,9 +38,23 @@ def main():
                                         partition_rows=args.partition_rows, progress=False)
             seconds = time.perf_counter() - start
         cluster.close()
-        same = result.to_jsonl() == expected
-        print(f"{workers} worker(s): {seconds:.1f} s, {rows / seconds:.0f} rows/s, "
-              f"records identical: {same}")
+        same = "not checked" if expected is None else result.to_jsonl() == expected
+        print(f"{workers} worker(s): {len(result)} rows, {seconds:.1f} s, "
+              f"{len(result) / seconds:.0f} rows/s, records identical: {same}", flush=True)
+
+
+def reference(args):
+    with tempfile.NamedTemporaryFile(suffix=".jsonl") as out:
+        start = time.perf_counter()
+        subprocess.run([args.binary, "score", args.dataset, "--no-time", "-q", "-o", out.name,
+                        "--summary", "none"], check=False)
+        seconds = time.perf_counter() - start
+        with open(out.name, encoding="utf-8") as f:
+            expected = f.read()
+    rows = expected.count("\n")
+    print(f"{rows} rows; btcheck score -j0 (one process, all cores): {seconds:.1f} s, "
+          f"{rows / seconds:.0f} rows/s", flush=True)
+    return expected
 
 
 if __name__ == "__main__":
