@@ -30,7 +30,7 @@ def main():
     expected = None if args.no_reference else reference(args)
     for workers in args.workers:
         cluster = distributed.LocalCluster(n_workers=workers, threads_per_worker=1,
-                                           processes=True, dashboard_address=None,
+                                           processes=True, dashboard_address=":0",
                                            silence_logs=40)
         with distributed.Client(cluster) as client:
             start = time.perf_counter()

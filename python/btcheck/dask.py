@@ -68,9 +68,12 @@ def score(dataset: Union[str, "os.PathLike[str]"], client: Any, *, partition_row
     planned = _btcheck.plan_dataset(path, options)
     parts = [planned[i:i + partition_rows] for i in range(0, len(planned), partition_rows)]
     futures = {}
+    run = f"btcheck-score-{os.getpid()}-{id(parts)}"
     for index, part in enumerate(parts):
-        future = client.submit(_score_partition, path, part, options, jobs, time,
-                               key=f"btcheck-score-{os.getpid()}-{id(parts)}-{index}", pure=False)
+        # The rows go straight to a worker (scatter), not through the scheduler inside the task.
+        [rows] = client.scatter([part], hash=False)
+        future = client.submit(_score_partition, path, rows, options, jobs, time,
+                               key=f"{run}-{index}", pure=False)
         futures[future] = index
     report = progress_callback(progress)
     results: list = [None] * len(parts)
