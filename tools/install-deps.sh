@@ -3,10 +3,12 @@
 # libclang-rt-14-dev (libFuzzer and the sanitizer runtimes; only recommended by clang) build the
 # fuzz targets (tools/fuzz-smoke.sh). libgraphviz-dev draws the pictures (libgvc, in-process),
 # graphviz is `dot` for DOT files, chromium runs the browser test (docs/pictures.md).
+# pybind11-dev builds the Python module; pytest, distributed (Dask) and tqdm are what its tests
+# and btcheck.dask use (docs/python.md).
 set -euo pipefail
 packages=(build-essential cmake clang-format git nlohmann-json3-dev libtinyxml2-dev libcli11-dev libfmt-dev libcpptoml-dev
           libboost-graph-dev googletest libgtest-dev libbenchmark-dev librapidcheck-dev
-          libpython3.11-dev
+          libpython3.11-dev pybind11-dev python3-pytest python3-distributed python3-tqdm
           clang libclang-rt-14-dev
           graphviz libgraphviz-dev chromium)
 missing=()
