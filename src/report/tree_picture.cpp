@@ -290,8 +290,10 @@ std::string simulation_dot(const sim::CompiledTree& tree, const sim::SimulationR
     } else {
       style = condition ? "wedged" : "striped";
       std::string colours;
-      for (const char* fill : fills)
-        colours += (colours.empty() ? "" : ":") + std::string(fill);
+      for (const char* fill : fills) {
+        if (!colours.empty()) colours += ':';
+        colours += fill;
+      }
       attributes += fmt::format(", fillcolor=\"{}\"", colours);
     }
     if (static_cast<int32_t>(i) == failing)

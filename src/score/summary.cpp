@@ -411,8 +411,10 @@ std::string render_summary_csv(const Summary& summary) {
   }
   std::string out;
   const auto line = [&](const std::vector<std::string>& cells) {
-    for (std::size_t i = 0; i < cells.size(); ++i)
-      out += (i == 0 ? "" : ",") + csv_field(cells[i]);
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      if (i > 0) out += ',';
+      out += csv_field(cells[i]);
+    }
     out += "\n";
   };
   line(header);
