@@ -127,6 +127,21 @@ TEST(ScriptStrings, JoiningAndTheOperatorsStringsRefuse) {
   EXPECT_EQ(run("-'a'"), "error: Invalid operator for std::string");
 }
 
+TEST(ScriptStrings, AStringPastTheSimulatorsLimitEndsTheRun) {
+  // `s += s` doubles: 15 times give 2^16 bytes, the limit; the 16th is refused, by every
+  // string operator (found by fuzz_script, which ran out of memory before the limit).
+  std::string doubling = "s := 'ab'";
+  for (int i = 0; i < 15; ++i)
+    doubling += "; s += s";
+  EXPECT_EQ(run(doubling).substr(0, 16), "std::string 'aba");
+  const std::string refused =
+      "error: a string of 131072 bytes, more than the simulator's limit of 65536 "
+      "(docs/limits.md)";
+  EXPECT_EQ(run(doubling + "; s += s"), refused);
+  EXPECT_EQ(run(doubling + "; s + s"), refused);
+  EXPECT_EQ(run(doubling + "; s .. s"), refused);
+}
+
 TEST(ScriptTernary, ConditionIsANumberOrANonEmptyString) {
   EXPECT_EQ(run("1 ? 'y' : 'n'"), "std::string 'y'");
   EXPECT_EQ(run("0 ? 1 : 2"), "long 2");

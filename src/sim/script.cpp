@@ -114,6 +114,9 @@ int32_t ValueTable::intern(const ScriptValue& value, const std::string* text) {
   if (auto it = index_.find(key); it != index_.end()) return it->second;
   const int32_t id = size_.load(std::memory_order_relaxed);
   if (id >= kMaxValues) return -1;
+  const std::size_t bytes = value.text.size() + (text ? text->size() : 0);
+  if (text_bytes_ + bytes > kMaxTextBytes) return -1;
+  text_bytes_ += bytes;
   const Place at = place(id);
   Entry* chunk = chunks_[at.chunk].load(std::memory_order_relaxed);
   if (!chunk) {
@@ -635,6 +638,21 @@ class Parser {
 
 // ---- evaluation ----
 
+[[noreturn]] void error(std::string message);
+
+constexpr std::size_t kMaxStringBytes = std::size_t{64} << 10;
+
+// A string operator's result, refused past kMaxStringBytes: BehaviorTree.CPP would build it,
+// but a doubling loop (`s += s`) would exhaust memory; the run ends with the reason.
+ScriptValue joined(const std::string& left, const std::string& right) {
+  if (left.size() + right.size() > kMaxStringBytes)
+    error(
+        fmt::format("a string of {} bytes, more than the simulator's limit of {} "
+                    "(docs/limits.md)",
+                    left.size() + right.size(), kMaxStringBytes));
+  return ScriptValue::of_string(left + right);
+}
+
 [[noreturn]] void error(std::string message) {
   throw ScriptRuntimeError(std::move(message));
 }
@@ -813,10 +831,9 @@ ScriptValue Script::eval(int32_t index, ScriptEnvironment& env) const {
             return {};  // `..` of two numbers: BT.CPP falls through and returns an empty value
         }
       }
-      if (l.is_string() && r.is_string() && n.sub == plus)
-        return ScriptValue::of_string(l.text + r.text);
+      if (l.is_string() && r.is_string() && n.sub == plus) return joined(l.text, r.text);
       if (n.sub == concat && (l.is_string() || r.is_string()))
-        return ScriptValue::of_string(l.as_text() + r.as_text());
+        return joined(l.as_text(), r.as_text());
       error("Operation not permitted");
     }
     case Op::comparison: {
@@ -889,7 +906,7 @@ ScriptValue Script::eval(int32_t index, ScriptEnvironment& env) const {
                                                           : lv / rv);
         } else if (value.is_string()) {
           if (n.sub != add) error("Operator not supported for strings");
-          temp = ScriptValue::of_string(dst.as_text() + value.text);
+          temp = joined(dst.as_text(), value.text);
         }
         stored = copy_into(temp, dst, key);
       }

@@ -146,6 +146,9 @@ class ValueTable {
   int32_t size() const { return size_.load(std::memory_order_acquire); }
 
   static constexpr int32_t kMaxValues = 1 << 24;
+  // The bytes of all strings in the table: with kMaxStringBytes per string, what a run can
+  // make the simulator hold (an `s += s` loop would otherwise grow without end).
+  static constexpr std::size_t kMaxTextBytes = std::size_t{256} << 20;
 
  private:
   // Chunks that double in size, so a small table is small: chunk 0 holds ids 0..255, chunk
@@ -171,6 +174,7 @@ class ValueTable {
   std::atomic<Entry*> chunks_[kChunks] = {};
   std::atomic<int32_t> size_{0};
   std::unordered_map<std::string, int32_t> index_;  // key: type tag + payload bytes
+  std::size_t text_bytes_ = 0;                      // under mutex_
 };
 
 }  // namespace btcheck::sim
