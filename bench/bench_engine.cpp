@@ -172,23 +172,31 @@ void BM_FlatSequence1000(benchmark::State& state) {
 }
 BENCHMARK(BM_FlatSequence1000);
 
-// The same root tick on the bare Engine, as the explorer drives it (no RunObserver): the
-// difference to BM_FlatSequence1000 is TickRunner's overhead (its Recorder observer).
-void BM_FlatSequence1000_Engine(benchmark::State& state) {
-  Fixture f(task_pddl(kFlatLeaves, kFlatLeaves, 0), tree_xml(flat_sequence(kFlatLeaves)));
-  sim::Engine engine(f.tree);
+// Root ticks on the bare Engine, as the explorer drives it (no RunObserver): run to the root's
+// return, then reset its status as tickOnce does after the root completes. `node_ticks`: the
+// node ticks one root tick makes.
+void time_engine_root_ticks(benchmark::State& state, const sim::CompiledTree& tree,
+                            int64_t node_ticks) {
+  sim::Engine engine(tree);
   sim::Config config = engine.initial_config();
   engine.attach(config);
   const uint64_t before = g_allocations.load(std::memory_order_relaxed);
   const double start = thread_cpu_ns();
   for (auto _ : state) {
     const sim::EngineStop stop = engine.run();
-    engine.reset_status(f.tree.root);  // what tickOnce does after the root completes
+    engine.reset_status(tree.root);
     benchmark::DoNotOptimize(stop);
   }
   const double cpu_ns = thread_cpu_ns() - start;
   report_allocations(state, before);
-  report_node_ticks(state, kFlatLeaves + 1, cpu_ns);
+  report_node_ticks(state, node_ticks, cpu_ns);
+}
+
+// The same root tick on the bare Engine, as the explorer drives it (no RunObserver): the
+// difference to BM_FlatSequence1000 is TickRunner's overhead (its Recorder observer).
+void BM_FlatSequence1000_Engine(benchmark::State& state) {
+  Fixture f(task_pddl(kFlatLeaves, kFlatLeaves, 0), tree_xml(flat_sequence(kFlatLeaves)));
+  time_engine_root_ticks(state, f.tree, kFlatLeaves + 1);
 }
 BENCHMARK(BM_FlatSequence1000_Engine);
 
@@ -238,19 +246,7 @@ BENCHMARK(BM_FallbackChain100);
 // The same tick on the bare Engine (no observer, so failing conditions format no reasons).
 void BM_FallbackChain100_Engine(benchmark::State& state) {
   Fixture f(task_pddl(kChain, 0, 0), fallback_chain_tree());
-  sim::Engine engine(f.tree);
-  sim::Config config = engine.initial_config();
-  engine.attach(config);
-  const uint64_t before = g_allocations.load(std::memory_order_relaxed);
-  const double start = thread_cpu_ns();
-  for (auto _ : state) {
-    const sim::EngineStop stop = engine.run();
-    engine.reset_status(f.tree.root);
-    benchmark::DoNotOptimize(stop);
-  }
-  const double cpu_ns = thread_cpu_ns() - start;
-  report_allocations(state, before);
-  report_node_ticks(state, kChainTicks, cpu_ns);
+  time_engine_root_ticks(state, f.tree, kChainTicks);
 }
 BENCHMARK(BM_FallbackChain100_Engine);
 
@@ -284,19 +280,7 @@ void BM_ScriptedChain100_Engine(benchmark::State& state) {
       ticks = static_cast<int64_t>(runner.returned().size());
     }
   }
-  sim::Engine engine(f.tree);
-  sim::Config config = engine.initial_config();
-  engine.attach(config);
-  const uint64_t before = g_allocations.load(std::memory_order_relaxed);
-  const double start = thread_cpu_ns();
-  for (auto _ : state) {
-    const sim::EngineStop stop = engine.run();
-    engine.reset_status(f.tree.root);
-    benchmark::DoNotOptimize(stop);
-  }
-  const double cpu_ns = thread_cpu_ns() - start;
-  report_allocations(state, before);
-  report_node_ticks(state, ticks, cpu_ns);
+  time_engine_root_ticks(state, f.tree, ticks);
 }
 BENCHMARK(BM_ScriptedChain100_Engine);
 

@@ -178,12 +178,7 @@ struct Checked {
 };
 
 check::Scenario scenario_of(const RunOptions& options) {
-  check::Scenario scenario;
-  for (const auto& atom : options.vary)
-    scenario.vary.push_back(domain::parse_ground_atom(atom, {"vary", 0, 0}));
-  for (const auto& group : options.oneof)
-    scenario.one_of.push_back(domain::parse_ground_atom_list(group, {"oneof", 0, 0}));
-  return scenario;
+  return check::Scenario::parse(options.vary, options.oneof, "vary", "oneof");
 }
 
 // `btcheck simulate` (llm_check false) or `btcheck check` (true), as the CLI sets them up.

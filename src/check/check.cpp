@@ -15,6 +15,17 @@
 
 namespace btcheck::check {
 
+Scenario Scenario::parse(const std::vector<std::string>& vary,
+                         const std::vector<std::string>& one_of, const std::string& vary_name,
+                         const std::string& one_of_name) {
+  Scenario scenario;
+  for (const auto& atom : vary)
+    scenario.vary.push_back(domain::parse_ground_atom(atom, {vary_name, 0, 0}));
+  for (const auto& group : one_of)
+    scenario.one_of.push_back(domain::parse_ground_atom_list(group, {one_of_name, 0, 0}));
+  return scenario;
+}
+
 Candidate Candidate::tree_file(std::string path, tree::ReadOptions read) {
   Candidate c;
   c.kind = Kind::tree_file;

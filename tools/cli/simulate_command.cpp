@@ -85,11 +85,8 @@ int run_simulate(const SimulateArgs& args) {
   const domain::DomainAndTask loaded =
       domain::load_domain_and_task(args.domain, args.task, args.domain_options);
   print_domain_warnings(loaded.domain, std::cerr);
-  check::Scenario scenario;
-  for (const auto& atom : args.vary)
-    scenario.vary.push_back(domain::parse_ground_atom(atom, {"--vary", 0, 0}));
-  for (const auto& group : args.oneof)
-    scenario.one_of.push_back(domain::parse_ground_atom_list(group, {"--oneof", 0, 0}));
+  const check::Scenario scenario =
+      check::Scenario::parse(args.vary, args.oneof, "--vary", "--oneof");
 
   check::Candidate candidate;
   if (is_code_input(args.tree)) {

@@ -31,6 +31,12 @@ namespace btcheck::check {
 struct Scenario {
   std::vector<domain::GroundAtom> vary;
   std::vector<std::vector<domain::GroundAtom>> one_of;
+
+  // From the texts `--vary "(door-open)"` and `--oneof "(at cup a) (at cup b)"` take; errors
+  // are InputErrors located at the option's name (`vary_name`, `one_of_name`).
+  static Scenario parse(const std::vector<std::string>& vary,
+                        const std::vector<std::string>& one_of, const std::string& vary_name,
+                        const std::string& one_of_name);
 };
 
 // What is checked.
